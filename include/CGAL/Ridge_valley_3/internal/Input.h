@@ -1,0 +1,105 @@
+// Copyright (c) 2026 The Ridge_valley_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_RIDGE_VALLEY_3_INTERNAL_INPUT_H
+#define CGAL_RIDGE_VALLEY_3_INTERNAL_INPUT_H
+
+#include <CGAL/Ridge_valley_3/parameters.h>
+#include <CGAL/Ridge_valley_3/internal/Mls_curvature.h>
+#include <CGAL/Ridge_valley_3/internal/Point_cloud.h>
+
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Kernel_traits.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+namespace CGAL {
+namespace Ridge_valley_3 {
+namespace internal {
+
+inline void check_length_parameter(double value, const char* name, const char* caller)
+{
+  if (!std::isfinite(value) || value < 0.)
+    throw std::invalid_argument(std::string(caller) + ": `" + name +
+                                "` must be a finite length >= 0 (0 selects the default)");
+}
+
+/// `false` for a map that knows it is empty, as the normal map that `CGAL::Point_set_3::parameters()`
+/// passes for a point set without normals
+template <typename Map>
+bool map_is_valid(const Map& map)
+{
+  if constexpr (std::is_constructible<bool, Map>::value)
+    return static_cast<bool>(map);
+  else
+    return true;
+}
+
+/// Everything a call derives from its input and named parameters before the per-point work.
+struct Prepared_input
+{
+  Point_cloud cloud;
+  Mls_settings mls;
+  double normal_radius = 0.;
+};
+
+/*
+  Reads the points (and normals if a normal map is given), builds the shared kd-tree and resolves
+  the data-dependent defaults: rho = average spacing, r = 3 rho, h = r / 3 (a Gaussian cut at 2h biases curvature by ~20 %, at 3h by ~1 %), normal radius = r.
+  Normals absent from the input are estimated and oriented. Throws std::invalid_argument on
+  an empty range, non-finite coordinates, bad normals or negative/non-finite lengths.
+*/
+template <typename ConcurrencyTag, typename PointRange, typename NamedParameters>
+void prepare_input(const PointRange& points, const NamedParameters& np, const char* caller,
+                   Prepared_input& in)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
+  typedef typename NP_helper::Const_point_map PointMap;
+  typedef typename NP_helper::Geom_traits Geom_traits;
+  typedef typename Geom_traits::FT FT;
+  static_assert(std::is_same<typename boost::property_traits<PointMap>::value_type,
+                             typename Geom_traits::Point_3>::value,
+                "Ridge_valley_3: requires 3D points (the point map's value type must be Geom_traits::Point_3)");
+
+  const PointMap point_map = NP_helper::get_const_point_map(points, np);
+  const double user_spacing = CGAL::to_double(
+    FT(choose_parameter(get_parameter(np, Ridge_valley_3::internal_np::average_spacing), FT(0))));
+  const double user_radius =
+    CGAL::to_double(FT(choose_parameter(get_parameter(np, CGAL::internal_np::neighbor_radius), FT(0))));
+  const double user_width = CGAL::to_double(
+    FT(choose_parameter(get_parameter(np, Ridge_valley_3::internal_np::gaussian_width), FT(0))));
+  const double user_normal_radius = CGAL::to_double(
+    FT(choose_parameter(get_parameter(np, Ridge_valley_3::internal_np::normal_radius), FT(0))));
+  check_length_parameter(user_spacing, "average_spacing", caller);
+  check_length_parameter(user_radius, "neighbor_radius", caller);
+  check_length_parameter(user_width, "gaussian_width", caller);
+  check_length_parameter(user_normal_radius, "normal_radius", caller);
+
+  copy_points(points, point_map, in.cloud, caller);
+  build_search_structure<ConcurrencyTag>(in.cloud, user_spacing);
+  const double rho = in.cloud.spacing > 0. ? in.cloud.spacing : 1.;  // all points identical: any unit
+  in.mls.radius = user_radius > 0. ? user_radius : 3. * rho;
+  in.mls.width = user_width > 0. ? user_width : in.mls.radius / 3.;
+  in.normal_radius = user_normal_radius > 0. ? user_normal_radius : in.mls.radius;
+
+  bool has_normals = false;
+  if constexpr (NP_helper::has_normal_map()) {
+    const typename NP_helper::Normal_map normal_map = NP_helper::get_normal_map(points, np);
+    has_normals = map_is_valid(normal_map);
+    if (has_normals)
+      copy_normals(points, normal_map, in.cloud, caller);
+  }
+  if (!has_normals)
+    estimate_normals<ConcurrencyTag>(in.cloud, in.normal_radius);
+}
+
+} // namespace internal
+} // namespace Ridge_valley_3
+} // namespace CGAL
+
+#endif // CGAL_RIDGE_VALLEY_3_INTERNAL_INPUT_H

@@ -1,0 +1,100 @@
+// Copyright (c) 2026 The Ridge_valley_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_RIDGE_VALLEY_3_INTERNAL_MLS_CURVATURE_H
+#define CGAL_RIDGE_VALLEY_3_INTERNAL_MLS_CURVATURE_H
+
+#include <CGAL/Ridge_valley_3/internal/Mls_surface.h>
+#include <CGAL/Ridge_valley_3/internal/Point_cloud.h>
+#include <CGAL/Ridge_valley_3/internal/Progress.h>
+
+#include <CGAL/for_each.h>
+#include <CGAL/property_map.h>
+
+#include <vector>
+
+namespace CGAL {
+namespace Ridge_valley_3 {
+
+/// \ingroup PkgRidgeValley3Algorithms
+/// Outcome of the local fit at one point (see the `fit_status_map` named parameter).
+enum class Fit_status
+{
+  SUCCESS,            ///< curvatures computed
+  TOO_FEW_NEIGHBORS,  ///< fewer than three points in the neighbourhood: all curvatures set to 0
+  DEGENERATE          ///< the weighted normals cancel or the MLS gradient vanishes: all curvatures set to 0
+};
+
+namespace internal {
+
+/// Curvature of one point, in the units of the input coordinates.
+struct Point_curvature
+{
+  Level_set_curvature c;
+  Fit_status status = Fit_status::DEGENERATE;
+};
+
+struct Mls_settings
+{
+  double radius = 0.;          // neighbourhood radius r
+  double width = 0.;           // Gaussian width h of theta(d) = exp(-d^2 / h^2)
+  std::size_t min_neighbors = 6;
+};
+
+/// MLS curvature at point `i` of the cloud (equations (1)-(2)); `idx` and `nb` are scratch buffers.
+inline Point_curvature mls_curvature_at(const Point_cloud& cloud, std::size_t i, const Mls_settings& s,
+                                       std::vector<std::size_t>& idx, Local_neighborhood& nb)
+{
+  Point_curvature out;
+  const Dpoint& p = cloud.points[i];
+  const Dvector& np = cloud.normals[i];
+  const double span = cloud.query->neighborhood(p, s.radius, s.min_neighbors, idx);
+  // a neighbourhood widened for sparse data widens the Gaussian with it
+  const double h = (std::max)(s.width, span * s.width / s.radius);
+  nb.clear();
+  for (std::size_t j : idx) {
+    const Dvector d = (cloud.points[j] - p) / h;
+    const Dvector& nj = cloud.normals[j];
+    const double sign = (nj * np) < 0. ? -1. : 1.;  // tolerate unoriented neighbours
+    const double q[3] = {d.x(), d.y(), d.z()};
+    const double n[3] = {sign * nj.x(), sign * nj.y(), sign * nj.z()};
+    nb.add(q, n);
+  }
+  if (nb.size() < 3) { out.status = Fit_status::TOO_FEW_NEIGHBORS; return out; }
+  const double origin[3] = {0., 0., 0.};
+  const double reference[3] = {np.x(), np.y(), np.z()};
+  Jet g;
+  if (!evaluate_mls_function(nb, origin, g) || !level_set_curvature(g, reference, out.c)) {
+    out.c = Level_set_curvature();
+    out.status = Fit_status::DEGENERATE;
+    return out;
+  }
+  out.c.mean /= h;           // back from local units (lengths divided by h)
+  out.c.k_max /= h;
+  out.c.k_min /= h;
+  out.c.gaussian /= h * h;
+  out.status = Fit_status::SUCCESS;
+  return out;
+}
+
+/// MLS curvature of every point; returns false if the callback interrupted the computation.
+template <typename ConcurrencyTag>
+bool compute_mls_curvatures(const Point_cloud& cloud, const Mls_settings& s,
+                            std::vector<Point_curvature>& out, Progress& progress)
+{
+  out.assign(cloud.size(), Point_curvature());
+  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, cloud.size()),
+                                 [&](std::size_t i) -> bool {
+                                   thread_local std::vector<std::size_t> idx;
+                                   thread_local Local_neighborhood nb;
+                                   out[i] = mls_curvature_at(cloud, i, s, idx, nb);
+                                   return progress.step();
+                                 });
+  return !progress.interrupted();
+}
+
+} // namespace internal
+} // namespace Ridge_valley_3
+} // namespace CGAL
+
+#endif // CGAL_RIDGE_VALLEY_3_INTERNAL_MLS_CURVATURE_H

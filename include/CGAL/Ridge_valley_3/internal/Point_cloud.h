@@ -1,0 +1,154 @@
+// Copyright (c) 2026 The Ridge_valley_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_RIDGE_VALLEY_3_INTERNAL_POINT_CLOUD_H
+#define CGAL_RIDGE_VALLEY_3_INTERNAL_POINT_CLOUD_H
+
+#include <CGAL/Ridge_valley_3/internal/Neighbor_query.h>
+
+#include <CGAL/Ridge_valley_3/internal/Orient_normals.h>
+
+#include <CGAL/Eigen_svd.h>
+#include <CGAL/Monge_via_jet_fitting.h>
+#include <CGAL/for_each.h>
+#include <CGAL/Iterator_range.h>
+#include <CGAL/number_utils.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <tuple>
+#include <vector>
+
+namespace CGAL {
+namespace Ridge_valley_3 {
+namespace internal {
+
+/*
+  The working copy of a call: the user's points in double, recentred on their bounding-box centre
+  (so geo-referenced coordinates keep their precision), unit normals (given or estimated), the
+  average spacing rho and the one kd-tree that every step queries.
+*/
+struct Point_cloud
+{
+  std::vector<Dpoint> points;
+  std::vector<Dvector> normals;
+  Dvector offset = CGAL::NULL_VECTOR;  // world = local + offset
+  double spacing = 0.;
+  bool normals_estimated = false;
+  std::unique_ptr<Neighbor_query> query;
+
+  std::size_t size() const { return points.size(); }
+  Dpoint to_world(const Dpoint& p) const { return p + offset; }
+};
+
+template <typename Point>
+Dpoint to_double_point(const Point& p)
+{
+  return Dpoint(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+}
+
+template <typename Vector>
+Dvector to_double_vector(const Vector& v)
+{
+  return Dvector(CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z()));
+}
+
+/// copies the points, recentres them and checks them; throws std::invalid_argument on bad input
+template <typename PointRange, typename PointMap>
+void copy_points(const PointRange& range, PointMap point_map, Point_cloud& cloud, const char* caller)
+{
+  cloud.points.clear();
+  for (const auto& item : range)
+    cloud.points.push_back(to_double_point(get(point_map, item)));
+  if (cloud.points.empty())
+    throw std::invalid_argument(std::string(caller) + ": the point range is empty");
+  double lo[3], hi[3];
+  for (int c = 0; c < 3; ++c) { lo[c] = std::numeric_limits<double>::infinity(); hi[c] = -lo[c]; }
+  for (const Dpoint& p : cloud.points)
+    for (int c = 0; c < 3; ++c) {
+      if (!std::isfinite(p[c]))
+        throw std::invalid_argument(std::string(caller) + ": a point has a NaN or infinite coordinate");
+      lo[c] = (std::min)(lo[c], p[c]);
+      hi[c] = (std::max)(hi[c], p[c]);
+    }
+  cloud.offset = Dvector(0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2]));
+  for (Dpoint& p : cloud.points)
+    p = p - cloud.offset;
+}
+
+/// copies and normalises the user's normals; zero or non-finite normals are an error
+template <typename PointRange, typename NormalMap>
+void copy_normals(const PointRange& range, NormalMap normal_map, Point_cloud& cloud, const char* caller)
+{
+  cloud.normals.clear();
+  for (const auto& item : range) {
+    const Dvector n = to_double_vector(get(normal_map, item));
+    const double l = std::sqrt(n.squared_length());
+    if (!(l > 0.) || !std::isfinite(l))
+      throw std::invalid_argument(std::string(caller) + ": a normal is zero, NaN or infinite");
+    cloud.normals.push_back(n / l);
+  }
+}
+
+/// Builds the shared kd-tree and the average spacing rho (mean distance to the 6 nearest neighbours,
+/// the definition of CGAL::compute_average_spacing()).
+template <typename ConcurrencyTag>
+void build_search_structure(Point_cloud& cloud, double user_spacing)
+{
+  cloud.query.reset(new Neighbor_query(cloud.points));
+  if (user_spacing > 0.) { cloud.spacing = user_spacing; return; }
+  const std::size_t k = (std::min<std::size_t>)(6, cloud.size() - 1);
+  std::vector<double> mean_distance(cloud.size(), 0.);
+  if (k > 0) {
+    CGAL::for_each<ConcurrencyTag>(
+      CGAL::make_counting_range<std::size_t>(0, cloud.size()), [&](std::size_t i) -> bool {
+        std::vector<std::size_t> nn;
+        cloud.query->k_nearest(cloud.points[i], k + 1, nn);
+        double sum = 0.;
+        for (std::size_t j : nn) sum += std::sqrt(CGAL::squared_distance(cloud.points[i], cloud.points[j]));
+        mean_distance[i] = sum / double(k);  // the query point itself adds 0
+        return true;
+      });
+  }
+  double total = 0.;
+  for (double d : mean_distance) total += d;
+  cloud.spacing = total / double(cloud.size());
+}
+
+/*
+  Normals for a cloud that has none: a degree-2 jet (CGAL::Monge_via_jet_fitting) fitted within
+  `normal_radius` (at least 18 points), then oriented by propagation along a minimum spanning tree
+  of the 18-nearest-neighbour graph weighted by 1 - |n_i . n_j| (Hoppe et al., as
+  CGAL::mst_orient_normals), seeded at the highest point with its normal turned to +z, per
+  connected component.
+*/
+template <typename ConcurrencyTag>
+void estimate_normals(Point_cloud& cloud, double normal_radius)
+{
+  typedef CGAL::Monge_via_jet_fitting<Dk, Dk, CGAL::Eigen_svd> Monge;
+  const std::size_t n = cloud.size();
+  cloud.normals.assign(n, Dvector(0., 0., 1.));
+  if (n < 6) { cloud.normals_estimated = true; return; }
+  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
+    std::vector<std::size_t> idx;
+    cloud.query->neighborhood(cloud.points[i], normal_radius, 18, idx);
+    std::vector<Dpoint> local;
+    local.reserve(idx.size());
+    for (std::size_t j : idx) local.push_back(cloud.points[j]);
+    Monge monge;
+    const Dvector nrm = monge(local.begin(), local.end(), 2, 2).normal_direction();
+    const double l = std::sqrt(nrm.squared_length());
+    if (l > 0. && std::isfinite(l)) cloud.normals[i] = nrm / l;
+    return true;
+  });
+  orient_normals_by_mst(cloud, 18);
+  cloud.normals_estimated = true;
+}
+
+} // namespace internal
+} // namespace Ridge_valley_3
+} // namespace CGAL
+
+#endif // CGAL_RIDGE_VALLEY_3_INTERNAL_POINT_CLOUD_H

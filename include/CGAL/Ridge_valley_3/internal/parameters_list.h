@@ -1,0 +1,23 @@
+// Copyright (c) 2026 The Ridge_valley_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The package's own named parameters, one line each: (tag type, tag value, function name).
+// Included several times by <CGAL/Ridge_valley_3/parameters.h> with different definitions
+// of CGAL_RV3_add_named_parameter; no include guard on purpose.
+
+// estimate_mls_curvature()
+CGAL_RV3_add_named_parameter(normal_radius_t, normal_radius, normal_radius)
+CGAL_RV3_add_named_parameter(gaussian_width_t, gaussian_width, gaussian_width)
+CGAL_RV3_add_named_parameter(average_spacing_t, average_spacing, average_spacing)
+CGAL_RV3_add_named_parameter(fit_status_t, fit_status, fit_status_map)
+
+// detect_ridge_valley_points()
+CGAL_RV3_add_named_parameter(epd_threshold_t, epd_threshold, epd_threshold)
+CGAL_RV3_add_named_parameter(neighbor_screening_t, neighbor_screening, neighbor_screening)
+CGAL_RV3_add_named_parameter(curvature_t, curvature, curvature_map)
+CGAL_RV3_add_named_parameter(epd_t, epd, epd_map)
+
+// enhance_features()
+CGAL_RV3_add_named_parameter(enhancement_mode_t, enhancement_mode, enhancement_mode)
+CGAL_RV3_add_named_parameter(enhancement_amplitude_t, enhancement_amplitude, enhancement_amplitude)
+CGAL_RV3_add_named_parameter(position_weight_t, position_weight, position_weight)

@@ -1,0 +1,225 @@
+// Copyright (c) 2026 The Ridge_valley_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : Ridge_valley_3 developers
+
+#ifndef CGAL_ESTIMATE_MLS_CURVATURE_H
+#define CGAL_ESTIMATE_MLS_CURVATURE_H
+
+#include <CGAL/config.h>
+#include <CGAL/disable_warnings.h>
+
+#include <CGAL/Ridge_valley_3/parameters.h>
+#include <CGAL/Ridge_valley_3/internal/Input.h>
+#include <CGAL/Ridge_valley_3/internal/Mls_curvature.h>
+#include <CGAL/Ridge_valley_3/internal/Progress.h>
+
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/property_map.h>
+#include <CGAL/tags.h>
+
+#include <functional>
+#include <vector>
+
+namespace CGAL {
+namespace Ridge_valley_3 {
+
+/*!
+  \ingroup PkgRidgeValley3Algorithms
+  Curvature of the MLS surface at one point, as written by `CGAL::estimate_mls_curvature()`.
+  Curvatures are in the inverse unit of the point coordinates. Signs refer to the point's normal:
+  with outward normals, a convex bump (a ridge) has positive mean curvature and a concave groove
+  (a valley) negative; flipping the normal flips `mean_curvature`, `k_max` and `k_min`
+  (`gaussian_curvature` does not change).
+*/
+template <typename GeomTraits>
+struct Mls_curvature
+{
+  typedef typename GeomTraits::FT FT;
+  typedef typename GeomTraits::Vector_3 Vector_3;
+
+  FT mean_curvature = FT(0);      ///< (k_max + k_min) / 2, equation (2) of the paper with the factor 1/2
+  FT gaussian_curvature = FT(0);  ///< k_max * k_min, from the bordered Hessian of g
+  FT k_max = FT(0);               ///< principal curvature of largest magnitude (signed)
+  FT k_min = FT(0);               ///< the other principal curvature, |k_min| <= |k_max|
+  Vector_3 max_direction = Vector_3(0, 0, 0);  ///< unit tangent direction of `k_max` (across a ridge)
+  Vector_3 min_direction = Vector_3(0, 0, 0);  ///< unit tangent direction of `k_min` (along a ridge)
+  Vector_3 normal = Vector_3(0, 0, 0);         ///< unit MLS normal, on the side of the point's normal
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+template <typename GeomTraits>
+Mls_curvature<GeomTraits> to_user_curvature(const Point_curvature& pc)
+{
+  typedef typename GeomTraits::FT FT;
+  typedef typename GeomTraits::Vector_3 V;
+  const Level_set_curvature& c = pc.c;
+  Mls_curvature<GeomTraits> out;
+  out.mean_curvature = FT(c.mean);
+  out.gaussian_curvature = FT(c.gaussian);
+  out.k_max = FT(c.k_max);
+  out.k_min = FT(c.k_min);
+  out.max_direction = V(FT(c.max_direction[0]), FT(c.max_direction[1]), FT(c.max_direction[2]));
+  out.min_direction = V(FT(c.min_direction[0]), FT(c.min_direction[1]), FT(c.min_direction[2]));
+  out.normal = V(FT(c.normal[0]), FT(c.normal[1]), FT(c.normal[2]));
+  return out;
+}
+} // namespace internal
+/// \endcond
+
+} // namespace Ridge_valley_3
+
+/**
+   \ingroup PkgRidgeValley3Algorithms
+   estimates the mean, Gaussian and principal curvatures and the principal directions of every
+   point of `points` on the implicit moving-least-squares surface of equation (1) of Nie et al.,
+   and writes them in `curvature_map`.
+
+   For a point \f$ p \f$ with neighbours \f$ p_i \f$ (unit normals \f$ n_i \f$) within the radius
+   \f$ r \f$, the function
+   \f$ g(x) = n(x)^T \partial e(y, n(x)) / \partial y |_{y = x} \f$ with
+   \f$ e(y, n) = \sum_i ((y - p_i) \cdot n)^2 \theta(\|y - p_i\|) \f$,
+   \f$ \theta(d) = e^{-d^2/h^2} \f$ and \f$ n(x) \f$ the \f$ \theta \f$-weighted average normal,
+   is differentiated exactly (second-order automatic differentiation) at \f$ x = p \f$; curvatures
+   are those of the level set of \f$ g \f$ through \f$ p \f$ (equation (2), with the factor 1/2
+   that gives \f$ 1/R \f$ on a sphere of radius \f$ R \f$). Each neighbourhood is recentred on
+   \f$ p \f$ and scaled by \f$ 1/h \f$ before the fit, so large coordinate offsets cost no precision.
+
+   Normals: if a normal map is given, its normals are used; they should be consistently oriented,
+   and each neighbour's normal is flipped to agree with the query point's, so an unoriented input
+   still gives correct curvature magnitudes with signs relative to each point's own normal. Without
+   a normal map, normals are estimated by jet fitting within `normal_radius` and oriented by a
+   minimum spanning tree (the +z side of the highest point is "outside").
+
+   \tparam ConcurrencyTag enables sequential versus parallel algorithm. Possible values are
+           `Sequential_tag`, `Parallel_tag`, and `Parallel_if_available_tag`.
+   \tparam PointRange is a model of `ConstRange`. The value type of its iterator is the key type
+           of the named parameter `point_map`.
+   \tparam CurvatureMap is a model of `WritablePropertyMap` with the value type of `PointRange`
+           as key type and `CGAL::Ridge_valley_3::Mls_curvature<geom_traits>` as value type.
+
+   \param points input point range
+   \param curvature_map output map, written for every point
+   \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones
+          listed below; start the chain with `CGAL::Ridge_valley_3::parameters::` to mix CGAL's
+          and the package's names
+
+   \cgalNamedParamsBegin
+     \cgalParamNBegin{point_map}
+       \cgalParamDescription{a property map associating points to the elements of the point set `points`}
+       \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type
+                      of the iterator of `PointRange` and whose value type is `geom_traits::Point_3`}
+       \cgalParamDefault{`CGAL::Identity_property_map<geom_traits::Point_3>`}
+     \cgalParamNEnd
+     \cgalParamNBegin{normal_map}
+       \cgalParamDescription{a property map associating normals to the elements of the point set `points`}
+       \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type
+                      of the iterator of `PointRange` and whose value type is `geom_traits::Vector_3`}
+       \cgalParamDefault{none: normals are estimated and oriented}
+       \cgalParamExtra{normals need not be unit length but must not be zero}
+     \cgalParamNEnd
+     \cgalParamNBegin{neighbor_radius}
+       \cgalParamDescription{the radius \f$ r \f$ of the spherical neighbourhood of each fit,
+                             in the unit of the point coordinates}
+       \cgalParamType{floating scalar value}
+       \cgalParamDefault{`3 * average_spacing` (section 6.1 of the paper)}
+       \cgalParamExtra{where fewer than 6 points lie within \f$ r \f$, the 6 nearest points are used
+                       and \f$ h \f$ grows in proportion}
+     \cgalParamNEnd
+     \cgalParamNBegin{gaussian_width}
+       \cgalParamDescription{(package parameter) the width \f$ h \f$ of the Gaussian weight
+                             \f$ \theta(d) = e^{-d^2/h^2} \f$, in the unit of the point coordinates}
+       \cgalParamType{floating scalar value}
+       \cgalParamDefault{`neighbor_radius / 3`: the weight at the rim, \f$ e^{-9} \f$, is negligible, so the
+                         cut at \f$ r \f$ biases curvature by about 1 % (at `neighbor_radius / 2` the bias is about 20 %)}
+     \cgalParamNEnd
+     \cgalParamNBegin{normal_radius}
+       \cgalParamDescription{(package parameter) the neighbourhood radius of normal estimation when
+                             no normal map is given; a larger value smooths noise (the paper uses \f$ 6\rho \f$
+                             on noisy scans)}
+       \cgalParamType{floating scalar value}
+       \cgalParamDefault{`neighbor_radius`}
+     \cgalParamNEnd
+     \cgalParamNBegin{average_spacing}
+       \cgalParamDescription{(package parameter) the sampling density \f$ \rho \f$ from which the
+                             default radii derive}
+       \cgalParamType{floating scalar value}
+       \cgalParamDefault{the mean distance of a point to its 6 nearest neighbours, as
+                         `CGAL::compute_average_spacing()` computes it}
+     \cgalParamNEnd
+     \cgalParamNBegin{fit_status_map}
+       \cgalParamDescription{(package parameter) receives the outcome of the fit at each point}
+       \cgalParamType{a model of `WritablePropertyMap` with the value type of `PointRange` as key type
+                      and `CGAL::Ridge_valley_3::Fit_status` as value type}
+       \cgalParamDefault{none}
+     \cgalParamNEnd
+     \cgalParamNBegin{callback}
+       \cgalParamDescription{a mechanism to get feedback on the advancement of the algorithm
+                             while it's running and to interrupt it if needed}
+       \cgalParamType{an instance of `std::function<bool(double)>`.}
+       \cgalParamDefault{unused}
+       \cgalParamExtra{It is called regularly when the algorithm is running: the current advancement
+                       (between 0. and 1.) is passed as parameter. If it returns `true`, then the
+                       algorithm continues its execution normally; if it returns `false`, the
+                       algorithm is stopped and `curvature_map` is left untouched.}
+       \cgalParamExtra{The callback is called from worker threads, one call at a time, when
+                       `ConcurrencyTag` is `Parallel_tag`.}
+     \cgalParamNEnd
+     \cgalParamNBegin{geom_traits}
+       \cgalParamDescription{an instance of a geometric traits class}
+       \cgalParamType{a model of `Kernel`}
+       \cgalParamDefault{a \cgal Kernel deduced from the point type, using `CGAL::Kernel_traits`}
+     \cgalParamNEnd
+   \cgalNamedParamsEnd
+
+   \pre `points` is not empty, has finite coordinates and, if given, non-zero normals; radii are
+        finite and non-negative (violations throw `std::invalid_argument`, and nothing is written)
+
+   Complexity: one kd-tree construction, then \f$ O(N (\log N + m)) \f$ for \f$ N \f$ points
+   with \f$ m \f$ neighbours each.
+
+   \return `false` if the callback interrupted the computation, `true` otherwise
+*/
+template <typename ConcurrencyTag, typename PointRange, typename CurvatureMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+bool estimate_mls_curvature(const PointRange& points, CurvatureMap curvature_map,
+                            const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
+  typedef typename NP_helper::Geom_traits Geom_traits;
+  typedef Ridge_valley_3::Fit_status Fit_status;
+  typedef typename internal_np::Lookup_named_param_def<
+    Ridge_valley_3::internal_np::fit_status_t, NamedParameters,
+    Constant_property_map<typename NP_helper::Value_type, Fit_status> >::type StatusMap;
+
+  const std::function<bool(double)>& callback =
+    choose_parameter(get_parameter(np, internal_np::callback), std::function<bool(double)>());
+  const StatusMap status_map = choose_parameter<StatusMap>(
+    get_parameter(np, Ridge_valley_3::internal_np::fit_status));
+
+  Ridge_valley_3::internal::Prepared_input in;
+  Ridge_valley_3::internal::prepare_input<ConcurrencyTag>(points, np, "estimate_mls_curvature()", in);
+
+  Ridge_valley_3::internal::Progress progress(callback);
+  progress.start_stage(in.cloud.size(), 0., 1.);
+  std::vector<Ridge_valley_3::internal::Point_curvature> result;
+  if (!Ridge_valley_3::internal::compute_mls_curvatures<ConcurrencyTag>(in.cloud, in.mls, result, progress))
+    return false;
+
+  std::size_t i = 0;
+  for (const auto& item : points) {
+    put(curvature_map, item, Ridge_valley_3::internal::to_user_curvature<Geom_traits>(result[i]));
+    put(status_map, item, result[i].status);
+    ++i;
+  }
+  return true;
+}
+
+} // namespace CGAL
+
+#include <CGAL/enable_warnings.h>
+
+#endif // CGAL_ESTIMATE_MLS_CURVATURE_H
