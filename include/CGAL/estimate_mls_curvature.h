@@ -145,8 +145,9 @@ Mls_curvature<GeomTraits> to_user_curvature(const Point_curvature& pc)
        \cgalParamDescription{(package parameter) the sampling density \f$ \rho \f$ from which the
                              default radii derive}
        \cgalParamType{floating scalar value}
-       \cgalParamDefault{the mean distance of a point to its 6 nearest neighbours, as
-                         `CGAL::compute_average_spacing()` computes it}
+       \cgalParamDefault{the mean distance of a point to its 6 nearest other points (the grid step on
+                         a regular grid; `CGAL::compute_average_spacing()` with `k = 6` counts the point itself
+                         among the 6 and gives 5/6 of that on a grid)}
      \cgalParamNEnd
      \cgalParamNBegin{fit_status_map}
        \cgalParamDescription{(package parameter) receives the outcome of the fit at each point}

@@ -11,6 +11,8 @@
 #include <CGAL/for_each.h>
 #include <CGAL/property_map.h>
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace CGAL {
@@ -22,7 +24,7 @@ enum class Fit_status
 {
   SUCCESS,            ///< curvatures computed
   TOO_FEW_NEIGHBORS,  ///< fewer than three points in the neighbourhood: all curvatures set to 0
-  DEGENERATE          ///< the weighted normals cancel or the MLS gradient vanishes: all curvatures set to 0
+  DEGENERATE          ///< the neighbours coincide, the weighted normals cancel or the MLS gradient vanishes: all curvatures set to 0
 };
 
 namespace internal {
@@ -61,6 +63,9 @@ inline Point_curvature mls_curvature_at(const Point_cloud& cloud, std::size_t i,
     nb.add(q, n);
   }
   if (nb.size() < 3) { out.status = Fit_status::TOO_FEW_NEIGHBORS; return out; }
+  double extent = 0.;
+  for (double c : nb.q) extent = (std::max)(extent, std::abs(c));
+  if (!(extent > 1e-9)) { out.status = Fit_status::DEGENERATE; return out; }  // all points coincide
   const double origin[3] = {0., 0., 0.};
   const double reference[3] = {np.x(), np.y(), np.z()};
   Jet g;

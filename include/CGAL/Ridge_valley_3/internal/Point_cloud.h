@@ -92,8 +92,8 @@ void copy_normals(const PointRange& range, NormalMap normal_map, Point_cloud& cl
   }
 }
 
-/// Builds the shared kd-tree and the average spacing rho (mean distance to the 6 nearest neighbours,
-/// the definition of CGAL::compute_average_spacing()).
+/// Builds the shared kd-tree and the average spacing rho: the mean distance to the 6 nearest other
+/// points (CGAL::compute_average_spacing() counts the point itself among its k).
 template <typename ConcurrencyTag>
 void build_search_structure(Point_cloud& cloud, double user_spacing)
 {

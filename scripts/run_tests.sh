@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# README command 2: installs what is missing, builds everything and runs every test with ctest.
+set -euo pipefail
+top="$(cd "$(dirname "$0")/.." && pwd)"
+bash "$top/scripts/install_dependencies.sh"
+bash "$top/scripts/configure.sh" -DBUILD_TESTING=ON -DRIDGE_VALLEY_3_BUILD_EXAMPLES=ON
+cmake --build "$top/build" -j "$(nproc)"
+cd "$top/build"
+ctest --output-on-failure -j "$(nproc)" --timeout 1500

@@ -1,0 +1,8 @@
+cmake_minimum_required(VERSION 3.14...3.27)
+project(Ridge_valley_3_consumer LANGUAGES CXX)
+find_package(CGAL REQUIRED)
+find_package(Eigen3 3.3 REQUIRED)
+include(CGAL_Eigen3_support)
+find_package(Ridge_valley_3 0.1 REQUIRED)
+add_executable(consumer_app main.cpp)
+target_link_libraries(consumer_app PRIVATE Ridge_valley_3::Ridge_valley_3 CGAL::Eigen3_support)

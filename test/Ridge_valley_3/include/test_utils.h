@@ -1,0 +1,185 @@
+// Copyright (c) 2026 The Ridge_valley_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Shared helpers of the tests: a CHECK that survives Release builds, analytic surfaces sampled as
+// point clouds with their exact normals and curvatures (the independent truth of the tests).
+
+#ifndef RIDGE_VALLEY_3_TEST_UTILS_H
+#define RIDGE_VALLEY_3_TEST_UTILS_H
+
+#include <CGAL/Random.h>
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#define CHECK(cond)                                                                     \
+  do {                                                                                  \
+    if (!(cond)) {                                                                      \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": CHECK failed: " #cond << std::endl; \
+      return false;                                                                     \
+    }                                                                                   \
+  } while (false)
+
+#define CHECK_MSG(cond, msg)                                                            \
+  do {                                                                                  \
+    if (!(cond)) {                                                                      \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": CHECK failed: " #cond << " ("      \
+                << msg << ")" << std::endl;                                             \
+      return false;                                                                     \
+    }                                                                                   \
+  } while (false)
+
+namespace test {
+
+/// A sample with its exact normal and curvatures (outward normal; convex side positive).
+struct Sample
+{
+  double p[3];
+  double n[3];
+  double mean, gaussian;
+};
+
+inline Sample make_sample(double x, double y, double z, double nx, double ny, double nz, double h, double k)
+{
+  const double l = std::sqrt(nx * nx + ny * ny + nz * nz);
+  Sample s = {{x, y, z}, {nx / l, ny / l, nz / l}, h, k};
+  return s;
+}
+
+/// N points spread evenly on a sphere of radius R centred at the origin (Fibonacci lattice).
+inline std::vector<Sample> sphere(std::size_t N, double R)
+{
+  std::vector<Sample> out;
+  const double golden = CGAL_PI * (3. - std::sqrt(5.));
+  for (std::size_t i = 0; i < N; ++i) {
+    const double z = 1. - 2. * (double(i) + 0.5) / double(N), r = std::sqrt(1. - z * z);
+    const double x = r * std::cos(golden * double(i)), y = r * std::sin(golden * double(i));
+    out.push_back(make_sample(R * x, R * y, R * z, x, y, z, 1. / R, 1. / (R * R)));
+  }
+  return out;
+}
+
+/// A cylinder of radius R around the z axis, height L, on a grid of about N points jittered by
+/// `jitter` cells.
+inline std::vector<Sample> cylinder(std::size_t N, double R, double L, double jitter, CGAL::Random& rnd)
+{
+  std::vector<Sample> out;
+  const double area = 2. * CGAL_PI * R * L, step = std::sqrt(area / double(N));
+  const int nu = int(2. * CGAL_PI * R / step), nv = int(L / step);
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const double u = (i + 0.5 + jitter * rnd.get_double(-0.5, 0.5)) * 2. * CGAL_PI / nu;
+      const double z = (j + 0.5 + jitter * rnd.get_double(-0.5, 0.5)) * L / nv - 0.5 * L;
+      out.push_back(make_sample(R * std::cos(u), R * std::sin(u), z, std::cos(u), std::sin(u), 0., 0.5 / R, 0.));
+    }
+  return out;
+}
+
+/// A torus (axis z, radii R > r), area-uniform random samples; truth from the standard formulas.
+inline std::vector<Sample> torus(std::size_t N, double R, double r, CGAL::Random& rnd)
+{
+  std::vector<Sample> out;
+  while (out.size() < N) {
+    const double u = rnd.get_double(0., 2. * CGAL_PI), v = rnd.get_double(0., 2. * CGAL_PI);
+    if (rnd.get_double(0., R + r) > R + r * std::cos(v)) continue;  // area element (R + r cos v)
+    const double c = std::cos(v), w = R + r * c;
+    const double n[3] = {c * std::cos(u), c * std::sin(u), std::sin(v)};
+    const double mean = (R + 2. * r * c) / (2. * r * w), gauss = c / (r * w);
+    out.push_back(make_sample(w * std::cos(u), w * std::sin(u), r * std::sin(v), n[0], n[1], n[2], mean, gauss));
+  }
+  return out;
+}
+
+/// A height field z = f(x, y) with its first and second derivatives.
+struct Height_field
+{
+  std::function<double(double, double)> f, fx, fy, fxx, fyy, fxy;
+};
+
+/*
+  Samples a height field on a jittered grid of step `h` over [x0,x1]x[y0,y1], with the upward
+  normal. Curvatures of a Monge patch; with the upward normal as "outside", a bump z = -x^2 - y^2
+  is convex and gets positive mean curvature (sign opposite to the textbook H of the graph).
+*/
+inline std::vector<Sample> height_field(const Height_field& hf, double x0, double x1, double y0, double y1,
+                                        double h, double jitter, CGAL::Random& rnd)
+{
+  std::vector<Sample> out;
+  for (double x = x0; x <= x1 + 1e-12; x += h)
+    for (double y = y0; y <= y1 + 1e-12; y += h) {
+      const double px = x + jitter * h * rnd.get_double(-0.5, 0.5), py = y + jitter * h * rnd.get_double(-0.5, 0.5);
+      const double fx = hf.fx(px, py), fy = hf.fy(px, py);
+      const double fxx = hf.fxx(px, py), fyy = hf.fyy(px, py), fxy = hf.fxy(px, py);
+      const double w = 1. + fx * fx + fy * fy;
+      const double mean = -((1. + fy * fy) * fxx - 2. * fx * fy * fxy + (1. + fx * fx) * fyy) / (2. * std::pow(w, 1.5));
+      const double gauss = (fxx * fyy - fxy * fxy) / (w * w);
+      out.push_back(make_sample(px, py, hf.f(px, py), -fx, -fy, 1., mean, gauss));
+    }
+  return out;
+}
+
+inline Height_field saddle()  // z = x^2 - y^2: at the origin H = 0, K = -4
+{
+  Height_field hf;
+  hf.f = [](double x, double y) { return x * x - y * y; };
+  hf.fx = [](double x, double) { return 2. * x; };
+  hf.fy = [](double, double y) { return -2. * y; };
+  hf.fxx = [](double, double) { return 2.; };
+  hf.fyy = [](double, double) { return -2.; };
+  hf.fxy = [](double, double) { return 0.; };
+  return hf;
+}
+
+inline Height_field plane()  // z = 0.3 x - 0.2 y + 1
+{
+  Height_field hf;
+  hf.f = [](double x, double y) { return 0.3 * x - 0.2 * y + 1.; };
+  hf.fx = [](double, double) { return 0.3; };
+  hf.fy = [](double, double) { return -0.2; };
+  hf.fxx = hf.fyy = hf.fxy = [](double, double) { return 0.; };
+  return hf;
+}
+
+/// adds isotropic Gaussian noise of standard deviation `sigma` to the positions
+inline void add_noise(std::vector<Sample>& samples, double sigma, CGAL::Random& rnd)
+{
+  for (Sample& s : samples)
+    for (int c = 0; c < 3; ++c) {
+      // Box-Muller on CGAL::Random for a seeded normal deviate
+      const double u1 = (std::max)(rnd.get_double(0., 1.), 1e-300), u2 = rnd.get_double(0., 1.);
+      s.p[c] += sigma * std::sqrt(-2. * std::log(u1)) * std::cos(2. * CGAL_PI * u2);
+    }
+}
+
+/// mean of |v[i] - truth[i]| and its maximum over the samples accepted by `keep`
+struct Error_stats { double mean = 0., max = 0., p90 = 0.; std::size_t count = 0; };
+
+inline Error_stats error_stats(const std::vector<double>& errors)
+{
+  Error_stats e;
+  std::vector<double> a;
+  for (double v : errors) a.push_back(std::abs(v));
+  e.count = a.size();
+  if (a.empty()) return e;
+  for (double v : a) { e.mean += v; e.max = (std::max)(e.max, v); }
+  e.mean /= double(a.size());
+  std::sort(a.begin(), a.end());
+  e.p90 = a[std::min(a.size() - 1, std::size_t(0.9 * double(a.size())))];
+  return e;
+}
+
+inline bool report(const std::string& name, bool ok)
+{
+  std::cout << name << ": " << (ok ? "OK" : "FAILED") << std::endl;
+  return ok;
+}
+
+} // namespace test
+
+#endif // RIDGE_VALLEY_3_TEST_UTILS_H

@@ -1,0 +1,101 @@
+// Named parameters: every package parameter chained with CGAL's point_map / normal_map / callback
+// in both orders, combine() with a pack built by CGAL, and the same packs accepted by CGAL's own
+// functions (which ignore the package's tags).
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Point_set_3.h>
+#include <CGAL/compute_average_spacing.h>
+#include <CGAL/Ridge_valley_3/parameters.h>
+
+#include "test_utils.h"
+
+#include <functional>
+
+namespace RV = CGAL::Ridge_valley_3;
+namespace RV_np = CGAL::Ridge_valley_3::parameters;
+typedef CGAL::Simple_cartesian<double> K;
+typedef CGAL::Point_set_3<K::Point_3> Point_set;
+
+using CGAL::parameters::choose_parameter;
+using CGAL::parameters::get_parameter;
+using CGAL::parameters::is_default_parameter;
+
+// Reads back every value; the expected values are the ones the chains below set.
+template <typename NP>
+bool read_back(const NP& np, bool expect_cgal_maps)
+{
+  CHECK(choose_parameter(get_parameter(np, RV::internal_np::epd_threshold), 0.) == 0.25);
+  CHECK(choose_parameter(get_parameter(np, RV::internal_np::normal_radius), 0.) == 6.);
+  CHECK(choose_parameter(get_parameter(np, RV::internal_np::gaussian_width), 0.) == 1.5);
+  CHECK(choose_parameter(get_parameter(np, RV::internal_np::average_spacing), 0.) == 0.5);
+  CHECK(choose_parameter(get_parameter(np, RV::internal_np::neighbor_screening), true) == false);
+  CHECK(choose_parameter(get_parameter(np, RV::internal_np::enhancement_amplitude), 0.) == 2.);
+  CHECK(choose_parameter(get_parameter(np, RV::internal_np::position_weight), 0.) == 0.3);
+  CHECK(choose_parameter(get_parameter(np, RV::internal_np::enhancement_mode), RV::Enhancement_mode::CONFORMAL) ==
+        RV::Enhancement_mode::CAD);
+  CHECK(choose_parameter(get_parameter(np, CGAL::internal_np::neighbor_radius), 0.) == 3.);
+  CHECK((!is_default_parameter<NP, CGAL::internal_np::callback_t>::value));
+  if (expect_cgal_maps) {
+    CHECK((!is_default_parameter<NP, CGAL::internal_np::point_t>::value));
+    CHECK((!is_default_parameter<NP, CGAL::internal_np::normal_t>::value));
+  }
+  CHECK((is_default_parameter<NP, CGAL::internal_np::geom_traits_t>::value) != expect_cgal_maps ||
+        expect_cgal_maps);
+  return true;
+}
+
+bool test_chains()
+{
+  Point_set ps;
+  ps.add_normal_map();
+  const std::function<bool(double)> cb = [](double) { return true; };
+  // package names first, then CGAL's
+  CHECK(read_back(RV_np::epd_threshold(0.25).normal_radius(6.).gaussian_width(1.5).average_spacing(0.5)
+                    .neighbor_screening(false).enhancement_amplitude(2.).position_weight(0.3)
+                    .enhancement_mode(RV::Enhancement_mode::CAD)
+                    .point_map(ps.point_map()).normal_map(ps.normal_map()).callback(cb).neighbor_radius(3.),
+                  true));
+  // CGAL's names first, then the package's
+  CHECK(read_back(RV_np::point_map(ps.point_map()).normal_map(ps.normal_map()).callback(cb).neighbor_radius(3.)
+                    .epd_threshold(0.25).normal_radius(6.).gaussian_width(1.5).average_spacing(0.5)
+                    .neighbor_screening(false).enhancement_amplitude(2.).position_weight(0.3)
+                    .enhancement_mode(RV::Enhancement_mode::CAD),
+                  true));
+  // a pack built by CGAL, combined with package parameters
+  CHECK(read_back(RV_np::combine(ps.parameters().callback(cb).neighbor_radius(3.),
+                                 RV_np::epd_threshold(0.25).normal_radius(6.).gaussian_width(1.5)
+                                   .average_spacing(0.5).neighbor_screening(false).enhancement_amplitude(2.)
+                                   .position_weight(0.3).enhancement_mode(RV::Enhancement_mode::CAD)),
+                  true));
+  // in combine(), the second pack wins
+  auto both = RV_np::combine(RV_np::epd_threshold(1.), RV_np::epd_threshold(2.));
+  CHECK(choose_parameter(get_parameter(both, RV::internal_np::epd_threshold), 0.) == 2.);
+  // defaults stay defaults
+  CHECK((is_default_parameter<decltype(RV_np::default_values()), RV::internal_np::epd_threshold_t>::value));
+  return true;
+}
+
+// CGAL's own functions accept the package's packs and ignore its tags.
+bool test_cgal_accepts_packs()
+{
+  Point_set ps;
+  for (int i = 0; i < 100; ++i) ps.insert(K::Point_3(i % 10, i / 10, 0.));
+  const double a = CGAL::compute_average_spacing<CGAL::Sequential_tag>(ps, 4, ps.parameters());
+  const double b = CGAL::compute_average_spacing<CGAL::Sequential_tag>(
+    ps, 4, RV_np::epd_threshold(0.1).point_map(ps.point_map()).enhancement_mode(RV::Enhancement_mode::SHARPEN));
+  const double c = CGAL::compute_average_spacing<CGAL::Sequential_tag>(
+    ps, 4, RV_np::combine(ps.parameters(), RV_np::epd_threshold(0.1)));
+  CHECK(a == b && b == c);
+  // unit grid; CGAL counts the query point among its k = 4 neighbours: (0 + 1 + 1 + 1) / 4 inside,
+  // more at the border
+  CHECK(a >= 0.75 && a < 1.);
+  return true;
+}
+
+int main()
+{
+  bool ok = true;
+  ok = test::report("parameter chains", test_chains()) && ok;
+  ok = test::report("CGAL functions accept the packs", test_cgal_accepts_packs()) && ok;
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
