@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# README command 2: installs what is missing, builds everything and runs every test with ctest.
+# README command 2: installs what is missing, builds everything and runs every test with ctest,
+# then the same tests built with AddressSanitizer + UndefinedBehaviorSanitizer.
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 bash "$top/scripts/install_dependencies.sh"
 bash "$top/scripts/configure.sh" -DBUILD_TESTING=ON -DRIDGE_VALLEY_3_BUILD_EXAMPLES=ON
 cmake --build "$top/build" -j "$(nproc)"
-cd "$top/build"
-ctest --output-on-failure -j "$(nproc)" --timeout 1500
+(cd "$top/build" && ctest --output-on-failure -j "$(nproc)" --timeout 1500)
+bash "$top/scripts/run_sanitizer_tests.sh"

@@ -146,8 +146,8 @@ Mls_curvature<GeomTraits> to_user_curvature(const Point_curvature& pc)
                              default radii derive}
        \cgalParamType{floating scalar value}
        \cgalParamDefault{the mean distance of a point to its 6 nearest other points (the grid step on
-                         a regular grid; `CGAL::compute_average_spacing()` with `k = 6` counts the point itself
-                         among the 6 and gives 5/6 of that on a grid)}
+                         a regular grid); `CGAL::compute_average_spacing()` with `k = 6` sums the same
+                         distances but divides by 7, so it returns 6/7 of this value}
      \cgalParamNEnd
      \cgalParamNBegin{fit_status_map}
        \cgalParamDescription{(package parameter) receives the outcome of the fit at each point}
@@ -196,7 +196,7 @@ bool estimate_mls_curvature(const PointRange& points, CurvatureMap curvature_map
     Ridge_valley_3::internal_np::fit_status_t, NamedParameters,
     Constant_property_map<typename NP_helper::Value_type, Fit_status> >::type StatusMap;
 
-  const std::function<bool(double)>& callback =
+  const std::function<bool(double)> callback =  // a copy: get_parameter() returns a temporary
     choose_parameter(get_parameter(np, internal_np::callback), std::function<bool(double)>());
   const StatusMap status_map = choose_parameter<StatusMap>(
     get_parameter(np, Ridge_valley_3::internal_np::fit_status));

@@ -9,10 +9,13 @@ foreach(t ${RV3_TESTS})
   add_test(NAME ${t} COMMAND ${t})
 endforeach()
 
-# A separate CGAL application consuming the installed package through find_package().
-add_test(NAME consumer_install
-  COMMAND ${CMAKE_COMMAND}
+# A separate CGAL application consuming the installed package through find_package()
+# (not part of the sanitizer build: it compiles a plain application).
+if(NOT RIDGE_VALLEY_3_SANITIZE)
+  add_test(NAME consumer_install
+    COMMAND ${CMAKE_COMMAND}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
     -DGENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+endif()

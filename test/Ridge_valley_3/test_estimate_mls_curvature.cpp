@@ -338,6 +338,37 @@ bool test_estimated_normals_and_noise()
   return true;
 }
 
+// Estimated normals must be as good as exact ones on a smooth, densely sampled surface: the
+// paper's z = 2 sin x (1 + y/10) on a jittered grid (interior points, one radius from the border).
+// Measured mean |dH| 0.0256 with exact normals, 0.0261 estimated (|H| up to 1.3); bound: the
+// estimate costs at most 25 % more error, and both stay below 0.04.
+bool test_estimated_normals_match_exact()
+{
+  test::Height_field hf;
+  hf.f = [](double x, double y) { return 2. * std::sin(x) * (1. + y / 10.); };
+  hf.fx = [](double x, double y) { return 2. * std::cos(x) * (1. + y / 10.); };
+  hf.fy = [](double x, double) { return 0.2 * std::sin(x); };
+  hf.fxx = [](double x, double y) { return -2. * std::sin(x) * (1. + y / 10.); };
+  hf.fyy = [](double, double) { return 0.; };
+  hf.fxy = [](double x, double) { return 0.2 * std::cos(x); };
+  CGAL::Random rnd(1);
+  const std::vector<test::Sample> s = test::height_field(hf, 0., 2. * CGAL_PI, 0., CGAL_PI, 0.05, 0.3, rnd);
+  const std::vector<Result> exact = run<Sc, CGAL::Parallel_if_available_tag>(s, true);
+  const std::vector<Result> estimated = run<Sc, CGAL::Parallel_if_available_tag>(s, false);
+  std::vector<double> e1, e2;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double x = s[i].p[0], y = s[i].p[1];
+    if (x < 0.3 || x > 2. * CGAL_PI - 0.3 || y < 0.3 || y > CGAL_PI - 0.3) continue;
+    e1.push_back(exact[i].mean - s[i].mean);
+    e2.push_back(estimated[i].mean - s[i].mean);
+  }
+  const test::Error_stats a = test::error_stats(e1), b = test::error_stats(e2);
+  std::cout << "  sine surface: mean |dH| exact normals " << a.mean << ", estimated " << b.mean << std::endl;
+  CHECK(a.mean < 0.04 && b.mean < 0.04);
+  CHECK(b.mean <= 1.25 * a.mean);
+  return true;
+}
+
 // Unoriented normals: neighbours are oriented locally, so |H| is right and the sign follows
 // each point's own normal.
 bool test_unoriented_normals()
@@ -440,6 +471,7 @@ int main()
   ok = test::report("Point_set_3 vs vector of pairs", test_input_types()) && ok;
   ok = test::report("sequential vs parallel", test_concurrency()) && ok;
   ok = test::report("estimated normals and noise", test_estimated_normals_and_noise()) && ok;
+  ok = test::report("estimated normals match exact ones", test_estimated_normals_match_exact()) && ok;
   ok = test::report("unoriented normals", test_unoriented_normals()) && ok;
   ok = test::report("callback", test_callback()) && ok;
   ok = test::report("bad input", test_bad_input()) && ok;

@@ -86,9 +86,9 @@ bool test_cgal_accepts_packs()
   const double c = CGAL::compute_average_spacing<CGAL::Sequential_tag>(
     ps, 4, RV_np::combine(ps.parameters(), RV_np::epd_threshold(0.1)));
   CHECK(a == b && b == c);
-  // unit grid; CGAL counts the query point among its k = 4 neighbours: (0 + 1 + 1 + 1) / 4 inside,
-  // more at the border
-  CHECK(a >= 0.75 && a < 1.);
+  // unit grid; CGAL divides the distances to the k = 4 nearest other points by k + 1:
+  // (1 + 1 + 1 + 1) / 5 inside, more at the border
+  CHECK(a >= 0.8 && a < 1.);
   return true;
 }
 

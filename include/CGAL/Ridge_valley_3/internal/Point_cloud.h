@@ -93,7 +93,7 @@ void copy_normals(const PointRange& range, NormalMap normal_map, Point_cloud& cl
 }
 
 /// Builds the shared kd-tree and the average spacing rho: the mean distance to the 6 nearest other
-/// points (CGAL::compute_average_spacing() counts the point itself among its k).
+/// points (CGAL::compute_average_spacing() divides the same sum by k + 1).
 template <typename ConcurrencyTag>
 void build_search_structure(Point_cloud& cloud, double user_spacing)
 {
@@ -134,9 +134,11 @@ void estimate_normals(Point_cloud& cloud, double normal_radius)
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
     std::vector<std::size_t> idx;
     cloud.query->neighborhood(cloud.points[i], normal_radius, 18, idx);
-    std::vector<Dpoint> local;
-    local.reserve(idx.size());
-    for (std::size_t j : idx) local.push_back(cloud.points[j]);
+    // Monge_via_jet_fitting expresses the jet at the first point of its range: the query first
+    std::vector<Dpoint> local(1, cloud.points[i]);
+    local.reserve(idx.size() + 1);
+    for (std::size_t j : idx)
+      if (j != i) local.push_back(cloud.points[j]);
     Monge monge;
     const Dvector nrm = monge(local.begin(), local.end(), 2, 2).normal_direction();
     const double l = std::sqrt(nrm.squared_length());

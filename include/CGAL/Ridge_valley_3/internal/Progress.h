@@ -22,7 +22,7 @@ namespace internal {
 */
 class Progress
 {
-  const std::function<bool(double)>& m_callback;
+  const std::function<bool(double)> m_callback;  // a copy: the named parameter may be a temporary
   std::atomic<std::size_t> m_done{0};
   std::atomic<bool> m_interrupted{false};
   std::mutex m_mutex;

@@ -1,0 +1,7 @@
+# Benchmarks: built only with -DRIDGE_VALLEY_3_BUILD_BENCHMARKS=ON, never registered as tests.
+# One executable (performance and, with --quality, accuracy): CGAL code compiles slowly.
+add_executable(bench_estimate_mls_curvature bench_estimate_mls_curvature.cpp)
+target_link_libraries(bench_estimate_mls_curvature PRIVATE ridge_valley_3_programs)
+target_include_directories(bench_estimate_mls_curvature PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# -O2 rather than CMake's Release -O3: what the measured numbers were taken with, and a shorter compile
+target_compile_options(bench_estimate_mls_curvature PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)
