@@ -23,9 +23,10 @@ typedef CGAL::Exact_predicates_exact_constructions_kernel Epeck;
 
 // Output maps keyed by the element itself, for ranges that are not Point_set_3.
 typedef std::pair<Sc::Point_3, Sc::Vector_3> PN;
+template <typename Traits = Sc>
 struct Address_map  // key: the element's address, so that equal points do not collide
 {
-  typedef PN key_type; typedef RV::Mls_curvature<Sc> value_type; typedef value_type& reference;
+  typedef PN key_type; typedef RV::Mls_curvature<Traits> value_type; typedef value_type& reference;
   typedef boost::writable_property_map_tag category;
   std::map<const PN*, value_type>* m;
   friend void put(const Address_map& a, const PN& k, const value_type& v) { (*a.m)[&k] = v; }
@@ -286,7 +287,7 @@ bool test_input_types()
   for (const test::Sample& x : s) pairs.push_back(PN(Sc::Point_3(x.p[0], x.p[1], x.p[2]), Sc::Vector_3(x.n[0], x.n[1], x.n[2])));
   std::map<const PN*, RV::Mls_curvature<Sc> > out;
   CGAL::estimate_mls_curvature<CGAL::Sequential_tag>(
-    pairs, Address_map{&out},
+    pairs, Address_map<>{&out},
     RV_np::point_map(CGAL::First_of_pair_property_map<PN>()).normal_map(CGAL::Second_of_pair_property_map<PN>()));
   const std::vector<Result> r = run<Sc>(s, true);
   CHECK(out.size() == pairs.size());
@@ -455,12 +456,38 @@ bool test_data_file()
   return true;
 }
 
+// The requirements of doc/Ridge_valley_3/Concepts/RidgeValleyTraits_3.txt suffice: a traits class
+// with only FT, Point_3 and Vector_3 (no kernel functors) instantiates the function and gives the
+// kernel's results.
+struct Minimal_traits
+{
+  typedef double FT;
+  typedef Sc::Point_3 Point_3;
+  typedef Sc::Vector_3 Vector_3;
+};
+
+bool test_minimal_traits()
+{
+  const std::vector<test::Sample> s = test::sphere(2000, 1.);
+  std::vector<PN> pairs;
+  for (const test::Sample& x : s) pairs.push_back(PN(Sc::Point_3(x.p[0], x.p[1], x.p[2]), Sc::Vector_3(x.n[0], x.n[1], x.n[2])));
+  std::map<const PN*, RV::Mls_curvature<Minimal_traits> > out;
+  CGAL::estimate_mls_curvature<CGAL::Sequential_tag>(
+    pairs, Address_map<Minimal_traits>{&out},
+    RV_np::point_map(CGAL::First_of_pair_property_map<PN>()).normal_map(CGAL::Second_of_pair_property_map<PN>())
+      .geom_traits(Minimal_traits()));
+  const std::vector<Result> r = run<Sc>(s, true);
+  for (std::size_t i = 0; i < pairs.size(); ++i) CHECK(out[&pairs[i]].mean_curvature == r[i].mean);
+  return true;
+}
+
 int main()
 {
   bool ok = true;
   ok = test::report("Simple_cartesian sphere", test_sphere<Sc>(8000)) && ok;
   ok = test::report("Epick sphere", test_sphere<Epick>(8000)) && ok;
   ok = test::report("Epeck sphere", test_sphere<Epeck>(2000)) && ok;
+  ok = test::report("minimal traits", test_minimal_traits()) && ok;
   ok = test::report("convergence on random samples", test_convergence_random_sampling()) && ok;
   ok = test::report("cylinder", test_cylinder()) && ok;
   ok = test::report("plane", test_plane()) && ok;
