@@ -9,6 +9,7 @@
 #include <CGAL/Ridge_valley_3/internal/Orient_normals.h>
 
 #include <CGAL/Eigen_svd.h>
+#include <Eigen/Eigenvalues>
 #include <CGAL/Monge_via_jet_fitting.h>
 #include <CGAL/for_each.h>
 #include <CGAL/Iterator_range.h>
@@ -117,6 +118,22 @@ void build_search_structure(Point_cloud& cloud, double user_spacing)
   cloud.spacing = total / double(cloud.size());
 }
 
+/// `false` when the points are too few, coincide or are collinear: no surface (and no jet) through them
+inline bool spans_a_surface(const std::vector<Dpoint>& pts)
+{
+  if (pts.size() < 6) return false;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const Dpoint& p : pts) mean += Eigen::Vector3d(p.x(), p.y(), p.z());
+  mean /= double(pts.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const Dpoint& p : pts) {
+    const Eigen::Vector3d d = Eigen::Vector3d(p.x(), p.y(), p.z()) - mean;
+    cov += d * d.transpose();
+  }
+  const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov, Eigen::EigenvaluesOnly).eigenvalues();
+  return std::isfinite(ev(2)) && ev(2) > 0. && ev(1) > 1e-12 * ev(2);  // two directions of extent
+}
+
 /*
   Normals for a cloud that has none: a degree-2 jet (CGAL::Monge_via_jet_fitting) fitted within
   `normal_radius` (at least 18 points), then oriented by propagation along a minimum spanning tree
@@ -139,6 +156,7 @@ void estimate_normals(Point_cloud& cloud, double normal_radius)
     local.reserve(idx.size() + 1);
     for (std::size_t j : idx)
       if (j != i) local.push_back(cloud.points[j]);
+    if (!spans_a_surface(local)) return true;  // keep the default: Eigen's SVD breaks on such input
     Monge monge;
     const Dvector nrm = monge(local.begin(), local.end(), 2, 2).normal_direction();
     const double l = std::sqrt(nrm.squared_length());

@@ -1,0 +1,227 @@
+// Copyright (c) 2026 The Ridge_valley_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_RIDGE_VALLEY_3_INTERNAL_EPD_FIT_H
+#define CGAL_RIDGE_VALLEY_3_INTERNAL_EPD_FIT_H
+
+#include <CGAL/Ridge_valley_3/internal/Mls_curvature.h>
+#include <CGAL/Ridge_valley_3/internal/Neighbor_screening.h>
+#include <CGAL/Ridge_valley_3/internal/Point_cloud.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Ridge_valley_3 {
+namespace internal {
+
+/*
+  Settings of the EPD test. The acceptance rules after the paper's "d < tau" make sure that a
+  fitted extremum is a curvature peak resolved at the scale r and not an artefact; the values were
+  chosen on analytic surfaces with jittered and noisy samples (test_detect_ridge_valley_points.cpp)
+  and are documented in <CGAL/detect_ridge_valley_points.h>.
+*/
+struct Epd_settings
+{
+  double radius = 0.;        // neighbourhood radius r of the fits
+  double spacing = 1.;       // rho: unit of the local coordinates
+  double threshold = 0.;     // tau: a point is a feature point when its EPD is below tau
+  double link_length = 0.;   // region-growing link of the screening
+  bool screening = true;     // Fig. 4 screening on/off
+
+  std::size_t min_points = 10;     // screened neighbours needed (6 unknowns + 4 of redundancy)
+  double max_condition = 1e6;      // sigma_max / sigma_min of the design matrix (coordinates / rho)
+  double max_offset = 0.2;         // |neighbourhood centroid - p| (tangent part) <= 0.2 r: not on a border
+  std::size_t min_side_points = 3; // neighbours on each side of x_max, beyond rho / 2
+  double min_contrast = 0.1;       // |b0| r^2 >= 0.1 |f(x_max)|: |c| drops by 10 % at distance r
+  double min_curvature_t = 3.;     // |b0| >= 3 standard errors (curvature-fit residuals)
+  double min_bending_t = 10.;      // |a0| >= 10 standard errors (height-fit residuals)
+  double min_curvature = 0.01;     // |f(x_max)| r >= 0.01: a curvature radius above 100 r is flat
+};
+
+/// Outcome of the EPD test at one point, in the recentred frame of the cloud.
+struct Epd_point
+{
+  enum Status { DEGENERATE, BORDER, NO_PEAK, NOT_SIGNIFICANT, PEAK };
+  Status status = DEGENERATE;
+  double epd = std::numeric_limits<double>::infinity();  // |x_max| in the unit of the coordinates
+  double strength = 0.;  // |f(x_max)|
+  int type = 0;          // +1 ridge (positive peak), -1 valley (negative trough)
+  std::size_t used = 0;  // number of screened neighbours
+  // diagnostics of the acceptance rules
+  double contrast = 0., curvature_t = 0., bending_t = 0., offset = 0.;
+  Dpoint position = CGAL::ORIGIN;
+  Dvector normal = CGAL::NULL_VECTOR, tangent = CGAL::NULL_VECTOR;
+  Dvector side_normals[2] = {CGAL::NULL_VECTOR, CGAL::NULL_VECTOR};  // twofold normal (section 3)
+};
+
+struct Epd_buffers
+{
+  std::vector<std::size_t> neighbors;
+  Screening_buffers screening;
+  Eigen::MatrixXd design;
+  Eigen::MatrixXd rhs;  // column 0: curvature, column 1: height
+};
+
+inline Dvector to_dvector(const double* v) { return Dvector(v[0], v[1], v[2]); }
+
+/*
+  EPD test of section 3 at point i, given the MLS curvatures of every point:
+  local frame (origin p, z = MLS normal, x = direction of the principal curvature of largest
+  magnitude, y = z x x), neighbourhood within r screened as in Fig. 4, least-squares fits of
+  c ~ b0 x^2 + b1 y^2 + b2 xy + b3 x + b4 y + b5 (neighbours' mean curvature) and of the height
+  z ~ a0 x^2 + ... + a5 (neighbours' positions), both in coordinates divided by rho and solved with
+  one SVD of the shared design matrix; x_max = -b3 / (2 b0).
+*/
+inline Epd_point epd_at(const Point_cloud& cloud, const std::vector<Point_curvature>& curv, std::size_t i,
+                        const Epd_settings& s, Epd_buffers& buf)
+{
+  Epd_point out;
+  const Point_curvature& pc = curv[i];
+  if (pc.status != Fit_status::SUCCESS || !(pc.c.mean != 0.)) return out;
+
+  const Dpoint& p = cloud.points[i];
+  const Dvector ez = to_dvector(pc.c.normal);
+  Dvector ex = to_dvector(pc.c.max_direction);
+  ex = ex - (ex * ez) * ez;
+  const double lx = std::sqrt(ex.squared_length());
+  if (!(lx > 0.5)) return out;  // the directions are unit tangents: anything else is a broken frame
+  ex = ex / lx;
+  const Dvector ey = CGAL::cross_product(ez, ex);
+
+  const Dvector& ni = cloud.normals[i];
+  auto signed_curvature = [&](std::size_t j) -> double {
+    if (curv[j].status != Fit_status::SUCCESS) return 0.;
+    return (cloud.normals[j] * ni) < 0. ? -curv[j].c.mean : curv[j].c.mean;
+  };
+
+  const double span = cloud.query->neighborhood(p, s.radius, s.min_points, buf.neighbors);
+  {
+    // a one-sided neighbourhood (open border of the cloud) biases the MLS curvature and the fits
+    double cx = 0., cy = 0.;
+    for (std::size_t j : buf.neighbors) {
+      const Dvector d = cloud.points[j] - p;
+      cx += d * ex;
+      cy += d * ey;
+    }
+    const double m = double(buf.neighbors.size());
+    out.offset = std::sqrt(cx * cx + cy * cy) / (m * span);
+    if (!(out.offset <= s.max_offset)) { out.status = Epd_point::BORDER; return out; }
+  }
+  if (s.screening) {
+    screen_neighbors(cloud, i, signed_curvature, s.link_length, buf.neighbors, buf.screening);
+  } else {
+    // without screening, still ignore neighbours whose curvature could not be computed
+    std::size_t kept = 0;
+    for (std::size_t j : buf.neighbors)
+      if (j == i || curv[j].status == Fit_status::SUCCESS) buf.neighbors[kept++] = j;
+    buf.neighbors.resize(kept);
+  }
+  const std::size_t n = buf.neighbors.size();
+  out.used = n;
+  if (n < s.min_points) return out;
+
+  const double inv_rho = 1. / s.spacing;
+  buf.design.resize(Eigen::Index(n), 6);
+  buf.rhs.resize(Eigen::Index(n), 2);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t j = buf.neighbors[k];
+    const Dvector d = (cloud.points[j] - p) * inv_rho;
+    const double x = d * ex, y = d * ey;
+    const Eigen::Index r = Eigen::Index(k);
+    buf.design(r, 0) = x * x;
+    buf.design(r, 1) = y * y;
+    buf.design(r, 2) = x * y;
+    buf.design(r, 3) = x;
+    buf.design(r, 4) = y;
+    buf.design(r, 5) = 1.;
+    buf.rhs(r, 0) = signed_curvature(j);
+    buf.rhs(r, 1) = d * ez;
+  }
+  // (Eigen 3.4.0's JacobiSVD leaves its state uninitialised on non-finite input: never feed it one)
+  if (!buf.design.allFinite() || !buf.rhs.allFinite()) return out;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(buf.design, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd& sv = svd.singularValues();
+  if (!(sv(5) > 0.) || !(sv(0) / sv(5) < s.max_condition)) return out;
+  const Eigen::MatrixXd coef = svd.solve(buf.rhs);
+  if (!coef.allFinite()) return out;
+  const Eigen::VectorXd b = coef.col(0), a = coef.col(1);
+
+  // standard errors of b0 and a0 from the residuals: se^2 = sigma^2 [(A^T A)^-1]_00
+  const Eigen::MatrixXd residual = buf.design * coef - buf.rhs;
+  const double dof = double(n) - 6.;
+  double v00 = 0.;
+  for (int k = 0; k < 6; ++k) v00 += svd.matrixV()(0, k) * svd.matrixV()(0, k) / (sv(k) * sv(k));
+  const double se_b0 = std::sqrt(residual.col(0).squaredNorm() / dof * v00);
+  const double se_a0 = std::sqrt(residual.col(1).squaredNorm() / dof * v00);
+  const double inf = std::numeric_limits<double>::infinity();
+  out.curvature_t = se_b0 > 0. ? std::abs(b(0)) / se_b0 : (b(0) != 0. ? inf : 0.);
+  out.bending_t = se_a0 > 0. ? std::abs(a(0)) / se_a0 : (a(0) != 0. ? inf : 0.);
+
+  // curvature profile across the feature: f(x) = b0 x^2 + b3 x + b5 (x in units of rho)
+  const double scale = s.radius * inv_rho;  // r in units of rho
+  const double b0 = b(0), b3 = b(3), b5 = b(5);
+  if (!(b0 != 0.)) return out;
+  const double xm = -b3 / (2. * b0);
+  const double fm = b5 - b3 * b3 / (4. * b0);  // f(x_max)
+  if (!std::isfinite(xm) || !std::isfinite(fm) || !(fm != 0.)) return out;
+  out.contrast = std::abs(b0) * scale * scale / std::abs(fm);
+  if (!(b0 * fm < 0.)) { out.status = Epd_point::NO_PEAK; return out; }  // a minimum of |c|
+
+  // b0 ~ 0: the profile is too flat at the scale r, or its bending is lost in the noise
+  out.status = Epd_point::NOT_SIGNIFICANT;
+  if (!(out.contrast >= s.min_contrast) || !(out.curvature_t >= s.min_curvature_t) ||
+      !(out.bending_t >= s.min_bending_t) || !(std::abs(fm) * s.radius >= s.min_curvature))
+    return out;
+  // the extremum must be bracketed by data across the feature, not extrapolated
+  std::size_t below = 0, above = 0;
+  for (Eigen::Index k = 0; k < Eigen::Index(n); ++k) {
+    const double x = buf.design(k, 3);
+    if (x < xm - 0.5) ++below;
+    else if (x > xm + 0.5) ++above;
+  }
+  if (below < s.min_side_points || above < s.min_side_points) return out;
+
+  out.status = Epd_point::PEAK;
+  out.epd = std::abs(xm) * s.spacing;
+  out.strength = std::abs(fm);
+  out.type = fm > 0. ? 1 : -1;
+
+  // the extremum (x_max, 0) lifted onto the height quadric, with the quadric's normal there
+  const double zm = a(0) * xm * xm + a(3) * xm + a(5);
+  out.position = p + s.spacing * (xm * ex + zm * ez);
+  const double gx = 2. * a(0) * xm + a(3), gy = a(2) * xm + a(4);
+  Dvector nrm = ez - gx * ex - gy * ey;
+  nrm = nrm / std::sqrt(nrm.squared_length());
+  out.normal = nrm;
+  Dvector t = to_dvector(pc.c.min_direction);
+  t = t - (t * nrm) * nrm;
+  const double lt = std::sqrt(t.squared_length());
+  out.tangent = lt > 0. ? t / lt : CGAL::cross_product(nrm, ex);
+
+  // twofold normal: mean normal of the screened neighbours on each side of the line, farther than
+  // rho / 2 from it across (side 0: (q - position) . (normal x tangent) < 0)
+  const Dvector across = CGAL::cross_product(out.normal, out.tangent);
+  Dvector sum[2] = {CGAL::NULL_VECTOR, CGAL::NULL_VECTOR};
+  for (std::size_t j : buf.neighbors) {
+    const double u = (cloud.points[j] - out.position) * across;
+    if (std::abs(u) <= 0.5 * s.spacing) continue;
+    const Dvector& nj = cloud.normals[j];
+    sum[u < 0. ? 0 : 1] = sum[u < 0. ? 0 : 1] + ((nj * ni) < 0. ? -nj : nj);
+  }
+  for (int k = 0; k < 2; ++k) {
+    const double l = std::sqrt(sum[k].squared_length());
+    out.side_normals[k] = l > 0. ? sum[k] / l : out.normal;
+  }
+  return out;
+}
+
+} // namespace internal
+} // namespace Ridge_valley_3
+} // namespace CGAL
+
+#endif // CGAL_RIDGE_VALLEY_3_INTERNAL_EPD_FIT_H

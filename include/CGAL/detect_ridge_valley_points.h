@@ -1,0 +1,360 @@
+// Copyright (c) 2026 The Ridge_valley_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : Ridge_valley_3 developers
+
+#ifndef CGAL_DETECT_RIDGE_VALLEY_POINTS_H
+#define CGAL_DETECT_RIDGE_VALLEY_POINTS_H
+
+#include <CGAL/config.h>
+#include <CGAL/disable_warnings.h>
+
+#include <CGAL/Ridge_valley_3/parameters.h>
+#include <CGAL/Ridge_valley_3/internal/Epd_fit.h>
+#include <CGAL/Ridge_valley_3/internal/Input.h>
+#include <CGAL/Ridge_valley_3/internal/Mls_curvature.h>
+#include <CGAL/Ridge_valley_3/internal/Progress.h>
+#include <CGAL/estimate_mls_curvature.h>
+
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/for_each.h>
+#include <CGAL/property_map.h>
+#include <CGAL/tags.h>
+
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Ridge_valley_3 {
+
+/// \ingroup PkgRidgeValley3Algorithms
+/// Kind of a feature point found by `CGAL::detect_ridge_valley_points()`.
+enum class Feature_type
+{
+  RIDGE,  ///< a peak of positive mean curvature (convex crest, with outward normals)
+  VALLEY  ///< a trough of negative mean curvature (concave groove, with outward normals)
+};
+
+/*!
+  \ingroup PkgRidgeValley3Algorithms
+  A ridge-valley feature point, as written by `CGAL::detect_ridge_valley_points()`: the curvature
+  extremum found from one input point (the source), lifted onto the local surface.
+*/
+template <typename GeomTraits>
+struct Feature_point
+{
+  typedef typename GeomTraits::FT FT;
+  typedef typename GeomTraits::Point_3 Point_3;
+  typedef typename GeomTraits::Vector_3 Vector_3;
+
+  Point_3 position;             ///< the curvature extremum on the local height quadric, in input coordinates
+  Vector_3 normal;              ///< unit normal of the local height quadric at `position`, on the side of the source's normal
+  Vector_3 tangent;             ///< unit feature direction (the source's minimum-curvature direction made orthogonal to `normal`), sign arbitrary
+  Feature_type type = Feature_type::RIDGE;  ///< ridge or valley
+  FT strength = FT(0);          ///< \f$ |f(x_{max})| \f$: absolute mean curvature of the fitted profile at the extremum (inverse unit of the coordinates)
+  FT epd = FT(0);               ///< extremum point distance \f$ d = |x_{max}| \f$ of the source point (unit of the coordinates)
+  std::size_t source_index = 0; ///< position of the source point in the input range
+  /// twofold normal (section 3 of the paper): the mean normal of the (screened) neighbours on each side
+  /// of the line, farther than \f$ \rho/2 \f$ from it; `side_normals[0]` is on the side of
+  /// \f$ -(normal \times tangent) \f$, `side_normals[1]` on the side of \f$ normal \times tangent \f$.
+  /// On a ridge they diverge (each leans away from the line), on a valley they converge. Equal to
+  /// `normal` for a side without neighbours.
+  std::array<Vector_3, 2> side_normals;
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+/// value written in `epd_map` for points without a curvature peak: +infinity when `FT` has one
+template <typename FT>
+FT no_epd_value()
+{
+  if constexpr (std::numeric_limits<FT>::has_infinity)
+    return std::numeric_limits<FT>::infinity();
+  else
+    return FT((std::numeric_limits<double>::max)());
+}
+
+} // namespace internal
+/// \endcond
+
+} // namespace Ridge_valley_3
+
+/**
+   \ingroup PkgRidgeValley3Algorithms
+   detects the ridge and valley points of `points` with the extreme point distance (EPD) criterion
+   of section 3 of Nie et al., and writes one `CGAL::Ridge_valley_3::Feature_point` per detected
+   point in `output`, in the order of the source points in `points`.
+
+   The mean curvature \f$ c \f$ of every point is first estimated on the MLS surface, as
+   `CGAL::estimate_mls_curvature()` does. Then, for every point \f$ p \f$:
+   - a local frame is set with origin \f$ p \f$, \f$ z \f$ the MLS normal of \f$ p \f$ (on the side of its
+     normal), \f$ x \f$ the direction of the principal curvature of largest magnitude (across the
+     feature) and \f$ y = z \times x \f$; local coordinates are divided by the average spacing \f$ \rho \f$;
+   - the neighbours within `neighbor_radius` \f$ r \f$ are screened as in Fig. 4 of the paper (if
+     `neighbor_screening` is `true`): those whose mean curvature sign differs from that of \f$ p \f$
+     are dropped, then only those connected to \f$ p \f$ by region growing with links shorter than
+     \f$ 2\rho \f$ are kept;
+   - the least-squares fit \f$ c \approx b_0 x^2 + b_1 y^2 + b_2 xy + b_3 x + b_4 y + b_5 \f$ of the
+     neighbours' mean curvatures gives the curvature profile across the feature
+     \f$ f(x) = b_0 x^2 + b_3 x + b_5 \f$, its extremum \f$ x_{max} = -b_3 / (2 b_0) \f$ and the
+     EPD \f$ d = |x_{max}| \f$;
+   - \f$ p \f$ is a feature point when the extremum is a peak of \f$ |c| \f$ (\f$ b_0 \f$ and
+     \f$ f(x_{max}) \f$ have opposite signs: a ridge is a maximum of positive curvature, a valley a
+     minimum of negative curvature; a curvature minimum between two ridges is no feature) and
+     \f$ d < \tau \f$ (`epd_threshold`);
+   - its position is \f$ (x_{max}, 0) \f$ lifted onto the height quadric
+     \f$ z = a_0 x^2 + a_1 y^2 + a_2 xy + a_3 x + a_4 y + a_5 \f$ fitted to the same neighbours' positions.
+
+   The paper's test \f$ d < \tau \f$ alone turns any estimation noise on a surface of nearly constant
+   curvature into feature points. A point is therefore a feature point only if its fit is sound and
+   its peak is resolved at the scale \f$ r \f$; otherwise its fit is called degenerate (\f$ b_0 \approx 0 \f$),
+   it gets no EPD and never gives a feature point:
+   - at least 10 neighbours remain after screening, and the design matrix is well conditioned
+     (ratio of extreme singular values below \f$ 10^6 \f$, in coordinates divided by \f$ \rho \f$);
+   - \f$ p \f$ is not on an open border of the cloud: the centroid of its neighbourhood lies within
+     \f$ r/5 \f$ of \f$ p \f$ in the tangent plane (one-sided neighbourhoods bias the MLS curvature and the fits);
+   - contrast: the fitted profile drops by at least 10 % at the distance \f$ r \f$ from the extremum,
+     \f$ |b_0| r^2 \geq 0.1\, |f(x_{max})| \f$;
+   - significance: \f$ |b_0| \f$ is at least 3 standard errors of \f$ b_0 \f$ (from the residuals of the
+     curvature fit), and the bending \f$ |a_0| \f$ of the height quadric across the feature is at least
+     10 standard errors of \f$ a_0 \f$ (from the residuals of the height fit, i.e.\ the position noise);
+   - the curvature radius at the extremum is below \f$ 100 r \f$, \f$ |f(x_{max})|\, r \geq 0.01 \f$
+     (flatter is flat);
+   - the extremum is bracketed by data: at least 3 neighbours lie on each side of it, farther than
+     \f$ \rho/2 \f$ along \f$ x \f$.
+
+   These rules keep planes, spheres and cylinders free of feature points. Their price is a limit of
+   resolution: a ridge whose curvature varies by less than 10 % across the neighbourhood is not
+   found, and the noise of the curvature estimate must stay below the variation of the curvature
+   across the feature. On clean, nearly regular samples the default \f$ r = 3\rho \f$ suffices; irregular
+   samples (jitter of 30 % of the spacing) need \f$ r \approx 6\rho \f$, and Gaussian noise of \f$ 0.2\rho \f$
+   needs \f$ r \approx 9\rho \f$ (with `normal_radius` \f$ 6\rho \f$). `neighbor_radius` is thus the
+   parameter to raise on noisy or irregular data, and for broad features.
+
+   Curvature signs, hence ridge versus valley, refer to the normals: with consistently oriented
+   outward normals, ridges are convex and valleys concave. Each neighbour's curvature is expressed
+   with respect to the orientation of \f$ p \f$'s normal, so unoriented normals do not break the fits, but
+   then the type of a feature point is only relative to its source's normal.
+
+   Several source points near a feature line give feature points at nearly the same position (about
+   two per sampling interval along the line); `CGAL::extract_ridge_valley_lines()` merges them.
+
+   \tparam ConcurrencyTag enables sequential versus parallel algorithm. Possible values are
+           `Sequential_tag`, `Parallel_tag`, and `Parallel_if_available_tag`. The output is the
+           same for every tag.
+   \tparam PointRange is a model of `ConstRange`. The value type of its iterator is the key type
+           of the named parameter `point_map`.
+   \tparam OutputIterator is a model of `OutputIterator` accepting
+           `CGAL::Ridge_valley_3::Feature_point<geom_traits>` values.
+
+   \param points input point range
+   \param output where the feature points are written, in increasing order of `source_index`
+   \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones
+          listed below; start the chain with `CGAL::Ridge_valley_3::parameters::` to mix CGAL's
+          and the package's names
+
+   \cgalNamedParamsBegin
+     \cgalParamNBegin{point_map}
+       \cgalParamDescription{a property map associating points to the elements of the point set `points`}
+       \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type
+                      of the iterator of `PointRange` and whose value type is `geom_traits::Point_3`}
+       \cgalParamDefault{`CGAL::Identity_property_map<geom_traits::Point_3>`}
+     \cgalParamNEnd
+     \cgalParamNBegin{normal_map}
+       \cgalParamDescription{a property map associating normals to the elements of the point set `points`}
+       \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type
+                      of the iterator of `PointRange` and whose value type is `geom_traits::Vector_3`}
+       \cgalParamDefault{none: normals are estimated by jet fitting within `normal_radius` and
+                         oriented by a minimum spanning tree}
+       \cgalParamExtra{normals need not be unit length but must not be zero; they should be
+                       consistently oriented (outward) for ridge and valley types to be meaningful}
+     \cgalParamNEnd
+     \cgalParamNBegin{neighbor_radius}
+       \cgalParamDescription{the radius \f$ r \f$ of the spherical neighbourhoods of the MLS curvature
+                             and of the EPD fits, in the unit of the point coordinates}
+       \cgalParamType{floating scalar value}
+       \cgalParamDefault{`3 * average_spacing` (section 6.1 of the paper)}
+       \cgalParamExtra{where fewer than 10 points lie within \f$ r \f$, the 10 nearest points are used}
+     \cgalParamNEnd
+     \cgalParamNBegin{average_spacing}
+       \cgalParamDescription{(package parameter) the sampling density \f$ \rho \f$: unit of the local
+                             coordinates, link length of the screening (\f$ 2\rho \f$) and default of the
+                             radii and of `epd_threshold`}
+       \cgalParamType{floating scalar value}
+       \cgalParamDefault{the mean distance of a point to its 6 nearest other points (as for
+                         `CGAL::estimate_mls_curvature()`)}
+     \cgalParamNEnd
+     \cgalParamNBegin{gaussian_width}
+       \cgalParamDescription{(package parameter) the width \f$ h \f$ of the Gaussian weight of the MLS
+                             surface, in the unit of the point coordinates}
+       \cgalParamType{floating scalar value}
+       \cgalParamDefault{`neighbor_radius / 3`}
+       \cgalParamExtra{setting it apart from `neighbor_radius` lets a large fitting radius keep a sharp
+                       curvature estimate}
+     \cgalParamNEnd
+     \cgalParamNBegin{normal_radius}
+       \cgalParamDescription{(package parameter) the neighbourhood radius of normal estimation when
+                             no normal map is given; a larger value smooths noise (the paper uses \f$ 6\rho \f$
+                             on noisy scans)}
+       \cgalParamType{floating scalar value}
+       \cgalParamDefault{`neighbor_radius`}
+     \cgalParamNEnd
+     \cgalParamNBegin{epd_threshold}
+       \cgalParamDescription{(package parameter) the EPD threshold \f$ \tau \f$: a point is a feature point
+                             when its curvature peak lies closer than \f$ \tau \f$ along the direction of
+                             maximum curvature, in the unit of the point coordinates}
+       \cgalParamType{floating scalar value}
+       \cgalParamDefault{`average_spacing` (the paper's choice: the feature points found lie within
+                         \f$ \rho \f$ of the true line); `0` also selects it}
+     \cgalParamNEnd
+     \cgalParamNBegin{neighbor_screening}
+       \cgalParamDescription{(package parameter) whether the neighbours of each EPD fit are screened by
+                             curvature sign and connectivity (Fig. 4 of the paper)}
+       \cgalParamType{Boolean}
+       \cgalParamDefault{`true`}
+       \cgalParamExtra{without screening, a neighbourhood that reaches an adjacent feature line mixes
+                       two extrema in one quadric and misplaces or misses feature points (Fig. 8(c) of the paper)}
+     \cgalParamNEnd
+     \cgalParamNBegin{epd_map}
+       \cgalParamDescription{(package parameter) receives the EPD of every input point (the heat map of
+                             Fig. 5(d)), in the unit of the point coordinates}
+       \cgalParamType{a model of `WritablePropertyMap` with the value type of `PointRange` as key type
+                      and `geom_traits::FT` as value type}
+       \cgalParamDefault{none}
+       \cgalParamExtra{points without a curvature peak (degenerate fit, or an extremum that is a
+                       minimum of \f$ |c| \f$) receive \f$ +\infty \f$ if `geom_traits::FT` has an infinity
+                       (`double`), otherwise the largest finite `double`}
+     \cgalParamNEnd
+     \cgalParamNBegin{curvature_map}
+       \cgalParamDescription{(package parameter) receives the MLS curvature of every input point, as
+                             `CGAL::estimate_mls_curvature()` computes it}
+       \cgalParamType{a model of `WritablePropertyMap` with the value type of `PointRange` as key type
+                      and `CGAL::Ridge_valley_3::Mls_curvature<geom_traits>` as value type}
+       \cgalParamDefault{none}
+     \cgalParamNEnd
+     \cgalParamNBegin{callback}
+       \cgalParamDescription{a mechanism to get feedback on the advancement of the algorithm
+                             while it's running and to interrupt it if needed}
+       \cgalParamType{an instance of `std::function<bool(double)>`.}
+       \cgalParamDefault{unused}
+       \cgalParamExtra{It is called regularly when the algorithm is running: the current advancement
+                       (between 0. and 1.) is passed as parameter. If it returns `true`, then the
+                       algorithm continues its execution normally; if it returns `false`, the
+                       algorithm is stopped, nothing is written to `output`, `epd_map` nor `curvature_map`,
+                       and `output` is returned unchanged.}
+       \cgalParamExtra{The callback is called from worker threads, one call at a time, when
+                       `ConcurrencyTag` is `Parallel_tag`.}
+     \cgalParamNEnd
+     \cgalParamNBegin{geom_traits}
+       \cgalParamDescription{an instance of a geometric traits class}
+       \cgalParamType{a model of `Kernel`}
+       \cgalParamDefault{a \cgal Kernel deduced from the point type, using `CGAL::Kernel_traits`}
+     \cgalParamNEnd
+   \cgalNamedParamsEnd
+
+   \pre `points` is not empty, has finite coordinates and, if given, non-zero normals; lengths are
+        finite and non-negative (violations throw `std::invalid_argument`, and nothing is written)
+
+   Complexity: one kd-tree construction shared by all steps, then \f$ O(N (\log N + m)) \f$ for
+   \f$ N \f$ points with \f$ m \f$ neighbours each (the screening's region growing asks the same
+   kd-tree for links).
+
+   \return the output iterator past the last feature point written
+*/
+template <typename ConcurrencyTag, typename PointRange, typename OutputIterator,
+          typename NamedParameters = parameters::Default_named_parameters>
+OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterator output,
+                                          const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  namespace RV = Ridge_valley_3;
+  namespace RVI = Ridge_valley_3::internal;
+  typedef Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
+  typedef typename NP_helper::Geom_traits Geom_traits;
+  typedef typename Geom_traits::FT FT;
+  typedef typename Geom_traits::Point_3 Point_3;
+  typedef typename Geom_traits::Vector_3 Vector_3;
+  typedef typename NP_helper::Value_type Value_type;
+  typedef typename internal_np::Lookup_named_param_def<
+    RV::internal_np::epd_t, NamedParameters, Constant_property_map<Value_type, FT> >::type EpdMap;
+  typedef typename internal_np::Lookup_named_param_def<
+    RV::internal_np::curvature_t, NamedParameters,
+    Constant_property_map<Value_type, RV::Mls_curvature<Geom_traits> > >::type CurvatureMap;
+
+  // by value: get_parameter() returns a copy, so a reference to the result of choose_parameter()
+  // would dangle when the user passes a std::function (AddressSanitizer: stack-use-after-scope)
+  const std::function<bool(double)> callback =
+    choose_parameter(get_parameter(np, internal_np::callback), std::function<bool(double)>());
+  const FT user_threshold = choose_parameter(get_parameter(np, RV::internal_np::epd_threshold), FT(0));
+  const bool screening = choose_parameter(get_parameter(np, RV::internal_np::neighbor_screening), true);
+  const EpdMap epd_map = choose_parameter<EpdMap>(get_parameter(np, RV::internal_np::epd));
+  const CurvatureMap curvature_map = choose_parameter<CurvatureMap>(get_parameter(np, RV::internal_np::curvature));
+
+  const double threshold = CGAL::to_double(user_threshold);
+  RVI::check_length_parameter(threshold, "epd_threshold", "detect_ridge_valley_points()");
+
+  RVI::Prepared_input in;
+  RVI::prepare_input<ConcurrencyTag>(points, np, "detect_ridge_valley_points()", in);
+  const RVI::Point_cloud& cloud = in.cloud;
+  const std::size_t n = cloud.size();
+
+  RVI::Progress progress(callback);
+  progress.start_stage(n, 0., 0.5);
+  std::vector<RVI::Point_curvature> curvatures;
+  if (!RVI::compute_mls_curvatures<ConcurrencyTag>(cloud, in.mls, curvatures, progress))
+    return output;
+
+  RVI::Epd_settings settings;
+  settings.spacing = cloud.spacing > 0. ? cloud.spacing : 1.;
+  settings.radius = in.mls.radius;
+  settings.threshold = threshold > 0. ? threshold : settings.spacing;
+  settings.link_length = 2. * settings.spacing;
+  settings.screening = screening;
+
+  progress.start_stage(n, 0.5, 0.5);
+  std::vector<RVI::Epd_point> result(n);
+  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
+    thread_local RVI::Epd_buffers buffers;
+    result[i] = RVI::epd_at(cloud, curvatures, i, settings, buffers);
+    return progress.step();
+  });
+  if (progress.interrupted())
+    return output;
+
+  // sequential emission in index order: identical output for every concurrency tag
+  const FT no_epd = RVI::no_epd_value<FT>();
+  std::size_t i = 0;
+  for (const auto& item : points) {
+    const RVI::Epd_point& e = result[i];
+    put(epd_map, item, e.status == RVI::Epd_point::PEAK ? FT(e.epd) : no_epd);
+    put(curvature_map, item, RV::internal::to_user_curvature<Geom_traits>(curvatures[i]));
+    if (e.status == RVI::Epd_point::PEAK && e.epd < settings.threshold) {
+      RV::Feature_point<Geom_traits> f;
+      const RVI::Dpoint w = cloud.to_world(e.position);
+      f.position = Point_3(FT(w.x()), FT(w.y()), FT(w.z()));
+      f.normal = Vector_3(FT(e.normal.x()), FT(e.normal.y()), FT(e.normal.z()));
+      f.tangent = Vector_3(FT(e.tangent.x()), FT(e.tangent.y()), FT(e.tangent.z()));
+      f.type = e.type > 0 ? RV::Feature_type::RIDGE : RV::Feature_type::VALLEY;
+      f.strength = FT(e.strength);
+      f.epd = FT(e.epd);
+      f.source_index = i;
+      for (int k = 0; k < 2; ++k)
+        f.side_normals[std::size_t(k)] =
+          Vector_3(FT(e.side_normals[k].x()), FT(e.side_normals[k].y()), FT(e.side_normals[k].z()));
+      *output++ = f;
+    }
+    ++i;
+  }
+  return output;
+}
+
+} // namespace CGAL
+
+#include <CGAL/enable_warnings.h>
+
+#endif // CGAL_DETECT_RIDGE_VALLEY_POINTS_H

@@ -1,0 +1,279 @@
+// Copyright (c) 2026 The Ridge_valley_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : Ridge_valley_3 developers
+
+#ifndef CGAL_EXTRACT_RIDGE_VALLEY_LINES_H
+#define CGAL_EXTRACT_RIDGE_VALLEY_LINES_H
+
+#include <CGAL/config.h>
+#include <CGAL/disable_warnings.h>
+
+#include <CGAL/Ridge_valley_3/parameters.h>
+#include <CGAL/Ridge_valley_3/internal/Input.h>
+#include <CGAL/Ridge_valley_3/internal/Line_extraction.h>
+#include <CGAL/detect_ridge_valley_points.h>
+
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <iterator>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Ridge_valley_3 {
+
+/*!
+  \ingroup PkgRidgeValley3Algorithms
+  One node of a `Feature_line`.
+*/
+template <typename GeomTraits>
+struct Feature_line_node
+{
+  typedef typename GeomTraits::FT FT;
+  typedef typename GeomTraits::Point_3 Point_3;
+  typedef typename GeomTraits::Vector_3 Vector_3;
+
+  Point_3 position;          ///< refined position on the feature line
+  Vector_3 tangent;          ///< unit tangent, oriented from the first node of the line to the last
+  Vector_3 normal;           ///< unit surface normal, orthogonal to `tangent`
+  FT arc_length = FT(0);     ///< length of the polyline from the first node to this one
+};
+
+/*!
+  \ingroup PkgRidgeValley3Algorithms
+  A ridge or valley polyline, as written by `CGAL::extract_ridge_valley_lines()`.
+  Lines that meet at a junction share the junction as an end node: their end nodes there have the
+  same position and the same junction index.
+*/
+template <typename GeomTraits>
+struct Feature_line
+{
+  /// value of `start_junction` and `end_junction` for a free end
+  static constexpr std::size_t no_junction = (std::numeric_limits<std::size_t>::max)();
+
+  Feature_type type = Feature_type::RIDGE;           ///< ridge or valley (a line never mixes them)
+  std::vector<Feature_line_node<GeomTraits> > nodes;  ///< at least two nodes, in order along the line
+  std::size_t start_junction = no_junction;          ///< junction at `nodes.front()`, or `no_junction`
+  std::size_t end_junction = no_junction;            ///< junction at `nodes.back()`, or `no_junction`
+  bool is_closed = false;  ///< `true` for a loop: the last node connects back to the first (not repeated)
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+template <typename T>
+struct Feature_point_traits;
+template <typename GeomTraits>
+struct Feature_point_traits<Feature_point<GeomTraits> >
+{
+  typedef GeomTraits Geom_traits;
+};
+} // namespace internal
+/// \endcond
+
+} // namespace Ridge_valley_3
+
+/**
+   \ingroup PkgRidgeValley3Algorithms
+   connects the feature points found by `CGAL::detect_ridge_valley_points()` into ridge and valley
+   polylines (end of section 3 of Nie et al.: iterative refinement and minimum spanning tree), and
+   writes them in `lines`.
+
+   The steps, ridges and valleys being treated apart (they are never joined):
+   1. refinement (thinning): three times, each feature point moves onto the principal line of the
+      feature points of its type within \f$ 2\rho \f$ (Gaussian-weighted PCA), where that neighbourhood is
+      clearly linear (largest eigenvalue above 80 % of the trace, so not at junctions); detections from
+      both sides of a sharp crest form two rows a fraction of \f$ \rho \f$ apart, which this collapses;
+   2. feature points closer than `merge_distance` are merged into one node (mean position, normal and
+      tangent), in the order of `features`;
+   3. a minimum spanning forest joins the nodes with edges shorter than `maximum_link_length`; the
+      cost of an edge is its length, up to doubled when it runs across both its ends' tangents, so
+      that the trees follow the lines rather than zig-zag across them;
+   4. spurs, branches that end free less than `minimum_spur_length` after a junction, are pruned,
+      and connected pieces shorter than `minimum_line_length` are dropped (isolated detections);
+   5. where CAD edges meet, the detections stop short of the corner: sharp turns of a line (above
+      50 degrees, measured three nodes away) become junctions; a free end is joined to the nearest
+      node within 1.5 `maximum_link_length` ahead of it (60-degree cone around its direction;
+      junctions, turns and ends first), which makes T and Y junctions; branches between two
+      junctions shorter than \f$ 2\rho \f$, or between a turn and a junction shorter than
+      `minimum_spur_length`, are contracted, and spurs pruned again;
+   6. the forest is split at its junctions into polylines; a junction is placed at the least-squares
+      intersection of the end directions of its lines (within `maximum_link_length` of its node),
+      and all lines ending there share it;
+   7. node positions are refined by `number_of_iterations` steps of Taubin smoothing
+      (\f$ \lambda = 0.5, \mu = -0.53 \f$: no shrinkage, so the line does not drift off the feature),
+      with end nodes and junctions fixed;
+   8. every node receives a unit tangent (central difference), the merged normal made orthogonal to
+      it, and its arc length from the first node.
+
+   \tparam FeatureRange a model of `ConstRange` with value type `CGAL::Ridge_valley_3::Feature_point<GeomTraits>`
+   \tparam OutputIterator an output iterator accepting `CGAL::Ridge_valley_3::Feature_line<GeomTraits>`
+
+   \param features the feature points, typically the output of `CGAL::detect_ridge_valley_points()`
+   \param lines where the polylines are written
+   \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones
+          listed below; start the chain with `CGAL::Ridge_valley_3::parameters::`
+
+   \cgalNamedParamsBegin
+     \cgalParamNBegin{average_spacing}
+       \cgalParamDescription{(package parameter) the sampling density \f$ \rho \f$ of the point cloud the
+                             features come from, unit of the default lengths below}
+       \cgalParamType{floating scalar value}
+       \cgalParamDefault{the median, over the feature points, of the distance to the second nearest
+                         other feature point of the same type (detection gives about two feature points per
+                         sampling interval along a line); pass the cloud's value when known}
+     \cgalParamNEnd
+     \cgalParamNBegin{merge_distance}
+       \cgalParamDescription{(package parameter) feature points of the same type closer than this become one node}
+       \cgalParamType{floating scalar value}
+       \cgalParamDefault{`0.5 * average_spacing`}
+     \cgalParamNEnd
+     \cgalParamNBegin{maximum_link_length}
+       \cgalParamDescription{(package parameter) the longest edge of the spanning trees: farther nodes are never joined}
+       \cgalParamType{floating scalar value}
+       \cgalParamDefault{`4 * average_spacing`}
+     \cgalParamNEnd
+     \cgalParamNBegin{minimum_spur_length}
+       \cgalParamDescription{(package parameter) free branches shorter than this after a junction are pruned}
+       \cgalParamType{floating scalar value}
+       \cgalParamDefault{`4 * average_spacing`}
+     \cgalParamNEnd
+     \cgalParamNBegin{minimum_line_length}
+       \cgalParamDescription{(package parameter) connected pieces (all their lines together) shorter than this are dropped}
+       \cgalParamType{floating scalar value}
+       \cgalParamDefault{`5 * average_spacing`}
+     \cgalParamNEnd
+     \cgalParamNBegin{number_of_iterations}
+       \cgalParamDescription{the number of Taubin smoothing steps (each a \f$ \lambda \f$ and a \f$ \mu \f$ pass)}
+       \cgalParamType{unsigned int}
+       \cgalParamDefault{`10`}
+     \cgalParamNEnd
+   \cgalNamedParamsEnd
+
+   \pre lengths are finite and non-negative (otherwise `std::invalid_argument` is thrown)
+
+   Complexity: \f$ O(N \log N) \f$ for \f$ N \f$ feature points (grid-based neighbour search, Kruskal).
+
+   \return the output iterator past the last line written; lines are written in a deterministic order
+           (that of their first node's first feature point)
+*/
+template <typename FeatureRange, typename OutputIterator,
+          typename NamedParameters = parameters::Default_named_parameters>
+OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIterator lines,
+                                          const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  namespace RV = Ridge_valley_3;
+  namespace RVI = Ridge_valley_3::internal;
+  typedef typename std::iterator_traits<decltype(std::begin(features))>::value_type Feature;
+  typedef typename RVI::Feature_point_traits<Feature>::Geom_traits Geom_traits;
+  typedef typename Geom_traits::FT FT;
+  typedef typename Geom_traits::Point_3 Point_3;
+  typedef typename Geom_traits::Vector_3 Vector_3;
+  const char* caller = "extract_ridge_valley_lines()";
+
+  std::vector<RVI::Line_input_point> in;
+  for (const Feature& f : features) {
+    RVI::Line_input_point q;
+    q.p = RVI::to_double_point(f.position);
+    q.n = RVI::to_double_vector(f.normal);
+    q.t = RVI::to_double_vector(f.tangent);
+    q.type = f.type == RV::Feature_type::RIDGE ? 1 : -1;
+    for (int c = 0; c < 3; ++c)
+      if (!std::isfinite(q.p[c]))
+        throw std::invalid_argument(std::string(caller) + ": a feature point has a NaN or infinite coordinate");
+    in.push_back(q);
+  }
+  // recentre, as the detection does, for precision far from the origin
+  RVI::Dvector offset = CGAL::NULL_VECTOR;
+  if (!in.empty()) {
+    double lo[3], hi[3];
+    for (int c = 0; c < 3; ++c) { lo[c] = std::numeric_limits<double>::infinity(); hi[c] = -lo[c]; }
+    for (const RVI::Line_input_point& q : in)
+      for (int c = 0; c < 3; ++c) { lo[c] = (std::min)(lo[c], q.p[c]); hi[c] = (std::max)(hi[c], q.p[c]); }
+    offset = RVI::Dvector(0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2]));
+    for (RVI::Line_input_point& q : in) q.p = q.p - offset;
+  }
+
+  auto length_parameter = [&](double value, const char* name) {
+    RVI::check_length_parameter(value, name, caller);
+    return value;
+  };
+  double rho = length_parameter(CGAL::to_double(FT(choose_parameter(
+                                  get_parameter(np, RV::internal_np::average_spacing), FT(0)))), "average_spacing");
+  if (!(rho > 0.) && in.size() >= 3) {
+    // median distance to the second nearest other feature point of the same type
+    std::vector<RVI::Dpoint> pts;
+    for (const RVI::Line_input_point& q : in) pts.push_back(q.p);
+    const RVI::Neighbor_query query(pts);
+    std::vector<double> d;
+    std::vector<std::size_t> nn;
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      query.k_nearest(pts[i], (std::min<std::size_t>)(in.size(), 12), nn);
+      int found = 0;
+      for (std::size_t j : nn)
+        if (j != i && in[j].type == in[i].type && ++found == 2) {
+          d.push_back(std::sqrt(CGAL::squared_distance(pts[i], pts[j])));
+          break;
+        }
+    }
+    if (!d.empty()) {
+      std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
+      rho = d[d.size() / 2];
+    }
+  }
+  if (!(rho > 0.)) return lines;  // fewer than 3 points, or all of them coincide: no line
+
+  RVI::Line_settings s;
+  s.spacing = rho;
+  const double merge = length_parameter(CGAL::to_double(FT(choose_parameter(
+                                          get_parameter(np, RV::internal_np::merge_distance), FT(0)))), "merge_distance");
+  const double link = length_parameter(CGAL::to_double(FT(choose_parameter(
+                                         get_parameter(np, RV::internal_np::maximum_link_length), FT(0)))), "maximum_link_length");
+  const double spur = length_parameter(CGAL::to_double(FT(choose_parameter(
+                                         get_parameter(np, RV::internal_np::minimum_spur_length), FT(0)))), "minimum_spur_length");
+  const double shortest = length_parameter(CGAL::to_double(FT(choose_parameter(
+                                             get_parameter(np, RV::internal_np::minimum_line_length), FT(0)))), "minimum_line_length");
+  s.merge_distance = merge > 0. ? merge : 0.5 * rho;
+  s.link_length = link > 0. ? link : 4. * rho;
+  s.spur_length = spur > 0. ? spur : 4. * rho;
+  s.min_line_length = shortest > 0. ? shortest : 5. * rho;
+  s.iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 10u);
+
+  RVI::Feature_graph graph(in, s);
+  std::vector<RVI::Line_result> result;
+  std::vector<RVI::Dpoint> junctions;
+  graph.extract(result, junctions);
+
+  for (const RVI::Line_result& l : result) {
+    RV::Feature_line<Geom_traits> line;
+    line.type = l.type > 0 ? RV::Feature_type::RIDGE : RV::Feature_type::VALLEY;
+    line.start_junction = l.start_junction;
+    line.end_junction = l.end_junction;
+    line.is_closed = l.closed;
+    for (std::size_t i = 0; i < l.p.size(); ++i) {
+      RV::Feature_line_node<Geom_traits> node;
+      const RVI::Dpoint w = l.p[i] + offset;
+      node.position = Point_3(FT(w.x()), FT(w.y()), FT(w.z()));
+      node.tangent = Vector_3(FT(l.t[i].x()), FT(l.t[i].y()), FT(l.t[i].z()));
+      node.normal = Vector_3(FT(l.n[i].x()), FT(l.n[i].y()), FT(l.n[i].z()));
+      node.arc_length = FT(l.s[i]);
+      line.nodes.push_back(node);
+    }
+    *lines++ = line;
+  }
+  return lines;
+}
+
+} // namespace CGAL
+
+#include <CGAL/enable_warnings.h>
+
+#endif // CGAL_EXTRACT_RIDGE_VALLEY_LINES_H

@@ -1,0 +1,823 @@
+// Tests of CGAL::detect_ridge_valley_points() against analytic ground truth:
+//  (1) the paper's surface z = 2 sin x (1 + y/10) (Fig. 5): position, type and coverage of the
+//      two feature lines, and point count versus a curvature-threshold baseline;
+//  (2) two close parallel ridges (Fig. 4 / Fig. 8): screening on versus off;
+//  (3) plane, sphere, cylinder: no feature point;
+//  (4) Gaussian noise of 0.2 rho, estimated normals: precision;
+//  (5) kernels, Sequential_tag versus Parallel_tag, named parameters, callbacks, degenerate input.
+// Ground truth comes from the surface equations only, never from the package.
+//
+// Sampling: surfaces are sampled uniformly on the surface, with a seeded uniform jitter of 10 % of
+// the step (run with the default r = 3 rho) or 30 % (run with r = 6 rho). At the default Gaussian
+// width h = rho, the MLS curvature of a 30 %-jittered cylinder has a relative noise of about 15 %
+// (4 % at 10 % jitter), more than the 10 % curvature variation across r that the sine ridge shows at
+// this density, so that combination cannot be decided at r = 3 rho (documented in the function).
+// Set RV3_DUMP_DIR=<dir> to write the clouds and their feature points as CSV files for pictures.
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Point_set_3.h>
+#include <CGAL/Random.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/detect_ridge_valley_points.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <iterator>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace RV = CGAL::Ridge_valley_3;
+namespace RV_np = CGAL::Ridge_valley_3::parameters;
+typedef CGAL::Simple_cartesian<double> Sc;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
+typedef CGAL::Exact_predicates_exact_constructions_kernel Epeck;
+
+// A check that survives Release builds: prints where it failed and makes the case fail.
+#define CHECK(cond)                                                                    \
+  do {                                                                                 \
+    if (!(cond)) {                                                                     \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": CHECK failed: " #cond << std::endl; \
+      return false;                                                                    \
+    }                                                                                  \
+  } while (false)
+
+const double PI = 3.14159265358979323846;
+
+// ------------------------------------------------------------------------------------------------
+// Samples and ground truth
+
+struct Sample { double p[3]; double n[3]; };
+
+// A straight feature line segment a + t u, t in [0, len] (|u| = 1), and its type.
+struct True_line
+{
+  double a[3], u[3], len;
+  RV::Feature_type type;
+
+  double distance(const double* q) const
+  {
+    double d[3] = {q[0] - a[0], q[1] - a[1], q[2] - a[2]};
+    double t = d[0] * u[0] + d[1] * u[1] + d[2] * u[2];
+    t = (std::max)(0., (std::min)(len, t));
+    double s = 0.;
+    for (int c = 0; c < 3; ++c) { const double e = q[c] - (a[c] + t * u[c]); s += e * e; }
+    return std::sqrt(s);
+  }
+  void point(double t, double* q) const { for (int c = 0; c < 3; ++c) q[c] = a[c] + t * u[c]; }
+};
+
+double gaussian(CGAL::Random& rnd)  // Box-Muller
+{
+  const double u1 = rnd.get_double(1e-12, 1.), u2 = rnd.get_double(0., 1.);
+  return std::sqrt(-2. * std::log(u1)) * std::cos(2. * PI * u2);
+}
+
+void set_unit(double* n, double x, double y, double z)
+{
+  const double l = std::sqrt(x * x + y * y + z * z);
+  n[0] = x / l; n[1] = y / l; n[2] = z / l;
+}
+
+// Height field z = f(x, y) on [x0, x1] x [y0, y1], jittered grid of spacing s (uniform jitter of
+// +-jitter s on each axis, seeded), with the analytic upward normal (-f_x, -f_y, 1).
+template <typename F, typename Fx, typename Fy>
+std::vector<Sample> sample_height_field(F f, Fx fx, Fy fy, double x0, double x1, double y0, double y1,
+                                        double s, double jitter, unsigned int seed)
+{
+  CGAL::Random rnd(seed);
+  std::vector<Sample> out;
+  const int nx = int(std::floor((x1 - x0) / s + 0.5)), ny = int(std::floor((y1 - y0) / s + 0.5));
+  for (int i = 0; i <= nx; ++i)
+    for (int j = 0; j <= ny; ++j) {
+      double x = x0 + i * s + rnd.get_double(-jitter, jitter) * s;
+      double y = y0 + j * s + rnd.get_double(-jitter, jitter) * s;
+      x = (std::max)(x0, (std::min)(x1, x));
+      y = (std::max)(y0, (std::min)(y1, y));
+      Sample smp;
+      smp.p[0] = x; smp.p[1] = y; smp.p[2] = f(x, y);
+      set_unit(smp.n, -fx(x, y), -fy(x, y), 1.);
+      out.push_back(smp);
+    }
+  return out;
+}
+
+// The paper's surface of Fig. 5: z = 2 sin x (1 + y/10) on [0, 2 pi] x [0, pi]; ridge at x = pi/2
+// (z = 2 (1 + y/10)), valley at x = 3 pi/2. Both lines are straight in 3D.
+// Sampled uniformly on the surface (as in the paper), then jittered: columns are equally spaced in
+// arc length along x (at the middle height factor 1 + pi/20; the flanks are steep, slope up to 2.6,
+// so a grid uniform in x would be 2.5 times sparser across them than along y), rows every s in y;
+// each sample moves by a uniform +-jitter s in both parameters. Normals are analytic.
+std::vector<Sample> sine_surface(double s, double jitter, unsigned int seed)
+{
+  CGAL::Random rnd(seed);
+  const double amp = 2. * (1. + PI / 20.);
+  const int table = 20000;  // cumulative arc length of x -> (x, amp sin x), trapezoidal rule
+  std::vector<double> arc(table + 1, 0.);
+  for (int k = 1; k <= table; ++k) {
+    const double x0 = 2. * PI * (k - 1) / table, x1 = 2. * PI * k / table;
+    const double g0 = std::sqrt(1. + amp * amp * std::cos(x0) * std::cos(x0));
+    const double g1 = std::sqrt(1. + amp * amp * std::cos(x1) * std::cos(x1));
+    arc[k] = arc[k - 1] + 0.5 * (g0 + g1) * (x1 - x0);
+  }
+  auto x_of_arc = [&](double l) {
+    l = (std::max)(0., (std::min)(arc[table], l));
+    const std::size_t k = std::size_t(std::lower_bound(arc.begin(), arc.end(), l) - arc.begin());
+    if (k == 0) return 0.;
+    const double f = (l - arc[k - 1]) / (arc[k] - arc[k - 1]);
+    return 2. * PI * (double(k - 1) + f) / table;
+  };
+  const int nx = int(std::floor(arc[table] / s + 0.5)), ny = int(std::floor(PI / s + 0.5));
+  const double sx = arc[table] / nx, sy = PI / ny;
+  std::vector<Sample> out;
+  for (int i = 0; i <= nx; ++i)
+    for (int j = 0; j <= ny; ++j) {
+      const double x = x_of_arc((i + rnd.get_double(-jitter, jitter)) * sx);
+      const double y = (std::max)(0., (std::min)(PI, (j + rnd.get_double(-jitter, jitter)) * sy));
+      const double a = 1. + y / 10.;
+      Sample smp;
+      smp.p[0] = x; smp.p[1] = y; smp.p[2] = 2. * std::sin(x) * a;
+      set_unit(smp.n, -2. * std::cos(x) * a, -0.2 * std::sin(x), 1.);
+      out.push_back(smp);
+    }
+  return out;
+}
+
+std::vector<True_line> sine_surface_lines()
+{
+  const double l = std::sqrt(1. + 0.04);
+  const True_line ridge = {{PI / 2., 0., 2.}, {0., 1. / l, 0.2 / l}, PI * l, RV::Feature_type::RIDGE};
+  const True_line valley = {{3. * PI / 2., 0., -2.}, {0., 1. / l, -0.2 / l}, PI * l, RV::Feature_type::VALLEY};
+  return {ridge, valley};
+}
+
+// rho, the package's average spacing: mean distance of a point to its 6 nearest neighbours, computed
+// here with CGAL's own kd-tree search, independently of the package.
+double spacing_of(const std::vector<Sample>& samples)
+{
+  typedef CGAL::Search_traits_3<Sc> Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Knn;
+  std::vector<Sc::Point_3> pts;
+  for (const Sample& s : samples) pts.push_back(Sc::Point_3(s.p[0], s.p[1], s.p[2]));
+  Knn::Tree tree(pts.begin(), pts.end());
+  double sum = 0.;
+  for (const Sc::Point_3& p : pts) {
+    Knn search(tree, p, 7);  // the point itself comes first, at distance 0
+    for (auto it = search.begin(); it != search.end(); ++it) sum += std::sqrt(it->second);
+  }
+  return sum / (6. * double(pts.size()));
+}
+
+// ------------------------------------------------------------------------------------------------
+// Running the function
+
+// A feature point in double, for comparisons across kernels.
+struct Fp
+{
+  double p[3], n[3], t[3], side[2][3];
+  RV::Feature_type type;
+  double strength, epd;
+  std::size_t source;
+  bool operator==(const Fp& o) const
+  {
+    for (int c = 0; c < 3; ++c)
+      if (p[c] != o.p[c] || n[c] != o.n[c] || t[c] != o.t[c] || side[0][c] != o.side[0][c] ||
+          side[1][c] != o.side[1][c])
+        return false;
+    return type == o.type && strength == o.strength && epd == o.epd && source == o.source;
+  }
+};
+
+struct Run
+{
+  std::vector<Fp> features;
+  std::vector<double> epd;   // per input point
+  std::vector<double> mean;  // MLS mean curvature per input point (curvature_map)
+};
+
+template <typename Kernel>
+Fp to_fp(const RV::Feature_point<Kernel>& f)
+{
+  Fp o;
+  o.p[0] = CGAL::to_double(f.position.x()); o.p[1] = CGAL::to_double(f.position.y()); o.p[2] = CGAL::to_double(f.position.z());
+  o.n[0] = CGAL::to_double(f.normal.x()); o.n[1] = CGAL::to_double(f.normal.y()); o.n[2] = CGAL::to_double(f.normal.z());
+  o.t[0] = CGAL::to_double(f.tangent.x()); o.t[1] = CGAL::to_double(f.tangent.y()); o.t[2] = CGAL::to_double(f.tangent.z());
+  for (int k = 0; k < 2; ++k) {
+    o.side[k][0] = CGAL::to_double(f.side_normals[k].x());
+    o.side[k][1] = CGAL::to_double(f.side_normals[k].y());
+    o.side[k][2] = CGAL::to_double(f.side_normals[k].z());
+  }
+  o.type = f.type;
+  o.strength = CGAL::to_double(f.strength);
+  o.epd = CGAL::to_double(f.epd);
+  o.source = f.source_index;
+  return o;
+}
+
+template <typename Kernel, typename Concurrency = CGAL::Sequential_tag,
+          typename ExtraNP = RV_np::Default_named_parameters>
+Run run(const std::vector<Sample>& samples, bool with_normals, const ExtraNP& extra = RV_np::default_values())
+{
+  typedef typename Kernel::Point_3 Point;
+  typedef typename Kernel::Vector_3 Vector;
+  CGAL::Point_set_3<Point> ps;
+  if (with_normals) ps.add_normal_map();
+  for (const Sample& s : samples) {
+    const Point p(s.p[0], s.p[1], s.p[2]);
+    if (with_normals) ps.insert(p, Vector(s.n[0], s.n[1], s.n[2])); else ps.insert(p);
+  }
+  auto epd = ps.template add_property_map<typename Kernel::FT>("epd", -1.).first;
+  auto curv = ps.template add_property_map<RV::Mls_curvature<Kernel> >("curvature").first;
+  std::vector<RV::Feature_point<Kernel> > found;
+  CGAL::detect_ridge_valley_points<Concurrency>(
+    ps, std::back_inserter(found),
+    RV_np::combine(RV_np::combine(ps.parameters(), extra), RV_np::epd_map(epd).curvature_map(curv)));
+  Run r;
+  for (const auto& f : found) r.features.push_back(to_fp(f));
+  for (auto i : ps) {
+    r.epd.push_back(CGAL::to_double(epd[i]));
+    r.mean.push_back(CGAL::to_double(curv[i].mean_curvature));
+  }
+  return r;
+}
+
+// ------------------------------------------------------------------------------------------------
+// Measures against the true lines
+
+// Fraction of the true lines' length (sampled every rho/4, a border band of `band` cut at both ends)
+// lying within `tol` of a point of `pts` of the line's type.
+double coverage(const True_line& line, const std::vector<const double*>& pts, double tol, double band, double step)
+{
+  int covered = 0, total = 0;
+  for (double t = band; t <= line.len - band + 1e-12; t += step) {
+    double q[3];
+    line.point(t, q);
+    ++total;
+    for (const double* p : pts) {
+      const double d2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]);
+      if (d2 <= tol * tol) { ++covered; break; }
+    }
+  }
+  return total > 0 ? double(covered) / double(total) : 0.;
+}
+
+std::vector<const double*> positions_of_type(const std::vector<Fp>& f, RV::Feature_type type)
+{
+  std::vector<const double*> out;
+  for (const Fp& x : f)
+    if (x.type == type) out.push_back(x.p);
+  return out;
+}
+
+// Fraction of feature points within `tol` of a true line of their own type.
+double precision(const std::vector<Fp>& f, const std::vector<True_line>& lines, double tol)
+{
+  if (f.empty()) return 0.;
+  std::size_t good = 0;
+  for (const Fp& x : f)
+    for (const True_line& l : lines)
+      if (l.type == x.type && l.distance(x.p) <= tol) { ++good; break; }
+  return double(good) / double(f.size());
+}
+
+double max_distance(const std::vector<Fp>& f, const std::vector<True_line>& lines, double* mean_out = nullptr)
+{
+  double worst = 0., sum = 0.;
+  for (const Fp& x : f) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const True_line& l : lines)
+      if (l.type == x.type) best = (std::min)(best, l.distance(x.p));
+    worst = (std::max)(worst, best);
+    sum += best;
+  }
+  if (mean_out) *mean_out = f.empty() ? 0. : sum / double(f.size());
+  return worst;
+}
+
+// Optional dump for pictures: RV3_DUMP_DIR=/some/dir writes <name>.csv (x,y,z,kind,value) there.
+void dump(const std::string& name, const std::vector<Sample>& samples, const Run& r)
+{
+  const char* dir = std::getenv("RV3_DUMP_DIR");
+  if (!dir) return;
+  std::ofstream out(std::string(dir) + "/" + name + ".csv");
+  out.precision(10);
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    out << samples[i].p[0] << ',' << samples[i].p[1] << ',' << samples[i].p[2] << ",0," << r.epd[i] << ','
+        << r.mean[i] << '\n';
+  for (const Fp& f : r.features)
+    out << f.p[0] << ',' << f.p[1] << ',' << f.p[2] << ',' << (f.type == RV::Feature_type::RIDGE ? 1 : 2) << ','
+        << f.epd << ',' << f.strength << '\n';
+}
+
+// ------------------------------------------------------------------------------------------------
+// (1) The paper's surface (Fig. 5)
+
+// The sine surface sampled every 0.04 along both parameters (291 x 80 samples, rho ~ 0.045; the
+// feature is about 0.6 wide at half-peak curvature, 13 rho). `jitter`: sampling jitter in sampling
+// steps; `radius_factor`: neighbor_radius in rho (0: the default 3 rho).
+bool test_sine_surface(double jitter, double radius_factor, const std::string& label)
+{
+  const std::vector<Sample> samples = sine_surface(0.04, jitter, 1);
+  const double rho = spacing_of(samples);
+  const double r = radius_factor > 0. ? radius_factor * rho : 3. * rho;
+  const std::vector<True_line> lines = sine_surface_lines();
+  const Run run_result = radius_factor > 0. ? run<Sc>(samples, true, RV_np::neighbor_radius(r)) : run<Sc>(samples, true);
+  const std::vector<Fp>& f = run_result.features;
+  dump(label, samples, run_result);
+
+  // Every feature point within rho of the true line of its type (section 3: "the potential feature
+  // points found are distributed in the rho neighborhood of the real ones"): no tolerance beyond the paper's.
+  double mean_err = 0.;
+  const double worst = max_distance(f, lines, &mean_err);
+  std::size_t n_ridge = 0, n_valley = 0;
+  for (const Fp& x : f) (x.type == RV::Feature_type::RIDGE ? n_ridge : n_valley)++;
+  // Coverage: a point of the true line (sampled every rho/4) is covered by a feature point of its
+  // type within rho. A band of r is cut at both ends of the lines, where the neighbourhoods are
+  // one-sided and the function declines to decide (border rule); the full-length value is printed.
+  const double step = rho / 4.;
+  const std::vector<const double*> ridge_pts = positions_of_type(f, RV::Feature_type::RIDGE);
+  const std::vector<const double*> valley_pts = positions_of_type(f, RV::Feature_type::VALLEY);
+  const double cov_r = coverage(lines[0], ridge_pts, rho, r, step), cov_v = coverage(lines[1], valley_pts, rho, r, step);
+  const double full_r = coverage(lines[0], ridge_pts, rho, 0., step), full_v = coverage(lines[1], valley_pts, rho, 0., step);
+  std::cout << "  " << label << ": N = " << samples.size() << ", rho = " << rho << ", r = " << r / rho
+            << " rho, features " << f.size() << " (" << n_ridge << " ridge, " << n_valley << " valley), max distance "
+            << worst / rho << " rho, mean " << mean_err / rho << " rho; coverage without border band: ridge "
+            << cov_r << " valley " << cov_v << " (full length " << full_r << ", " << full_v << ")" << std::endl;
+  CHECK(!f.empty());
+  CHECK(worst < rho);
+  CHECK(cov_r >= 0.95 && cov_v >= 0.95);
+  // epd_map agrees with the output; features are sorted by source
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    CHECK(run_result.epd[f[k].source] == f[k].epd && f[k].epd < rho);
+    CHECK(k == 0 || f[k - 1].source < f[k].source);
+  }
+  // the heat map is small near the lines and large (or infinite) far from them
+  std::size_t far = 0, far_small = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const double d = (std::min)(std::abs(samples[i].p[0] - PI / 2.), std::abs(samples[i].p[0] - 3. * PI / 2.));
+    if (d > 4. * rho) { ++far; if (run_result.epd[i] < rho) ++far_small; }
+  }
+  CHECK(far_small == 0);
+
+  // Baseline: threshold |mean curvature| (the same MLS curvature, from curvature_map); a point is a
+  // ridge (valley) candidate when c >= T (c <= -T). T is the largest threshold whose candidates, at
+  // their own positions, reach the same coverage as EPD on both lines.
+  const double target = (std::min)(cov_r, cov_v);
+  std::vector<double> thresholds;
+  for (double c : run_result.mean) thresholds.push_back(std::abs(c));
+  std::sort(thresholds.begin(), thresholds.end());
+  auto baseline = [&](double T, double& cr, double& cv) {
+    std::vector<const double*> ridge, valley;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (run_result.mean[i] >= T) ridge.push_back(samples[i].p);
+      if (run_result.mean[i] <= -T) valley.push_back(samples[i].p);
+    }
+    cr = coverage(lines[0], ridge, rho, r, step);
+    cv = coverage(lines[1], valley, rho, r, step);
+    return ridge.size() + valley.size();
+  };
+  std::size_t lo = 0, hi = thresholds.size() - 1;  // coverage is non-increasing in T
+  while (lo < hi) {
+    const std::size_t mid = (lo + hi + 1) / 2;
+    double cr, cv;
+    baseline(thresholds[mid], cr, cv);
+    if ((std::min)(cr, cv) >= target) lo = mid; else hi = mid - 1;
+  }
+  double bcr, bcv;
+  const std::size_t n_baseline = baseline(thresholds[lo], bcr, bcv);
+  std::cout << "  " << label << " baseline: T = " << thresholds[lo] << ", " << n_baseline << " points (coverage "
+            << bcr << ", " << bcv << ") versus EPD " << f.size() << std::endl;
+  CHECK((std::min)(bcr, bcv) >= target);
+  // "far fewer": EPD keeps the points within rho of a line (about 2 per row of samples), the
+  // threshold a band as wide as the strongest part of the line needs (the curvature grows with y).
+  CHECK(double(f.size()) < 0.5 * double(n_baseline));
+  return true;
+}
+
+// ------------------------------------------------------------------------------------------------
+// (2) Two close parallel ridges (Fig. 4, Fig. 8)
+
+// Two raised-cosine bumps z = a (1 - cos(2 pi x / w)) / 2 on [0, 2w] (ridges at w/2 and 3w/2, a
+// valley between them at w), flat beyond, sampled on a jittered grid of step s. The fit radius is
+// 1.1 w, so that every neighbourhood of a ridge point holds the valley and the other ridge, as in
+// Fig. 4 ("a large search radius").
+bool test_close_ridges()
+{
+  const double s = 0.025, w = 16. * s, a = 0.03, k = 2. * PI / w;
+  const double r = 1.1 * w;
+  auto height = [&](double x) { return (x > 0. && x < 2. * w) ? 0.5 * a * (1. - std::cos(k * x)) : 0.; };
+  auto slope = [&](double x) { return (x > 0. && x < 2. * w) ? 0.5 * a * k * std::sin(k * x) : 0.; };
+  const double x0 = -r, x1 = 2. * w + r, y0 = 0., y1 = 6. * w;  // the lines are checked on [r, 6w - r]
+  const std::vector<Sample> samples = sample_height_field(
+    [&](double x, double) { return height(x); }, [&](double x, double) { return slope(x); },
+    [](double, double) { return 0.; }, x0, x1, y0, y1, s, 0.1, 11);
+  const double rho = spacing_of(samples);
+  const double l = y1 - y0;
+  const True_line ridge1 = {{0.5 * w, y0, a}, {0., 1., 0.}, l, RV::Feature_type::RIDGE};
+  const True_line ridge2 = {{1.5 * w, y0, a}, {0., 1., 0.}, l, RV::Feature_type::RIDGE};
+  const std::vector<True_line> ridges = {ridge1, ridge2};
+
+  auto measure = [&](bool screening, const char* name, double& c1, double& c2, double& prec, std::size_t& count) {
+    const Run run_result = run<Sc>(samples, true, RV_np::neighbor_radius(r).neighbor_screening(screening));
+    dump(std::string("two_ridges_") + name, samples, run_result);
+    std::vector<Fp> ridge_points;
+    for (const Fp& x : run_result.features)
+      if (x.type == RV::Feature_type::RIDGE) ridge_points.push_back(x);
+    const std::vector<const double*> pts = positions_of_type(ridge_points, RV::Feature_type::RIDGE);
+    c1 = coverage(ridge1, pts, rho, r, rho / 4.);  // border band of r at the ends of the lines
+    c2 = coverage(ridge2, pts, rho, r, rho / 4.);
+    prec = precision(ridge_points, ridges, rho);
+    count = ridge_points.size();
+    double mean = 0.;
+    const double worst = max_distance(ridge_points, ridges, &mean);
+    std::cout << "  two ridges, screening " << name << ": rho = " << rho << ", r = " << r / rho << " rho, "
+              << count << " ridge points, coverage " << c1 << " / " << c2 << ", precision " << prec
+              << ", max distance " << worst / rho << " rho" << std::endl;
+  };
+  double on1, on2, on_prec, off1, off2, off_prec;
+  std::size_t on_count, off_count;
+  measure(true, "on", on1, on2, on_prec, on_count);
+  measure(false, "off", off1, off2, off_prec, off_count);
+  // with screening, each ridge is found on its own, as on an isolated bump
+  CHECK(on1 >= 0.95 && on2 >= 0.95 && on_prec == 1.);
+  // without screening, the quadric fitted across both ridges and the valley misplaces the ridge
+  // points (Fig. 8(c)): most of them lie farther than rho from both ridges, and one ridge is lost
+  CHECK(off_prec < 0.5);
+  CHECK((std::min)(off1, off2) < 0.5);
+  return true;
+}
+
+// ------------------------------------------------------------------------------------------------
+// (3) Constant curvature: no feature point
+
+// Unit sphere: Fibonacci points moved by a uniform +-jitter spacing in two tangent directions.
+std::vector<Sample> sphere(std::size_t n, double jitter, unsigned int seed)
+{
+  CGAL::Random rnd(seed);
+  const double golden = PI * (3. - std::sqrt(5.)), spacing = std::sqrt(4. * PI / double(n));
+  std::vector<Sample> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double z = 1. - 2. * (double(i) + 0.5) / double(n), rr = std::sqrt(1. - z * z);
+    Sc::Vector_3 v(rr * std::cos(golden * double(i)), rr * std::sin(golden * double(i)), z);
+    Sc::Vector_3 t1 = CGAL::cross_product(v, Sc::Vector_3(0.3, 0.5, 0.7));
+    t1 = t1 / std::sqrt(t1.squared_length());
+    const Sc::Vector_3 t2 = CGAL::cross_product(v, t1);
+    v = v + rnd.get_double(-jitter, jitter) * spacing * t1 + rnd.get_double(-jitter, jitter) * spacing * t2;
+    v = v / std::sqrt(v.squared_length());
+    Sample smp;
+    for (int c = 0; c < 3; ++c) smp.p[c] = smp.n[c] = v[c];
+    out.push_back(smp);
+  }
+  return out;
+}
+
+// Cylinder of radius 1 and height 3 (open borders at z = 0 and 3), jittered grid of step s.
+std::vector<Sample> cylinder(double s, double jitter, unsigned int seed)
+{
+  CGAL::Random rnd(seed);
+  const int na = int(2. * PI / s), nz = int(3. / s);
+  std::vector<Sample> out;
+  for (int i = 0; i < na; ++i)
+    for (int j = 0; j <= nz; ++j) {
+      const double t = (i + rnd.get_double(-jitter, jitter)) * 2. * PI / na;
+      const double z = (std::max)(0., (std::min)(3., (j + rnd.get_double(-jitter, jitter)) * s));
+      Sample smp;
+      smp.p[0] = std::cos(t); smp.p[1] = std::sin(t); smp.p[2] = z;
+      smp.n[0] = std::cos(t); smp.n[1] = std::sin(t); smp.n[2] = 0.;
+      out.push_back(smp);
+    }
+  return out;
+}
+
+bool test_constant_curvature()
+{
+  // the same jitter and neighbourhood settings as the two runs of the sine surface
+  const double settings[2][2] = {{0.1, 0.}, {0.3, 6.}};  // {jitter, radius factor (0: default)}
+  for (const auto& setting : settings) {
+    const double jitter = setting[0], factor = setting[1];
+    const std::vector<Sample> plane = sample_height_field(
+      [](double x, double y) { return 0.3 * x - 0.2 * y; }, [](double, double) { return 0.3; },
+      [](double, double) { return -0.2; }, 0., 2., 0., 2., 0.04, jitter, 21);
+    const std::vector<Sample> surfaces[3] = {plane, sphere(8000, jitter, 22), cylinder(0.04, jitter, 23)};
+    const char* names[3] = {"plane", "sphere", "cylinder"};
+    for (int k = 0; k < 3; ++k) {
+      const double rho = spacing_of(surfaces[k]);
+      const Run run_result = factor > 0. ? run<Sc>(surfaces[k], true, RV_np::neighbor_radius(factor * rho))
+                                         : run<Sc>(surfaces[k], true);
+      std::size_t finite = 0;
+      for (double e : run_result.epd) finite += std::isfinite(e) ? 1 : 0;
+      std::cout << "  " << names[k] << " (jitter " << jitter << ", r = " << (factor > 0. ? factor : 3.)
+                << " rho): " << surfaces[k].size() << " points, " << run_result.features.size()
+                << " feature points, " << finite << " finite EPD values" << std::endl;
+      CHECK(run_result.features.empty());
+    }
+  }
+  return true;
+}
+
+// ------------------------------------------------------------------------------------------------
+// (4) Noise
+
+bool test_noise()
+{
+  // Gaussian noise of standard deviation 0.2 rho on each coordinate of the (jitter 0.1) sine
+  // surface; no normals: estimated within normal_radius = 6 rho. rho is the clean spacing.
+  const std::vector<Sample> clean = sine_surface(0.04, 0.1, 1);
+  const double rho = spacing_of(clean);
+  CGAL::Random rnd(31);
+  std::vector<Sample> noisy = clean;
+  for (Sample& smp : noisy)
+    for (int c = 0; c < 3; ++c) smp.p[c] += 0.2 * rho * gaussian(rnd);
+  const std::vector<True_line> lines = sine_surface_lines();
+  const double factors[2] = {3., 9.};
+  double prec[2], cov[2];
+  for (int k = 0; k < 2; ++k) {
+    const double r = factors[k] * rho;
+    const Run run_result =
+      run<Sc>(noisy, false, RV_np::normal_radius(6. * rho).neighbor_radius(r).average_spacing(rho));
+    dump(k == 0 ? "noise_r3" : "noise_r9", noisy, run_result);
+    const std::vector<Fp>& f = run_result.features;
+    prec[k] = precision(f, lines, rho);
+    cov[k] = (std::min)(coverage(lines[0], positions_of_type(f, RV::Feature_type::RIDGE), rho, r, rho / 4.),
+                        coverage(lines[1], positions_of_type(f, RV::Feature_type::VALLEY), rho, r, rho / 4.));
+    double mean = 0.;
+    max_distance(f, lines, &mean);
+    std::cout << "  noise 0.2 rho, normal radius 6 rho, r = " << factors[k] << " rho: " << f.size()
+              << " feature points, precision " << prec[k] << " (within rho of the right line), coverage " << cov[k]
+              << ", mean distance " << mean / rho << " rho" << std::endl;
+  }
+  // At the default r = 3 rho (Gaussian width h = rho) the MLS curvature of a 0.2 rho noise is
+  // larger than the ridge's own curvature; the significance rules then keep (almost) nothing, which
+  // is the right answer at that scale. A wider fit (r = 9 rho, h = 3 rho) resolves the lines.
+  CHECK(prec[1] >= 0.9);
+  CHECK(cov[1] >= 0.9);
+  return true;
+}
+
+// ------------------------------------------------------------------------------------------------
+// (5) Kernels, concurrency, attributes, parameters, bad input
+
+bool same(const Run& a, const Run& b)
+{
+  if (!(a.features.size() == b.features.size() && a.epd.size() == b.epd.size())) return false;
+  for (std::size_t i = 0; i < a.features.size(); ++i)
+    if (!(a.features[i] == b.features[i])) return false;
+  for (std::size_t i = 0; i < a.epd.size(); ++i)
+    if (!(a.epd[i] == b.epd[i] || (std::isinf(a.epd[i]) && std::isinf(b.epd[i])))) return false;
+  return true;
+}
+
+bool test_kernels_and_concurrency()
+{
+  // a small cloud (step 0.1: 3.7k points) for Epeck; every kernel goes through the same double
+  // computation, so the results must be identical, not just close
+  const std::vector<Sample> small = sine_surface(0.1, 0.1, 3);
+  const Run sc = run<Sc>(small, true);
+  const Run epick = run<Epick>(small, true);
+  const Run epeck = run<Epeck>(small, true);
+  CHECK(!sc.features.empty());
+  CHECK(same(sc, epick));
+  std::cout << "  Simple_cartesian<double>: " << sc.features.size() << " feature points: OK" << std::endl;
+  std::cout << "  Epick: identical: OK" << std::endl;
+  // Epeck's FT has no infinity: points without a peak get the largest double
+  for (std::size_t i = 0; i < sc.epd.size(); ++i)
+    CHECK(std::isinf(sc.epd[i]) ? epeck.epd[i] == (std::numeric_limits<double>::max)() : epeck.epd[i] == sc.epd[i]);
+  Run epeck_inf = epeck;
+  for (double& e : epeck_inf.epd)
+    if (e == (std::numeric_limits<double>::max)()) e = std::numeric_limits<double>::infinity();
+  CHECK(same(sc, epeck_inf));
+  std::cout << "  Epeck: identical: OK" << std::endl;
+
+#ifdef CGAL_LINKED_WITH_TBB
+  const std::vector<Sample> big = sine_surface(0.04, 0.1, 1);
+  CHECK(same(run<Sc, CGAL::Sequential_tag>(big, true), run<Sc, CGAL::Parallel_tag>(big, true)));
+  // estimated normals too (jet fitting and orientation run in the same call)
+  CHECK(same(run<Sc, CGAL::Sequential_tag>(small, false), run<Sc, CGAL::Parallel_tag>(small, false)));
+  std::cout << "  Sequential_tag and Parallel_tag: identical: OK" << std::endl;
+#endif
+  return true;
+}
+
+// The attributes of each feature point against the analytic surface.
+bool test_attributes()
+{
+  const std::vector<Sample> samples = sine_surface(0.04, 0.1, 1);
+  const double rho = spacing_of(samples);
+  const Run run_result = run<Sc>(samples, true);
+  double worst_normal = 0., worst_tangent = 0., worst_strength = 0., mean_strength = 0.;
+  for (const Fp& f : run_result.features) {
+    const double sign = f.type == RV::Feature_type::RIDGE ? 1. : -1.;
+    const double y = f.p[1], a = 2. * (1. + y / 10.);
+    // at x = pi/2 (3 pi/2): z = +-a, grad z = (0, +-0.2), upward normal (0, -+0.2, 1), line direction (0, 1, +-0.2)
+    double n[3], t[3];
+    set_unit(n, 0., -sign * 0.2, 1.);
+    set_unit(t, 0., 1., sign * 0.2);
+    const double ln = std::sqrt(f.n[0] * f.n[0] + f.n[1] * f.n[1] + f.n[2] * f.n[2]);
+    const double lt = std::sqrt(f.t[0] * f.t[0] + f.t[1] * f.t[1] + f.t[2] * f.t[2]);
+    CHECK(std::abs(ln - 1.) < 1e-12 && std::abs(lt - 1.) < 1e-12);
+    CHECK(std::abs(f.n[0] * f.t[0] + f.n[1] * f.t[1] + f.n[2] * f.t[2]) < 1e-12);
+    const double cn = (std::min)(1., f.n[0] * n[0] + f.n[1] * n[1] + f.n[2] * n[2]);
+    const double ct = (std::min)(1., std::abs(f.t[0] * t[0] + f.t[1] * t[1] + f.t[2] * t[2]));
+    worst_normal = (std::max)(worst_normal, std::acos(cn) * 180. / PI);
+    // twofold normal: across = normal x tangent; on a ridge the side normals lean away from the
+    // line (side 1 towards +across), on a valley towards it
+    const double across[3] = {f.n[1] * f.t[2] - f.n[2] * f.t[1], f.n[2] * f.t[0] - f.n[0] * f.t[2],
+                              f.n[0] * f.t[1] - f.n[1] * f.t[0]};
+    const double lean0 = f.side[0][0] * across[0] + f.side[0][1] * across[1] + f.side[0][2] * across[2];
+    const double lean1 = f.side[1][0] * across[0] + f.side[1][1] * across[1] + f.side[1][2] * across[2];
+    CHECK(sign * lean1 > 0. && sign * lean0 < 0.);
+    worst_tangent = (std::max)(worst_tangent, std::acos(ct) * 180. / PI);
+    // true mean curvature on the line: a / (2 sqrt(1.04)) (f_x = f_xy = f_yy = 0, f_y = +-0.2, f_xx = -+a)
+    const double h = a / (2. * std::sqrt(1.04));
+    const double e = std::abs(f.strength - h) / h;
+    worst_strength = (std::max)(worst_strength, e);
+    mean_strength += e / double(run_result.features.size());
+  }
+  std::cout << "  attributes (sine, jitter 0.1, r = 3 rho): worst normal angle " << worst_normal
+            << " deg, worst tangent angle " << worst_tangent << " deg, strength error mean " << mean_strength
+            << " worst " << worst_strength << std::endl;
+  CHECK(!run_result.features.empty());
+  // Normals come from the height quadric fitted over r = 3 rho, tangents from the MLS principal
+  // directions, which the 4 % curvature noise of this sampling (jitter 0.1) tilts by a few degrees:
+  // 5 and 10 degrees. The strength is the fitted peak of that noisy MLS curvature: 5 % on average,
+  // 20 % at worst (about 5 standard deviations of the curvature noise at the ridge).
+  CHECK(worst_normal < 5. && worst_tangent < 10.);
+  CHECK(mean_strength < 0.05 && worst_strength < 0.2);
+  (void)rho;
+  return true;
+}
+
+// A writable map that counts its writes.
+struct Counting_map
+{
+  typedef Sc::Point_3 key_type;
+  typedef double value_type;
+  typedef double reference;
+  typedef boost::writable_property_map_tag category;
+  std::size_t* count;
+  friend void put(const Counting_map& m, const key_type&, double) { ++*m.count; }
+};
+
+// Output maps keyed by the elements of a std::vector, written by position (the function passes
+// references to the range's elements).
+typedef std::pair<Sc::Point_3, Sc::Vector_3> PN;
+template <typename Value>
+struct By_address_map
+{
+  typedef PN key_type;
+  typedef Value value_type;
+  typedef Value reference;
+  typedef boost::writable_property_map_tag category;
+  const PN* base;
+  std::vector<Value>* out;
+  friend void put(const By_address_map& m, const PN& k, const Value& v) { (*m.out)[std::size_t(&k - m.base)] = v; }
+};
+
+bool test_parameters_and_bad_input()
+{
+  typedef Sc::Point_3 Point;
+  const std::vector<Sample> samples = sine_surface(0.1, 0.1, 3);
+  const double rho = spacing_of(samples);
+  const Run all = run<Sc>(samples, true);
+
+  // a smaller epd_threshold keeps exactly the feature points whose EPD is below it
+  const Run strict = run<Sc>(samples, true, RV_np::epd_threshold(0.5 * rho));
+  std::size_t expected = 0;
+  for (const Fp& f : all.features) expected += f.epd < 0.5 * rho ? 1 : 0;
+  CHECK(strict.features.size() == expected && expected > 0 && expected < all.features.size());
+  for (const Fp& f : strict.features) CHECK(f.epd < 0.5 * rho);
+
+  // every parameter, package names first or CGAL names first: same result as the Point_set_3 run
+  {
+    std::vector<PN> pn;
+    for (const Sample& smp : samples)
+      pn.push_back(PN(Sc::Point_3(smp.p[0], smp.p[1], smp.p[2]), Sc::Vector_3(smp.n[0], smp.n[1], smp.n[2])));
+    std::vector<double> epd1(pn.size()), epd2(pn.size());
+    std::vector<RV::Mls_curvature<Sc> > curv1(pn.size()), curv2(pn.size());
+    std::size_t calls = 0;
+    const std::function<bool(double)> cb = [&](double) { ++calls; return true; };
+    std::vector<RV::Feature_point<Sc> > out1, out2;
+    CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(
+      pn, std::back_inserter(out1),
+      RV_np::epd_threshold(rho).neighbor_screening(true).average_spacing(rho).gaussian_width(rho)
+        .normal_radius(3. * rho).epd_map(By_address_map<double>{pn.data(), &epd1})
+        .curvature_map(By_address_map<RV::Mls_curvature<Sc> >{pn.data(), &curv1})
+        .point_map(CGAL::First_of_pair_property_map<PN>()).normal_map(CGAL::Second_of_pair_property_map<PN>())
+        .neighbor_radius(3. * rho).callback(cb).geom_traits(Sc()));
+    CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(
+      pn, std::back_inserter(out2),
+      RV_np::point_map(CGAL::First_of_pair_property_map<PN>()).normal_map(CGAL::Second_of_pair_property_map<PN>())
+        .neighbor_radius(3. * rho).callback(cb).geom_traits(Sc())
+        .epd_threshold(rho).neighbor_screening(true).average_spacing(rho).gaussian_width(rho)
+        .normal_radius(3. * rho).epd_map(By_address_map<double>{pn.data(), &epd2})
+        .curvature_map(By_address_map<RV::Mls_curvature<Sc> >{pn.data(), &curv2}));
+    const Run reference = run<Sc>(samples, true, RV_np::average_spacing(rho));
+    CHECK(out1.size() == reference.features.size() && out2.size() == reference.features.size());
+    for (std::size_t k = 0; k < out1.size(); ++k)
+      CHECK(to_fp(out1[k]) == reference.features[k] && to_fp(out2[k]) == reference.features[k]);
+    for (std::size_t i = 0; i < pn.size(); ++i) {
+      CHECK(epd1[i] == reference.epd[i] || (std::isinf(epd1[i]) && std::isinf(reference.epd[i])));
+      CHECK(epd2[i] == epd1[i] || (std::isinf(epd1[i]) && std::isinf(epd2[i])));
+      CHECK(curv1[i].mean_curvature == reference.mean[i] && curv2[i].mean_curvature == reference.mean[i]);
+    }
+    CHECK(calls > 0);
+    std::cout << "  every named parameter, both orders: OK" << std::endl;
+  }
+
+  // unoriented normals: flip half of them at random; the lines stay where they are, the type of a
+  // feature point is then relative to its source's normal (a ridge seen from below is a valley)
+  {
+    std::vector<Sample> flipped = samples;
+    std::vector<char> is_flipped(samples.size(), 0);
+    CGAL::Random rnd(41);
+    for (std::size_t i = 0; i < flipped.size(); ++i)
+      if (rnd.get_bool()) {
+        is_flipped[i] = 1;
+        for (int c = 0; c < 3; ++c) flipped[i].n[c] = -flipped[i].n[c];
+      }
+    const Run r = run<Sc>(flipped, true);
+    const std::vector<True_line> lines = sine_surface_lines();
+    CHECK(r.features.size() >= all.features.size() / 2);
+    for (Fp f : r.features) {
+      if (is_flipped[f.source])
+        f.type = f.type == RV::Feature_type::RIDGE ? RV::Feature_type::VALLEY : RV::Feature_type::RIDGE;
+      std::vector<Fp> one(1, f);
+      CHECK(max_distance(one, lines) < rho);
+    }
+    std::cout << "  unoriented normals: " << r.features.size() << " feature points (oriented: " << all.features.size()
+              << "), all on the right line: OK" << std::endl;
+  }
+
+  // callback: progress reaches 1; interrupting leaves the output and the maps untouched
+  {
+    std::vector<Point> pts;
+    for (const Sample& smp : samples) pts.push_back(Point(smp.p[0], smp.p[1], smp.p[2]));
+    double last = -1.;
+    bool monotone = true;
+    std::vector<RV::Feature_point<Sc> > out;
+    CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(
+      pts, std::back_inserter(out), RV_np::callback([&](double x) { monotone = monotone && x >= last; last = x; return true; }));
+    CHECK(monotone && last == 1.);
+    CHECK(!out.empty());  // defaults only, estimated normals
+    std::size_t writes = 0;
+    std::vector<RV::Feature_point<Sc> > none;
+    CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(
+      pts, std::back_inserter(none), RV_np::callback([](double x) { return x < 0.6; }).epd_map(Counting_map{&writes}));
+    CHECK(none.empty() && writes == 0);
+    CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(pts, std::back_inserter(none), RV_np::epd_map(Counting_map{&writes}));
+    CHECK(writes == pts.size());
+  }
+
+  // degenerate clouds never crash and give no feature point
+  {
+    std::vector<std::vector<Point> > clouds(4);
+    clouds[0].push_back(Point(0., 0., 0.));
+    for (int i = 0; i < 5; ++i) clouds[1].push_back(Point(i, i * i, 0.));
+    for (int i = 0; i < 40; ++i) clouds[2].push_back(Point(0.1 * i, 0.2 * i, 0.3 * i));  // collinear
+    for (int i = 0; i < 50; ++i) clouds[3].push_back(Point(1., 2., 3.));                 // one point, repeated
+    for (const std::vector<Point>& c : clouds) {
+      std::vector<RV::Feature_point<Sc> > out;
+      CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(c, std::back_inserter(out));
+      CHECK(out.empty());
+    }
+    std::vector<Point> empty;
+    std::vector<RV::Feature_point<Sc> > out;
+    bool thrown = false;
+    try { CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(empty, std::back_inserter(out)); }
+    catch (const std::invalid_argument&) { thrown = true; }
+    CHECK(thrown);
+    thrown = false;
+    try {
+      CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(clouds[2], std::back_inserter(out), RV_np::epd_threshold(-1.));
+    } catch (const std::invalid_argument&) { thrown = true; }
+    CHECK(thrown);
+    std::cout << "  degenerate and bad input: OK" << std::endl;
+  }
+  return true;
+}
+
+// ------------------------------------------------------------------------------------------------
+
+int main()
+{
+  bool ok = true;
+  ok = test_sine_surface(0.1, 0., "sine_j01") && ok;
+  ok = test_sine_surface(0.3, 6., "sine_j03_r6") && ok;
+  ok = test_close_ridges() && ok;
+  ok = test_constant_curvature() && ok;
+  ok = test_noise() && ok;
+  ok = test_kernels_and_concurrency() && ok;
+  ok = test_attributes() && ok;
+  ok = test_parameters_and_bad_input() && ok;
+  std::cout << (ok ? "OK" : "FAILED") << std::endl;
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}

@@ -1,0 +1,488 @@
+// Tests of CGAL::extract_ridge_valley_lines() against analytic ground truth:
+//  (1) synthetic feature points: a Y junction with a spur and an isolated pair, next to a valley
+//      line; ridges and valleys are never joined, spurs and isolated points disappear; kernels,
+//      input order, bad input;
+//  (2) the paper's sine surface (Fig. 5): detection + extraction give one ridge and one valley line,
+//      on the true lines, covering them, with correct tangents, normals and arc lengths;
+//  (3) a box with slightly rounded edges: 12 lines meeting three by three at 8 junctions, each on
+//      its true edge, the junctions at the true corners.
+// Ground truth comes from the surface equations only, never from the package.
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Random.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/detect_ridge_valley_points.h>
+#include <CGAL/extract_ridge_valley_lines.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <iterator>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace RV = CGAL::Ridge_valley_3;
+namespace RV_np = CGAL::Ridge_valley_3::parameters;
+typedef CGAL::Simple_cartesian<double> Sc;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
+typedef CGAL::Exact_predicates_exact_constructions_kernel Epeck;
+typedef Sc::Point_3 Point;
+typedef Sc::Vector_3 Vector;
+typedef std::pair<Point, Vector> PN;
+
+// A check that survives Release builds: prints where it failed and makes the case fail.
+#define CHECK(cond)                                                                    \
+  do {                                                                                 \
+    if (!(cond)) {                                                                     \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": CHECK failed: " #cond << std::endl; \
+      return false;                                                                    \
+    }                                                                                  \
+  } while (false)
+
+const double PI = 3.14159265358979323846;
+
+// ------------------------------------------------------------------------------------------------
+// Ground truth helpers
+
+// A straight segment a + t u, t in [0, len] (|u| = 1).
+struct Segment_truth
+{
+  Point a;
+  Vector u;
+  double len;
+  double distance(const Point& q) const
+  {
+    const double t = (std::max)(0., (std::min)(len, (q - a) * u));
+    return std::sqrt(CGAL::squared_distance(q, a + t * u));
+  }
+  Point at(double t) const { return a + t * u; }
+};
+
+Vector unit(const Vector& v) { return v / std::sqrt(v.squared_length()); }
+
+// rho as the package defines it: mean distance to the 6 nearest other points (CGAL's kd-tree).
+double spacing_of(const std::vector<PN>& pts)
+{
+  typedef CGAL::Search_traits_3<Sc> Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Knn;
+  std::vector<Point> p;
+  for (const PN& x : pts) p.push_back(x.first);
+  Knn::Tree tree(p.begin(), p.end());
+  double sum = 0.;
+  for (const Point& q : p) {
+    Knn search(tree, q, 7);
+    for (auto it = search.begin(); it != search.end(); ++it) sum += std::sqrt(it->second);
+  }
+  return sum / (6. * double(p.size()));
+}
+
+std::vector<RV::Feature_point<Sc> > detect(const std::vector<PN>& pts)
+{
+  std::vector<RV::Feature_point<Sc> > f;
+  CGAL::detect_ridge_valley_points<CGAL::Parallel_if_available_tag>(
+    pts, std::back_inserter(f),
+    RV_np::point_map(CGAL::First_of_pair_property_map<PN>()).normal_map(CGAL::Second_of_pair_property_map<PN>()));
+  return f;
+}
+
+// unit tangents and normals, orthogonal; arc length = cumulative polyline length, increasing
+template <typename K>
+bool basic_invariants(const RV::Feature_line<K>& l)
+{
+  CHECK(l.nodes.size() >= 2);
+  double s = 0.;
+  for (std::size_t i = 0; i < l.nodes.size(); ++i) {
+    const auto& nd = l.nodes[i];
+    const double lt = CGAL::to_double(nd.tangent.squared_length()), ln = CGAL::to_double(nd.normal.squared_length());
+    CHECK(std::abs(lt - 1.) < 1e-9 && std::abs(ln - 1.) < 1e-9);
+    CHECK(std::abs(CGAL::to_double(nd.tangent * nd.normal)) < 1e-9);
+    if (i > 0) s += std::sqrt(CGAL::to_double(CGAL::squared_distance(l.nodes[i - 1].position, nd.position)));
+    CHECK(std::abs(CGAL::to_double(nd.arc_length) - s) <= 1e-9 * (1. + s));
+    if (i > 0) CHECK(nd.arc_length > l.nodes[i - 1].arc_length);
+  }
+  return true;
+}
+
+// ------------------------------------------------------------------------------------------------
+// (1) Synthetic feature points: junction, spur, isolated points, ridge next to valley
+
+template <typename K>
+RV::Feature_point<K> make_feature(const Point& p, const Vector& t, RV::Feature_type type)
+{
+  typedef typename K::Point_3 KP;
+  typedef typename K::Vector_3 KV;
+  RV::Feature_point<K> f;
+  f.position = KP(p.x(), p.y(), p.z());
+  f.tangent = KV(t.x(), t.y(), t.z());
+  f.normal = KV(0., 0., 1.);
+  f.type = type;
+  f.side_normals[0] = f.side_normals[1] = f.normal;
+  return f;
+}
+
+template <typename K>
+std::vector<RV::Feature_point<K> > synthetic(double rho, unsigned int seed, std::vector<Segment_truth>& branches,
+                                             Segment_truth& valley)
+{
+  CGAL::Random rnd(seed);
+  std::vector<RV::Feature_point<K> > f;
+  // three ridge branches of length 30 rho from the origin, at 0, 120 and 230 degrees, two feature
+  // points per rho/2 step with lateral noise 0.1 rho (denser than a detection)
+  const double angles[3] = {0., 2. * PI / 3., 230. * PI / 180.};
+  branches.clear();
+  for (double a : angles) {
+    const Vector d(std::cos(a), std::sin(a), 0.), side(-std::sin(a), std::cos(a), 0.);
+    branches.push_back(Segment_truth{Point(0., 0., 0.), d, 30. * rho});
+    for (double t = 0.5 * rho; t <= 30. * rho; t += 0.5 * rho)
+      for (int k = 0; k < 2; ++k)
+        f.push_back(make_feature<K>(Point(0., 0., 0.) + t * d + rnd.get_double(-0.1, 0.1) * rho * side, d,
+                                    RV::Feature_type::RIDGE));
+  }
+  // a spur of 2.5 rho leaving branch 0 at 15 rho, at right angle
+  for (double t = 0.5 * rho; t <= 2.5 * rho; t += 0.5 * rho)
+    f.push_back(make_feature<K>(Point(15. * rho, t, 0.), Vector(0., 1., 0.), RV::Feature_type::RIDGE));
+  // an isolated pair far away
+  f.push_back(make_feature<K>(Point(100. * rho, 100. * rho, 0.), Vector(1., 0., 0.), RV::Feature_type::RIDGE));
+  f.push_back(make_feature<K>(Point(100.5 * rho, 100. * rho, 0.), Vector(1., 0., 0.), RV::Feature_type::RIDGE));
+  // a valley line parallel to branch 0 at 1.5 rho (closer than the link length)
+  valley = Segment_truth{Point(5. * rho, -1.5 * rho, 0.), Vector(1., 0., 0.), 20. * rho};
+  for (double t = 0.; t <= 20. * rho; t += 0.5 * rho)
+    f.push_back(make_feature<K>(valley.at(t), Vector(1., 0., 0.), RV::Feature_type::VALLEY));
+  return f;
+}
+
+bool test_synthetic()
+{
+  const double rho = 0.01;
+  std::vector<Segment_truth> branches;
+  Segment_truth valley;
+  const std::vector<RV::Feature_point<Sc> > f = synthetic<Sc>(rho, 7, branches, valley);
+  std::vector<RV::Feature_line<Sc> > lines;
+  CGAL::extract_ridge_valley_lines(f, std::back_inserter(lines), RV_np::average_spacing(rho));
+  int ridges = 0, valleys = 0;
+  std::map<std::size_t, int> degree;
+  for (const auto& line : lines) {
+    CHECK(basic_invariants(line));
+    if (line.type == RV::Feature_type::VALLEY) {
+      ++valleys;
+      for (const auto& nd : line.nodes) CHECK(valley.distance(nd.position) < 0.5 * rho);  // never pulled to the ridge
+      CHECK(line.start_junction == RV::Feature_line<Sc>::no_junction &&
+            line.end_junction == RV::Feature_line<Sc>::no_junction);
+      continue;
+    }
+    ++ridges;
+    // each ridge line follows one branch (nodes within 0.5 rho: the lateral noise is 0.1 rho)
+    for (const auto& nd : line.nodes) {
+      double d = std::numeric_limits<double>::infinity();
+      for (const Segment_truth& b : branches) d = (std::min)(d, b.distance(nd.position));
+      CHECK(d < 0.5 * rho);
+    }
+    if (line.start_junction != RV::Feature_line<Sc>::no_junction) ++degree[line.start_junction];
+    if (line.end_junction != RV::Feature_line<Sc>::no_junction) ++degree[line.end_junction];
+  }
+  std::cout << "  synthetic: " << f.size() << " feature points -> " << ridges << " ridge lines, " << valleys
+            << " valley line(s), " << degree.size() << " junction(s)" << std::endl;
+  // the spur is pruned (else 4 or 5 ridge lines), the isolated pair dropped, the valley kept apart
+  CHECK(ridges == 3 && valleys == 1);
+  CHECK(degree.size() == 1 && degree.begin()->second == 3);
+
+  // the same input through Epick and Epeck gives the same lines
+  {
+    std::vector<Segment_truth> b2;
+    Segment_truth v2;
+    const std::vector<RV::Feature_point<Epeck> > fe = synthetic<Epeck>(rho, 7, b2, v2);
+    std::vector<RV::Feature_line<Epeck> > le;
+    CGAL::extract_ridge_valley_lines(fe, std::back_inserter(le), RV_np::average_spacing(rho));
+    CHECK(le.size() == lines.size());
+    for (std::size_t k = 0; k < le.size(); ++k) {
+      CHECK(le[k].nodes.size() == lines[k].nodes.size() && le[k].type == lines[k].type);
+      for (std::size_t i = 0; i < le[k].nodes.size(); ++i)
+        CHECK(CGAL::to_double(le[k].nodes[i].position.x()) == lines[k].nodes[i].position.x() &&
+              CGAL::to_double(le[k].nodes[i].position.y()) == lines[k].nodes[i].position.y());
+    }
+    const std::vector<RV::Feature_point<Epick> > fi = synthetic<Epick>(rho, 7, b2, v2);
+    std::vector<RV::Feature_line<Epick> > li;
+    CGAL::extract_ridge_valley_lines(fi, std::back_inserter(li), RV_np::average_spacing(rho));
+    CHECK(li.size() == lines.size());
+    std::cout << "  Epick, Epeck: identical lines: OK" << std::endl;
+  }
+
+  // reversed input order: the same topology
+  {
+    std::vector<RV::Feature_point<Sc> > rev(f.rbegin(), f.rend());
+    std::vector<RV::Feature_line<Sc> > l3;
+    CGAL::extract_ridge_valley_lines(rev, std::back_inserter(l3), RV_np::average_spacing(rho));
+    int r3 = 0, v3 = 0;
+    for (const auto& line : l3) (line.type == RV::Feature_type::RIDGE ? r3 : v3)++;
+    CHECK(r3 == 3 && v3 == 1);
+  }
+
+  // bad and degenerate input
+  {
+    std::vector<RV::Feature_point<Sc> > none;
+    std::vector<RV::Feature_line<Sc> > out;
+    CGAL::extract_ridge_valley_lines(none, std::back_inserter(out));
+    CHECK(out.empty());
+    std::vector<RV::Feature_point<Sc> > one(1, f.front());
+    CGAL::extract_ridge_valley_lines(one, std::back_inserter(out), RV_np::average_spacing(rho));
+    CHECK(out.empty());
+    std::vector<RV::Feature_point<Sc> > same(10, f.front());  // all at one place
+    CGAL::extract_ridge_valley_lines(same, std::back_inserter(out));
+    CHECK(out.empty());
+    bool thrown = false;
+    try { CGAL::extract_ridge_valley_lines(f, std::back_inserter(out), RV_np::maximum_link_length(-1.)); }
+    catch (const std::invalid_argument&) { thrown = true; }
+    CHECK(thrown);
+    std::cout << "  degenerate and bad input: OK" << std::endl;
+  }
+  return true;
+}
+
+// ------------------------------------------------------------------------------------------------
+// (2) The sine surface
+
+// z = 2 sin x (1 + y/10), sampled uniformly on the surface (columns equally spaced in arc length
+// along x), step s, jitter +-0.1 s, analytic normals (as in test_detect_ridge_valley_points.cpp).
+std::vector<PN> sine_surface(double s, unsigned int seed)
+{
+  CGAL::Random rnd(seed);
+  const double amp = 2. * (1. + PI / 20.), jitter = 0.1;
+  const int table = 20000;
+  std::vector<double> arc(table + 1, 0.);
+  for (int k = 1; k <= table; ++k) {
+    const double x0 = 2. * PI * (k - 1) / table, x1 = 2. * PI * k / table;
+    arc[k] = arc[k - 1] + 0.5 * (std::sqrt(1. + amp * amp * std::cos(x0) * std::cos(x0)) +
+                                 std::sqrt(1. + amp * amp * std::cos(x1) * std::cos(x1))) * (x1 - x0);
+  }
+  auto x_of_arc = [&](double l) {
+    l = (std::max)(0., (std::min)(arc[table], l));
+    const std::size_t k = std::size_t(std::lower_bound(arc.begin(), arc.end(), l) - arc.begin());
+    if (k == 0) return 0.;
+    return 2. * PI * (double(k - 1) + (l - arc[k - 1]) / (arc[k] - arc[k - 1])) / table;
+  };
+  const int nx = int(std::floor(arc[table] / s + 0.5)), ny = int(std::floor(PI / s + 0.5));
+  std::vector<PN> out;
+  for (int i = 0; i <= nx; ++i)
+    for (int j = 0; j <= ny; ++j) {
+      const double x = x_of_arc((i + rnd.get_double(-jitter, jitter)) * arc[table] / nx);
+      const double y = (std::max)(0., (std::min)(PI, (j + rnd.get_double(-jitter, jitter)) * PI / ny));
+      const double a = 1. + y / 10.;
+      out.push_back(PN(Point(x, y, 2. * std::sin(x) * a), unit(Vector(-2. * std::cos(x) * a, -0.2 * std::sin(x), 1.))));
+    }
+  return out;
+}
+
+bool test_sine_surface()
+{
+  const std::vector<PN> pts = sine_surface(0.04, 1);
+  const double rho = spacing_of(pts), r = 3. * rho;
+  const std::vector<RV::Feature_point<Sc> > features = detect(pts);
+  std::vector<RV::Feature_line<Sc> > lines;
+  CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines), RV_np::average_spacing(rho));
+  const double l = std::sqrt(1.04);
+  const Segment_truth ridge = {Point(PI / 2., 0., 2.), Vector(0., 1. / l, 0.2 / l), PI * l};
+  const Segment_truth valley = {Point(3. * PI / 2., 0., -2.), Vector(0., 1. / l, -0.2 / l), PI * l};
+  std::cout << "  sine surface: " << features.size() << " feature points -> " << lines.size() << " lines";
+  for (const auto& line : lines)
+    std::cout << " [" << (line.type == RV::Feature_type::RIDGE ? "ridge" : "valley") << ", " << line.nodes.size()
+              << " nodes, length " << line.nodes.back().arc_length << "]";
+  std::cout << std::endl;
+  // one line per feature: the two lines are far apart, nothing may connect or split them
+  CHECK(lines.size() == 2);
+  CHECK(lines[0].type != lines[1].type);
+  double worst = 0., worst_angle = 0.;
+  for (const auto& line : lines) {
+    CHECK(basic_invariants(line));
+    CHECK(!line.is_closed && line.start_junction == RV::Feature_line<Sc>::no_junction &&
+          line.end_junction == RV::Feature_line<Sc>::no_junction);
+    const Segment_truth& truth = line.type == RV::Feature_type::RIDGE ? ridge : valley;
+    for (const auto& nd : line.nodes) {
+      worst = (std::max)(worst, truth.distance(nd.position));
+      worst_angle = (std::max)(worst_angle, std::acos((std::min)(1., std::abs(nd.tangent * truth.u))) * 180. / PI);
+    }
+    // coverage: every point of the true line (a band r cut at its ends, as for the detection) is
+    // within rho of the polyline
+    int covered = 0, total = 0;
+    for (double t = r; t <= truth.len - r; t += rho / 4.) {
+      ++total;
+      const Point q = truth.at(t);
+      for (std::size_t i = 0; i + 1 < line.nodes.size(); ++i) {
+        const Point& a = line.nodes[i].position;
+        const Point& b = line.nodes[i + 1].position;
+        if (Segment_truth{a, unit(b - a), std::sqrt(CGAL::squared_distance(a, b))}.distance(q) <= rho) {
+          ++covered;
+          break;
+        }
+      }
+    }
+    CHECK(double(covered) >= 0.95 * double(total));
+    // no zig-zag: the polyline is at most 5 % longer than the whole true line
+    CHECK(CGAL::to_double(line.nodes.back().arc_length) <= 1.05 * truth.len);
+  }
+  // the default average spacing, estimated from the feature points, gives the same two lines
+  std::vector<RV::Feature_line<Sc> > by_default;
+  CGAL::extract_ridge_valley_lines(features, std::back_inserter(by_default));
+  CHECK(by_default.size() == 2 && by_default[0].type != by_default[1].type);
+  std::cout << "    max node distance " << worst / rho << " rho, max tangent angle " << worst_angle << " deg"
+            << std::endl;
+  // the nodes are smoothed detections, which are within rho of the lines already
+  CHECK(worst < rho);
+  // tangents of a straight line after smoothing, from nodes about rho/2 apart: within 10 degrees
+  CHECK(worst_angle < 10.);
+  return true;
+}
+
+// ------------------------------------------------------------------------------------------------
+// (3) A box with slightly rounded edges
+
+// The box [-A, A] (half sizes A) grown by a sphere of radius R: flat faces, quarter cylinders along
+// the 12 edges, sphere octants at the 8 corners, each sampled with step s and jitter +-0.1 s,
+// analytic normals.
+std::vector<PN> rounded_box(const double* A, double R, double s, unsigned int seed)
+{
+  CGAL::Random rnd(seed);
+  const double J = 0.1;
+  auto jit = [&]() { return rnd.get_double(-J, J); };
+  std::vector<PN> pts;
+  for (int c = 0; c < 3; ++c)
+    for (int sg = -1; sg <= 1; sg += 2) {
+      const int u = (c + 1) % 3, v = (c + 2) % 3;
+      const int nu = int(2. * A[u] / s), nv = int(2. * A[v] / s);
+      for (int i = 0; i <= nu; ++i)
+        for (int j = 0; j <= nv; ++j) {
+          double x[3], n[3] = {0., 0., 0.};
+          x[c] = sg * (A[c] + R);
+          x[u] = (std::max)(-A[u], (std::min)(A[u], -A[u] + (i + jit()) * 2. * A[u] / nu));
+          x[v] = (std::max)(-A[v], (std::min)(A[v], -A[v] + (j + jit()) * 2. * A[v] / nv));
+          n[c] = sg;
+          pts.push_back(PN(Point(x[0], x[1], x[2]), Vector(n[0], n[1], n[2])));
+        }
+    }
+  const int na = (std::max)(2, int(PI / 2. * R / s + 0.5));
+  for (int c = 0; c < 3; ++c) {
+    const int u = (c + 1) % 3, v = (c + 2) % 3, nc = int(2. * A[c] / s);
+    for (int su = -1; su <= 1; su += 2)
+      for (int sv = -1; sv <= 1; sv += 2)
+        for (int i = 0; i <= nc; ++i)
+          for (int k = 1; k < na; ++k) {
+            const double t = (k + jit()) * (PI / 2.) / na;
+            double x[3], n[3];
+            n[c] = 0.; n[u] = su * std::cos(t); n[v] = sv * std::sin(t);
+            x[c] = (std::max)(-A[c], (std::min)(A[c], -A[c] + (i + jit()) * 2. * A[c] / nc));
+            x[u] = su * A[u] + R * n[u];
+            x[v] = sv * A[v] + R * n[v];
+            pts.push_back(PN(Point(x[0], x[1], x[2]), Vector(n[0], n[1], n[2])));
+          }
+  }
+  for (int sx = -1; sx <= 1; sx += 2)
+    for (int sy = -1; sy <= 1; sy += 2)
+      for (int sz = -1; sz <= 1; sz += 2)
+        for (int k = 1; k < na; ++k) {
+          const double th = (k + jit()) * (PI / 2.) / na;
+          const int nphi = (std::max)(1, int(std::sin(th) * na + 0.5));
+          for (int l = 0; l < nphi; ++l) {
+            const double ph = (l + 0.5 + jit()) * (PI / 2.) / nphi;
+            const double n[3] = {sx * std::sin(th) * std::cos(ph), sy * std::sin(th) * std::sin(ph), sz * std::cos(th)};
+            pts.push_back(PN(Point(sx * A[0] + R * n[0], sy * A[1] + R * n[1], sz * A[2] + R * n[2]),
+                             Vector(n[0], n[1], n[2])));
+          }
+        }
+  return pts;
+}
+
+// `fillet`: radius of the rounded edges in rho
+bool test_rounded_box(double fillet)
+{
+  const double A[3] = {0.6, 0.45, 0.35}, s = 0.03;
+  const double rho = spacing_of(rounded_box(A, 0.05, s, 5));  // the flat faces set rho
+  const double R = fillet * rho;
+  const std::vector<PN> pts = rounded_box(A, R, s, 5);
+  const std::vector<RV::Feature_point<Sc> > features = detect(pts);
+  std::vector<RV::Feature_line<Sc> > lines;
+  CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines), RV_np::average_spacing(rho));
+
+  // true edges: the crest of each fillet, extended to the corner points where three crests meet
+  const double e = R / std::sqrt(2.);
+  std::vector<Segment_truth> edges;
+  std::vector<Point> corners;
+  for (int c = 0; c < 3; ++c) {
+    const int u = (c + 1) % 3, v = (c + 2) % 3;
+    for (int su = -1; su <= 1; su += 2)
+      for (int sv = -1; sv <= 1; sv += 2) {
+        double a[3], d[3] = {0., 0., 0.};
+        a[c] = -(A[c] + e); a[u] = su * (A[u] + e); a[v] = sv * (A[v] + e);
+        d[c] = 1.;
+        edges.push_back(Segment_truth{Point(a[0], a[1], a[2]), Vector(d[0], d[1], d[2]), 2. * (A[c] + e)});
+      }
+  }
+  for (int sx = -1; sx <= 1; sx += 2)
+    for (int sy = -1; sy <= 1; sy += 2)
+      for (int sz = -1; sz <= 1; sz += 2) corners.push_back(Point(sx * (A[0] + e), sy * (A[1] + e), sz * (A[2] + e)));
+
+  std::map<std::size_t, int> degree;
+  std::map<std::size_t, Point> junction_at;
+  std::vector<int> edge_hits(edges.size(), 0);
+  bool all_ridges = true, shared = true;
+  double worst = 0.;
+  for (const auto& line : lines) {
+    CHECK(basic_invariants(line));
+    all_ridges = all_ridges && line.type == RV::Feature_type::RIDGE;
+    // the edge this line follows: the one nearest to its middle node
+    const Point mid = line.nodes[line.nodes.size() / 2].position;
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < edges.size(); ++k)
+      if (edges[k].distance(mid) < edges[best].distance(mid)) best = k;
+    ++edge_hits[best];
+    for (const auto& nd : line.nodes) worst = (std::max)(worst, edges[best].distance(nd.position));
+    for (int end = 0; end < 2; ++end) {
+      const std::size_t j = end == 0 ? line.start_junction : line.end_junction;
+      if (j == RV::Feature_line<Sc>::no_junction) continue;
+      ++degree[j];
+      const Point p = end == 0 ? line.nodes.front().position : line.nodes.back().position;
+      if (junction_at.count(j)) shared = shared && junction_at[j] == p;  // the lines share the junction node
+      junction_at[j] = p;
+    }
+  }
+  double worst_corner = 0.;
+  for (const auto& jp : junction_at) {
+    double d = std::numeric_limits<double>::infinity();
+    for (const Point& c : corners) d = (std::min)(d, std::sqrt(CGAL::squared_distance(jp.second, c)));
+    worst_corner = (std::max)(worst_corner, d);
+  }
+  int three = 0;
+  for (const auto& jd : degree) three += jd.second == 3 ? 1 : 0;
+  std::cout << "  rounded box (fillet " << R / rho << " rho, rho = " << rho << "): " << pts.size() << " points, "
+            << features.size() << " feature points -> " << lines.size() << " lines, " << junction_at.size()
+            << " junctions (" << three << " of degree 3), max node distance to its edge " << worst / rho
+            << " rho, max junction distance to its corner " << worst_corner / rho << " rho" << std::endl;
+  CHECK(all_ridges && shared);
+  CHECK(lines.size() == 12);
+  for (int h : edge_hits) CHECK(h == 1);  // one line per edge
+  CHECK(junction_at.size() == 8 && three == 8);
+  // every node within rho of its edge's crest (the detections are), junctions within rho of the corners
+  CHECK(worst < rho);
+  CHECK(worst_corner < rho);
+  return true;
+}
+
+// ------------------------------------------------------------------------------------------------
+
+int main()
+{
+  bool ok = true;
+  ok = test_synthetic() && ok;
+  ok = test_sine_surface() && ok;
+  // "slightly rounded" edges: fillet radii from 1 to 3 rho (at 3 rho the quarter-cylinder is 4.7 rho
+  // wide, the curvature profile a plateau, the crest still found within rho)
+  for (double fillet : {1., 1.5, 2., 3.}) ok = test_rounded_box(fillet) && ok;
+  std::cout << (ok ? "OK" : "FAILED") << std::endl;
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
