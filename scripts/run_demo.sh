@@ -5,8 +5,13 @@ set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 bash "$top/scripts/install_dependencies.sh"
 bash "$top/scripts/configure.sh" -DRIDGE_VALLEY_3_BUILD_EXAMPLES=ON
-cmake --build "$top/build" --target estimate_mls_curvature_example -j "$(nproc)"
+cmake --build "$top/build" --target estimate_mls_curvature_example detect_ridge_valley_points_example -j "$(nproc)"
 mkdir -p "$top/out"
-"$top/build/examples/Ridge_valley_3/estimate_mls_curvature_example" \
-  "$top/examples/Ridge_valley_3/data/sine_surface.xyz" "$top/out/sine_surface_curvature.ply"
-echo "Open out/sine_surface_curvature.ply in MeshLab or CloudCompare (scalar field: mean_curvature)."
+input="$top/examples/Ridge_valley_3/data/sine_surface.xyz"
+echo "== curvature (equations (1)-(2)) of $input"
+"$top/build/examples/Ridge_valley_3/estimate_mls_curvature_example" "$input" "$top/out/sine_surface_curvature.ply"
+echo "== ridge/valley points (EPD criterion) and feature lines"
+"$top/build/examples/Ridge_valley_3/detect_ridge_valley_points_example" "$input" \
+  "$top/out/sine_surface_features.ply" "$top/out/sine_surface_lines.polylines.txt"
+echo "Results in out/: sine_surface_curvature.ply (scalar fields mean_curvature, gaussian_curvature),"
+echo "sine_surface_features.ply (feature_type +1 ridge / -1 valley), sine_surface_lines.polylines.txt."

@@ -1,0 +1,78 @@
+// Ridge and valley points of a point cloud by the extreme-point-distance criterion, and the
+// feature polylines through them. Writes the feature points as PLY (with their type) and the
+// lines in CGAL's polylines text format (one line per polyline: vertex count, then coordinates).
+// Usage: detect_ridge_valley_points_example [input.ply|.xyz|.off] [features.ply] [lines.polylines.txt]
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Point_set_3.h>
+#include <CGAL/Point_set_3/IO.h>
+#include <CGAL/compute_average_spacing.h>
+#include <CGAL/detect_ridge_valley_points.h>
+#include <CGAL/extract_ridge_valley_lines.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+typedef Kernel::Point_3 Point;
+typedef CGAL::Point_set_3<Point> Point_set;
+typedef CGAL::Parallel_if_available_tag Concurrency_tag;
+namespace RV = CGAL::Ridge_valley_3;
+
+int main(int argc, char** argv)
+{
+  const std::string input = argc > 1 ? argv[1] : RV3_EXAMPLE_DATA_DIR "/sine_surface.xyz";
+  const std::string features_file = argc > 2 ? argv[2] : "sine_surface_features.ply";
+  const std::string lines_file = argc > 3 ? argv[3] : "sine_surface_lines.polylines.txt";
+
+  Point_set points;
+  if (!CGAL::IO::read_point_set(input, points) || points.empty()) {
+    std::cerr << "Error: cannot read points from " << input << std::endl;
+    return EXIT_FAILURE;
+  }
+
+  // The sampling density rho (mean distance to the 6 nearest other points; CGAL's function divides
+  // by k + 1) sets every default: r = 3 rho, EPD threshold = rho, line link length 4 rho, ...
+  // Passing it to both steps keeps them consistent.
+  const double rho = CGAL::compute_average_spacing<Concurrency_tag>(points, 6) * 7. / 6.;
+  std::vector<RV::Feature_point<Kernel> > features;
+  CGAL::detect_ridge_valley_points<Concurrency_tag>(
+    points, std::back_inserter(features),
+    RV::parameters::combine(points.parameters(), RV::parameters::average_spacing(rho)));
+
+  std::vector<RV::Feature_line<Kernel> > lines;
+  CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines), RV::parameters::average_spacing(rho));
+
+  std::size_t ridges = 0;
+  for (const RV::Feature_point<Kernel>& f : features) ridges += f.type == RV::Feature_type::RIDGE;
+  std::cout << points.size() << " points: " << features.size() << " feature points (" << ridges << " ridge, "
+            << features.size() - ridges << " valley), " << lines.size() << " feature lines" << std::endl;
+
+  // Feature points with their normals and type (+1 ridge, -1 valley) for MeshLab / CloudCompare.
+  Point_set out;
+  out.add_normal_map();
+  Point_set::Property_map<int> type = out.add_property_map<int>("feature_type", 0).first;
+  for (const RV::Feature_point<Kernel>& f : features) {
+    Point_set::Index i = *out.insert(f.position, f.normal);
+    type[i] = f.type == RV::Feature_type::RIDGE ? 1 : -1;
+  }
+  std::ofstream polylines(lines_file);
+  polylines.precision(10);
+  for (const RV::Feature_line<Kernel>& line : lines) {
+    const std::size_t count = line.nodes.size() + (line.is_closed ? 1 : 0);
+    polylines << count;
+    for (std::size_t k = 0; k < count; ++k) polylines << " " << line.nodes[k % line.nodes.size()].position;
+    polylines << "\n";
+    std::cout << "  " << (line.type == RV::Feature_type::RIDGE ? "ridge" : "valley") << " line, "
+              << line.nodes.size() << " nodes, length " << line.nodes.back().arc_length << std::endl;
+  }
+  if (!CGAL::IO::write_point_set(features_file, out, CGAL::parameters::stream_precision(10)) || !polylines) {
+    std::cerr << "Error: cannot write the outputs" << std::endl;
+    return EXIT_FAILURE;
+  }
+  std::cout << "written to " << features_file << " and " << lines_file << std::endl;
+  return EXIT_SUCCESS;
+}
