@@ -36,20 +36,14 @@
 #include <utility>
 #include <vector>
 
+#include "test_utils.h"  // CHECK: a check that survives Release builds
+
 namespace RV = CGAL::Ridge_valley_3;
 namespace RV_np = CGAL::Ridge_valley_3::parameters;
 typedef CGAL::Simple_cartesian<double> Sc;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
 typedef CGAL::Exact_predicates_exact_constructions_kernel Epeck;
 
-// A check that survives Release builds: prints where it failed and makes the case fail.
-#define CHECK(cond)                                                                    \
-  do {                                                                                 \
-    if (!(cond)) {                                                                     \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": CHECK failed: " #cond << std::endl; \
-      return false;                                                                    \
-    }                                                                                  \
-  } while (false)
 
 const double PI = 3.14159265358979323846;
 

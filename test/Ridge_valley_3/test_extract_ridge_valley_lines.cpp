@@ -29,6 +29,8 @@
 #include <utility>
 #include <vector>
 
+#include "test_utils.h"  // CHECK: a check that survives Release builds
+
 namespace RV = CGAL::Ridge_valley_3;
 namespace RV_np = CGAL::Ridge_valley_3::parameters;
 typedef CGAL::Simple_cartesian<double> Sc;
@@ -38,14 +40,6 @@ typedef Sc::Point_3 Point;
 typedef Sc::Vector_3 Vector;
 typedef std::pair<Point, Vector> PN;
 
-// A check that survives Release builds: prints where it failed and makes the case fail.
-#define CHECK(cond)                                                                    \
-  do {                                                                                 \
-    if (!(cond)) {                                                                     \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": CHECK failed: " #cond << std::endl; \
-      return false;                                                                    \
-    }                                                                                  \
-  } while (false)
 
 const double PI = 3.14159265358979323846;
 
