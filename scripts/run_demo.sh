@@ -12,6 +12,8 @@ echo "== curvature (equations (1)-(2)) of $input"
 "$top/build/examples/Ridge_valley_3/estimate_mls_curvature_example" "$input" "$top/out/sine_surface_curvature.ply"
 echo "== ridge/valley points (EPD criterion) and feature lines"
 "$top/build/examples/Ridge_valley_3/detect_ridge_valley_points_example" "$input" \
-  "$top/out/sine_surface_features.ply" "$top/out/sine_surface_lines.polylines.txt"
+  "$top/out/sine_surface_features.ply" "$top/out/sine_surface_lines.polylines.txt" \
+  "$top/out/sine_surface_augmented.ply"
 echo "Results in out/: sine_surface_curvature.ply (scalar fields mean_curvature, gaussian_curvature),"
-echo "sine_surface_features.ply (feature_type +1 ridge / -1 valley), sine_surface_lines.polylines.txt."
+echo "sine_surface_features.ply (feature_type +1 ridge / -1 valley), sine_surface_lines.polylines.txt,"
+echo "sine_surface_augmented.ply (input + feature points, properties is_feature and feature_type)."

@@ -1,7 +1,8 @@
 // Ridge and valley points of a point cloud by the extreme-point-distance criterion, and the
 // feature polylines through them. Writes the feature points as PLY (with their type) and the
 // lines in CGAL's polylines text format (one line per polyline: vertex count, then coordinates).
-// Usage: detect_ridge_valley_points_example [input.ply|.xyz|.off] [features.ply] [lines.polylines.txt]
+// Also writes the augmented cloud P' = P u Pf (input points plus feature points, flagged).
+// Usage: detect_ridge_valley_points_example [input] [features.ply] [lines.polylines.txt] [augmented.ply]
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
@@ -9,6 +10,7 @@
 #include <CGAL/compute_average_spacing.h>
 #include <CGAL/detect_ridge_valley_points.h>
 #include <CGAL/extract_ridge_valley_lines.h>
+#include <CGAL/Ridge_valley_3/augment_point_set.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -27,6 +29,7 @@ int main(int argc, char** argv)
   const std::string input = argc > 1 ? argv[1] : RV3_EXAMPLE_DATA_DIR "/sine_surface.xyz";
   const std::string features_file = argc > 2 ? argv[2] : "sine_surface_features.ply";
   const std::string lines_file = argc > 3 ? argv[3] : "sine_surface_lines.polylines.txt";
+  const std::string augmented_file = argc > 4 ? argv[4] : "sine_surface_augmented.ply";
 
   Point_set points;
   if (!CGAL::IO::read_point_set(input, points) || points.empty()) {
@@ -69,10 +72,14 @@ int main(int argc, char** argv)
     std::cout << "  " << (line.type == RV::Feature_type::RIDGE ? "ridge" : "valley") << " line, "
               << line.nodes.size() << " nodes, length " << line.nodes.back().arc_length << std::endl;
   }
-  if (!CGAL::IO::write_point_set(features_file, out, CGAL::parameters::stream_precision(10)) || !polylines) {
+  // P' = P u Pf with the properties "is_feature" and "feature_type"
+  Point_set augmented = points;
+  CGAL::Ridge_valley_3::augment_point_set(augmented, features);
+  if (!CGAL::IO::write_point_set(features_file, out, CGAL::parameters::stream_precision(10)) || !polylines ||
+      !CGAL::IO::write_point_set(augmented_file, augmented, CGAL::parameters::stream_precision(10))) {
     std::cerr << "Error: cannot write the outputs" << std::endl;
     return EXIT_FAILURE;
   }
-  std::cout << "written to " << features_file << " and " << lines_file << std::endl;
+  std::cout << "written to " << features_file << ", " << lines_file << " and " << augmented_file << std::endl;
   return EXIT_SUCCESS;
 }

@@ -16,6 +16,8 @@
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/detect_ridge_valley_points.h>
 #include <CGAL/extract_ridge_valley_lines.h>
+#include <CGAL/Ridge_valley_3/augment_point_set.h>
+#include <CGAL/Point_set_3.h>
 
 #include <algorithm>
 #include <cmath>
@@ -469,6 +471,54 @@ bool test_rounded_box(double fillet)
 
 // ------------------------------------------------------------------------------------------------
 
+// The augmented cloud P' = P u Pf: sizes add up, flags and types are right, the original points keep
+// their positions and normals bit for bit, and a junction shared by several lines is inserted once.
+bool test_augmented_cloud()
+{
+  typedef CGAL::Point_set_3<Point, Vector> Point_set;
+  Point_set ps;
+  ps.add_normal_map();
+  CGAL::Random rnd(5);
+  for (int i = 0; i < 100; ++i)
+    ps.insert(Point(rnd.get_double(), rnd.get_double(), 0.), Vector(0., 0., 1.));
+  const Point_set before = ps;
+  std::vector<RV::Feature_point<Sc> > features(10);
+  for (std::size_t i = 0; i < features.size(); ++i) {
+    features[i].position = Point(0.1 * double(i), 0.5, 0.01);
+    features[i].normal = Vector(0., 0., 1.);
+    features[i].type = i < 4 ? RV::Feature_type::RIDGE : RV::Feature_type::VALLEY;
+  }
+  CHECK(RV::augment_point_set(ps, features) == 10);
+  CHECK(ps.size() == 110);
+  auto is_feature = ps.property_map<bool>("is_feature").first;
+  auto feature_type = ps.property_map<int>("feature_type").first;
+  int ridges = 0, valleys = 0, flagged = 0;
+  for (auto i : ps) {
+    flagged += is_feature[i];
+    ridges += feature_type[i] == 1;
+    valleys += feature_type[i] == -1;
+  }
+  CHECK(flagged == 10 && ridges == 4 && valleys == 6);
+  std::size_t k = 0;
+  for (auto i : before) {  // the original points come first, unchanged
+    const auto j = *(ps.begin() + std::ptrdiff_t(k++));
+    CHECK(ps.point(j) == before.point(i) && ps.normal(j) == before.normal(i) && !is_feature[j]);
+  }
+  // two lines sharing their first node (a junction): 3 + 3 nodes, 5 distinct points
+  std::vector<RV::Feature_line<Sc> > lines(2);
+  for (int l = 0; l < 2; ++l)
+    for (int n = 0; n < 3; ++n) {
+      RV::Feature_line_node<Sc> node;
+      node.position = Point(l == 0 ? 0.1 * n : 0., l == 0 ? 0. : 0.1 * n, 0.);
+      node.normal = Vector(0., 0., 1.);
+      lines[l].nodes.push_back(node);
+    }
+  Point_set ps2 = before;
+  CHECK(RV::augment_point_set(ps2, lines) == 5);
+  CHECK(ps2.size() == 105);
+  return true;
+}
+
 int main()
 {
   bool ok = true;
@@ -477,6 +527,7 @@ int main()
   // "slightly rounded" edges: fillet radii from 1 to 3 rho (at 3 rho the quarter-cylinder is 4.7 rho
   // wide, the curvature profile a plateau, the crest still found within rho)
   for (double fillet : {1., 1.5, 2., 3.}) ok = test_rounded_box(fillet) && ok;
+  ok = test::report("augmented cloud", test_augmented_cloud()) && ok;
   std::cout << (ok ? "OK" : "FAILED") << std::endl;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

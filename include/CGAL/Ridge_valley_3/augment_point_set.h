@@ -1,0 +1,127 @@
+// Copyright (c) 2026 The Ridge_valley_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : Ridge_valley_3 developers
+
+#ifndef CGAL_RIDGE_VALLEY_3_AUGMENT_POINT_SET_H
+#define CGAL_RIDGE_VALLEY_3_AUGMENT_POINT_SET_H
+
+#include <CGAL/config.h>
+#include <CGAL/disable_warnings.h>
+
+#include <CGAL/detect_ridge_valley_points.h>
+
+#include <CGAL/Cartesian_converter.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Point_set_3.h>
+#include <CGAL/number_utils.h>
+
+#include <cstddef>
+#include <iterator>
+#include <set>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+
+namespace CGAL {
+namespace Ridge_valley_3 {
+
+template <typename GeomTraits> struct Feature_line;
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+template <typename T> struct Augment_value { static const int kind = 0; };
+template <typename GT> struct Augment_value<Feature_point<GT> > { static const int kind = 1; typedef GT Geom_traits; };
+template <typename GT> struct Augment_value<Feature_line<GT> > { static const int kind = 2; typedef GT Geom_traits; };
+
+template <typename From, typename To>
+struct Augment_converter
+{
+  typedef typename Kernel_traits<typename From::Point_3>::Kernel K1;
+  typedef typename Kernel_traits<To>::Kernel K2;
+  CGAL::Cartesian_converter<K1, K2> conv;
+  typename K2::Point_3 point(const typename From::Point_3& p) const { return conv(p); }
+  typename K2::Vector_3 vector(const typename From::Vector_3& v) const { return conv(v); }
+};
+
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgRidgeValley3Algorithms
+  inserts feature points, or the nodes of feature lines, into `point_set`: the augmented point cloud
+  \f$ P' = P \cup P_f \f$ of section 3 of Nie et al., on which `CGAL::enhance_features()` works.
+
+  Every inserted point gets its normal (the normal map is added, with the null vector for the points
+  already there, if `point_set` has none) and two properties, added on the first call and reused
+  afterwards:
+  - `"is_feature"` (`bool`): `true` for the inserted points, `false` for the others;
+  - `"feature_type"` (`int`): `+1` for a ridge, `-1` for a valley (the sign of the mean curvature
+    with outward normals), `0` for the others.
+
+  The points already in `point_set` keep their indices, positions, normals and every other property
+  unchanged (bit for bit); inserted points get default values for the other properties. A point
+  set with removed (garbage) points reuses their indices, as `CGAL::Point_set_3::insert()` does.
+
+  \tparam Point, Vector the point and vector types of the point set
+  \tparam FeatureRange is a model of `ConstRange` whose value type is either
+          `CGAL::Ridge_valley_3::Feature_point<GeomTraits>` (the detected feature points are inserted,
+          at their `position` with their `normal`) or `CGAL::Ridge_valley_3::Feature_line<GeomTraits>`
+          (the line nodes are inserted, at their `position` with their `normal`; a junction shared by
+          several lines and the repeated last node of a closed line are inserted once). Coordinates are
+          converted with `CGAL::Cartesian_converter` if `GeomTraits` is not the kernel of `Point`.
+
+  \param point_set the point set, augmented in place
+  \param features the feature points or feature lines
+
+  \return the number of points inserted
+*/
+template <typename Point, typename Vector, typename FeatureRange>
+std::size_t augment_point_set(CGAL::Point_set_3<Point, Vector>& point_set, const FeatureRange& features)
+{
+  typedef typename std::iterator_traits<typename FeatureRange::const_iterator>::value_type Value;
+  typedef internal::Augment_value<Value> Kind;
+  static_assert(Kind::kind != 0,
+                "augment_point_set(): the range's value type must be CGAL::Ridge_valley_3::Feature_point "
+                "or CGAL::Ridge_valley_3::Feature_line");
+  typedef typename Kind::Geom_traits GT;
+  typedef CGAL::Point_set_3<Point, Vector> Point_set;
+  typedef typename Point_set::template Property_map<bool> Flag_map;
+  typedef typename Point_set::template Property_map<int> Type_map;
+
+  if (!point_set.has_normal_map()) point_set.add_normal_map();
+  Flag_map is_feature = point_set.template add_property_map<bool>("is_feature", false).first;
+  Type_map feature_type = point_set.template add_property_map<int>("feature_type", 0).first;
+  const internal::Augment_converter<GT, Point> conv;
+
+  std::size_t inserted = 0;
+  auto insert = [&](const typename GT::Point_3& p, const typename GT::Vector_3& n, Feature_type type) {
+    typename Point_set::iterator it = point_set.insert(conv.point(p), conv.vector(n));
+    put(is_feature, *it, true);
+    put(feature_type, *it, type == Feature_type::RIDGE ? 1 : -1);
+    ++inserted;
+  };
+
+  if constexpr (Kind::kind == 1) {
+    for (const Value& f : features) insert(f.position, f.normal, f.type);
+  } else {
+    // junction nodes are exact copies in every line that ends there: insert each position once
+    std::set<std::tuple<double, double, double, int> > seen;
+    for (const Value& line : features)
+      for (const auto& node : line.nodes) {
+        const std::tuple<double, double, double, int> key(
+          CGAL::to_double(node.position.x()), CGAL::to_double(node.position.y()),
+          CGAL::to_double(node.position.z()), line.type == Feature_type::RIDGE ? 1 : -1);
+        if (seen.insert(key).second) insert(node.position, node.normal, line.type);
+      }
+  }
+  return inserted;
+}
+
+} // namespace Ridge_valley_3
+} // namespace CGAL
+
+#include <CGAL/enable_warnings.h>
+
+#endif // CGAL_RIDGE_VALLEY_3_AUGMENT_POINT_SET_H
