@@ -5,3 +5,9 @@ target_link_libraries(bench_estimate_mls_curvature PRIVATE ridge_valley_3_progra
 target_include_directories(bench_estimate_mls_curvature PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # -O2 rather than CMake's Release -O3: what the measured numbers were taken with, and a shorter compile
 target_compile_options(bench_estimate_mls_curvature PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)
+
+# Detection and lines against jet normals (run_detect_benchmarks.sh)
+add_executable(bench_detect_ridge_valley_points bench_detect_ridge_valley_points.cpp)
+target_link_libraries(bench_detect_ridge_valley_points PRIVATE ridge_valley_3_programs)
+target_include_directories(bench_detect_ridge_valley_points PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(bench_detect_ridge_valley_points PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)

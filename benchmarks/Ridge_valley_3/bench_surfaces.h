@@ -109,10 +109,39 @@ inline std::vector<Sample> torus(std::size_t N, CGAL::Random& rnd, double R = 1.
   return out;
 }
 
+/*
+  The paper's test surface z = 2 sin(x) (1 + y/10) over [0, 2 pi] x [0, pi]: a ridge along x = pi/2 and a
+  valley along x = 3 pi/2, whose height grows with y. Jittered grid of square cells (nx = round(2 pi / step)
+  columns, filled row by row up to N points; each coordinate moved by up to `jitter` grid steps), upward normals.
+*/
+inline std::vector<Sample> sine_ridge(std::size_t N, CGAL::Random& rnd, double jitter = 0.1)
+{
+  const double pi = 3.14159265358979323846;
+  const double step = std::sqrt(2. * pi * pi / double(N));
+  const std::size_t nx = (std::max<std::size_t>)(1, std::size_t(std::lround(2. * pi / step)));
+  const double sx = 2. * pi / double(nx), sy = pi / std::ceil(double(N) / double(nx));
+  std::vector<Sample> out(N);
+  for (std::size_t k = 0; k < N; ++k) {
+    const double x = (double(k % nx) + 0.5 + jitter * (2. * rnd.get_double() - 1.)) * sx;
+    const double y = (double(k / nx) + 0.5 + jitter * (2. * rnd.get_double() - 1.)) * sy;
+    const double sn = std::sin(x), cs = std::cos(x), g = 1. + 0.1 * y;
+    const double fx = 2. * cs * g, fy = 0.2 * sn;
+    const double fxx = -2. * sn * g, fyy = 0., fxy = 0.2 * cs;
+    const double w2 = 1. + fx * fx + fy * fy;
+    Sample& s = out[k];
+    s.p[0] = x; s.p[1] = y; s.p[2] = 2. * sn * g;
+    s.n[0] = -fx; s.n[1] = -fy; s.n[2] = 1.;
+    normalize(s.n);
+    s.H = -((1. + fy * fy) * fxx - 2. * fx * fy * fxy + (1. + fx * fx) * fyy) / (2. * w2 * std::sqrt(w2));
+  }
+  return out;
+}
+
 inline std::vector<Sample> make_surface(const std::string& name, std::size_t N, CGAL::Random& rnd)
 {
   if (name == "sphere") return sphere(N, rnd);
   if (name == "torus") return torus(N, rnd);
+  if (name == "sine_ridge") return sine_ridge(N, rnd);
   return height_field(N, rnd);
 }
 
