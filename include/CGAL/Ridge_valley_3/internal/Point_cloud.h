@@ -105,7 +105,7 @@ void build_search_structure(Point_cloud& cloud, double user_spacing)
   if (k > 0) {
     CGAL::for_each<ConcurrencyTag>(
       CGAL::make_counting_range<std::size_t>(0, cloud.size()), [&](std::size_t i) -> bool {
-        std::vector<std::size_t> nn;
+        thread_local std::vector<std::size_t> nn;  // reused: no allocation per point
         cloud.query->k_nearest(cloud.points[i], k + 1, nn);
         double sum = 0.;
         for (std::size_t j : nn) sum += std::sqrt(CGAL::squared_distance(cloud.points[i], cloud.points[j]));
@@ -149,11 +149,11 @@ void estimate_normals(Point_cloud& cloud, double normal_radius)
   cloud.normals.assign(n, Dvector(0., 0., 1.));
   if (n < 6) { cloud.normals_estimated = true; return; }
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
-    std::vector<std::size_t> idx;
+    thread_local std::vector<std::size_t> idx;  // reused: no allocation per point
+    thread_local std::vector<Dpoint> local;
     cloud.query->neighborhood(cloud.points[i], normal_radius, 18, idx);
     // Monge_via_jet_fitting expresses the jet at the first point of its range: the query first
-    std::vector<Dpoint> local(1, cloud.points[i]);
-    local.reserve(idx.size() + 1);
+    local.assign(1, cloud.points[i]);
     for (std::size_t j : idx)
       if (j != i) local.push_back(cloud.points[j]);
     if (!spans_a_surface(local)) return true;  // keep the default: Eigen's SVD breaks on such input
