@@ -7,7 +7,6 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Point_set_3/IO.h>
-#include <CGAL/compute_average_spacing.h>
 #include <CGAL/detect_ridge_valley_points.h>
 #include <CGAL/extract_ridge_valley_lines.h>
 #include <CGAL/Ridge_valley_3/augment_point_set.h>
@@ -37,17 +36,14 @@ int main(int argc, char** argv)
     return EXIT_FAILURE;
   }
 
-  // The sampling density rho (mean distance to the 6 nearest other points; CGAL's function divides
-  // by k + 1) sets every default: r = 3 rho, EPD threshold = rho, line link length 4 rho, ...
-  // Passing it to both steps keeps them consistent.
-  const double rho = CGAL::compute_average_spacing<Concurrency_tag>(points, 6) * 7. / 6.;
+  // Every default follows from the sampling density rho (mean distance to the 6 nearest other
+  // points): r = 3 rho, EPD threshold = rho, coarser scales of spacing 2^k rho. Each feature point
+  // records the spacing of the scale that found it, from which the lines take their link lengths.
   std::vector<RV::Feature_point<Kernel> > features;
-  CGAL::detect_ridge_valley_points<Concurrency_tag>(
-    points, std::back_inserter(features),
-    RV::parameters::combine(points.parameters(), RV::parameters::average_spacing(rho)));
+  CGAL::detect_ridge_valley_points<Concurrency_tag>(points, std::back_inserter(features), points.parameters());
 
   std::vector<RV::Feature_line<Kernel> > lines;
-  CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines), RV::parameters::average_spacing(rho));
+  CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines));
 
   std::size_t ridges = 0;
   for (const RV::Feature_point<Kernel>& f : features) ridges += f.type == RV::Feature_type::RIDGE;

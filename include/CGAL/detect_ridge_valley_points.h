@@ -10,6 +10,7 @@
 #include <CGAL/disable_warnings.h>
 
 #include <CGAL/Ridge_valley_3/parameters.h>
+#include <CGAL/Ridge_valley_3/internal/Detection_scales.h>
 #include <CGAL/Ridge_valley_3/internal/Epd_fit.h>
 #include <CGAL/Ridge_valley_3/internal/Input.h>
 #include <CGAL/Ridge_valley_3/internal/Mls_curvature.h>
@@ -21,10 +22,13 @@
 #include <CGAL/property_map.h>
 #include <CGAL/tags.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace CGAL {
@@ -56,6 +60,7 @@ struct Feature_point
   Feature_type type = Feature_type::RIDGE;  ///< ridge or valley
   FT strength = FT(0);          ///< \f$ |f(x_{max})| \f$: absolute mean curvature of the fitted profile at the extremum (inverse unit of the coordinates)
   FT epd = FT(0);               ///< extremum point distance \f$ d = |x_{max}| \f$ of the source point (unit of the coordinates)
+  FT spacing = FT(0);           ///< sampling spacing of the scale that found the point: the average spacing \f$ \rho \f$ at the finest scale, about \f$ 2^k \rho \f$ at scale \f$ k \f$ (see `number_of_scales`); `position` is accurate to a fraction of it
   std::size_t source_index = 0; ///< position of the source point in the input range
   /// twofold normal (section 3 of the paper): the mean normal of the (screened) neighbours on each side
   /// of the line, farther than \f$ \rho/2 \f$ from it; `side_normals[0]` is on the side of
@@ -116,7 +121,7 @@ FT no_epd_value()
    - at least 10 neighbours remain after screening, and the design matrix is well conditioned
      (ratio of extreme singular values below \f$ 10^6 \f$, in coordinates divided by \f$ \rho \f$);
    - \f$ p \f$ is not on an open border of the cloud: the centroid of its neighbourhood lies within
-     \f$ r/5 \f$ of \f$ p \f$ in the tangent plane (one-sided neighbourhoods bias the MLS curvature and the fits);
+     \f$ r/10 \f$ of \f$ p \f$ in the tangent plane (one-sided neighbourhoods bias the MLS curvature and the fits: with \f$ r/5 \f$, coarser scales found false ridges along the borders of the sine surface);
    - contrast: the fitted profile drops by at least 10 % at the distance \f$ r \f$ from the extremum,
      \f$ |b_0| r^2 \geq 0.1\, |f(x_{max})| \f$;
    - significance: \f$ |b_0| \f$ is at least 3 standard errors of \f$ b_0 \f$ (from the residuals of the
@@ -128,12 +133,19 @@ FT no_epd_value()
      \f$ \rho/2 \f$ along \f$ x \f$.
 
    These rules keep planes, spheres and cylinders free of feature points. Their price is a limit of
-   resolution: a ridge whose curvature varies by less than 10 % across the neighbourhood is not
-   found, and the noise of the curvature estimate must stay below the variation of the curvature
-   across the feature. On clean, nearly regular samples the default \f$ r = 3\rho \f$ suffices; irregular
-   samples (jitter of 30 % of the spacing) need \f$ r \approx 6\rho \f$, and Gaussian noise of \f$ 0.2\rho \f$
-   needs \f$ r \approx 9\rho \f$ (with `normal_radius` \f$ 6\rho \f$). `neighbor_radius` is thus the
-   parameter to raise on noisy or irregular data, and for broad features.
+   resolution at one scale: a ridge whose curvature varies by less than 10 % across the
+   neighbourhood is not found, and the noise of the curvature estimate must stay below the
+   variation of the curvature across the feature. As \f$ r = 3\rho \f$ shrinks with the density, a
+   single scale would lose the features of dense clouds (the paper's sine surface: 270 feature
+   points at 23k points, 1 at 92k). The test is therefore repeated at coarser scales
+   (`number_of_scales`): scale \f$ k \f$ works on a grid subsample of the cloud of spacing about
+   \f$ 2^k\rho \f$, with \f$ r \f$, the Gaussian width, \f$ \tau \f$ and the screening link multiplied by the
+   subsample's spacing ratio, and with the MLS curvature of the subsample's points computed from all
+   input points (which averages noise over more points). A feature point of scale \f$ k > 0 \f$ is kept
+   only where no feature point of the same type from a finer scale lies within its neighbourhood
+   radius; its `spacing` tells its scale, and its position is accurate to a fraction of that spacing.
+   Coarser scales also find the features of irregular or noisy samples (Gaussian noise of
+   \f$ 0.2\rho \f$) that the finest scale cannot resolve.
 
    Curvature signs, hence ridge versus valley, refer to the normals: with consistently oriented
    outward normals, ridges are convex and valleys concave. Each neighbour's curvature is expressed
@@ -219,9 +231,17 @@ FT no_epd_value()
        \cgalParamExtra{without screening, a neighbourhood that reaches an adjacent feature line mixes
                        two extrema in one quadric and misplaces or misses feature points (Fig. 8(c) of the paper)}
      \cgalParamNEnd
+     \cgalParamNBegin{number_of_scales}
+       \cgalParamDescription{(package parameter) the number of scales tested: `1` is the paper's single
+                             scale \f$ r \f$; scale \f$ k \f$ tests a grid subsample of spacing about \f$ 2^k \rho \f$}
+       \cgalParamType{unsigned int}
+       \cgalParamDefault{`0`: as many as the cloud affords (each coarser scale keeps at least 1000 points,
+                         at most 8 scales)}
+       \cgalParamExtra{each coarser scale costs about as much as the curvature step of the finest one}
+     \cgalParamNEnd
      \cgalParamNBegin{epd_map}
-       \cgalParamDescription{(package parameter) receives the EPD of every input point (the heat map of
-                             Fig. 5(d)), in the unit of the point coordinates}
+       \cgalParamDescription{(package parameter) receives the EPD of every input point at the finest
+                             scale (the heat map of Fig. 5(d)), in the unit of the point coordinates}
        \cgalParamType{a model of `WritablePropertyMap` with the value type of `PointRange` as key type
                       and `geom_traits::FT` as value type}
        \cgalParamDefault{none}
@@ -259,9 +279,9 @@ FT no_epd_value()
    \pre `points` is not empty, has finite coordinates and, if given, non-zero normals; lengths are
         finite and non-negative (violations throw `std::invalid_argument`, and nothing is written)
 
-   Complexity: one kd-tree construction shared by all steps, then \f$ O(N (\log N + m)) \f$ for
-   \f$ N \f$ points with \f$ m \f$ neighbours each (the screening's region growing asks the same
-   kd-tree for links).
+   Complexity: one kd-tree construction shared by all steps, then \f$ O(N (\log N + m^2)) \f$ for
+   \f$ N \f$ points with \f$ m \f$ neighbours each (the screening compares pairs of neighbours), plus,
+   per coarser scale, a kd-tree over its subsample and \f$ O(N m) \f$ for its MLS curvatures.
 
    \return the output iterator past the last feature point written
 */
@@ -292,6 +312,8 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
     choose_parameter(get_parameter(np, internal_np::callback), std::function<bool(double)>());
   const FT user_threshold = choose_parameter(get_parameter(np, RV::internal_np::epd_threshold), FT(0));
   const bool screening = choose_parameter(get_parameter(np, RV::internal_np::neighbor_screening), true);
+  const unsigned int user_scales =
+    choose_parameter(get_parameter(np, RV::internal_np::number_of_scales), 0u);
   const EpdMap epd_map = choose_parameter<EpdMap>(get_parameter(np, RV::internal_np::epd));
   const CurvatureMap curvature_map = choose_parameter<CurvatureMap>(get_parameter(np, RV::internal_np::curvature));
 
@@ -303,8 +325,14 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   const RVI::Point_cloud& cloud = in.cloud;
   const std::size_t n = cloud.size();
 
+  const unsigned int affordable = RVI::affordable_scales(n);
+  const unsigned int scales = user_scales > 0 ? (std::min)(user_scales, affordable) : affordable;
+
+  // progress: curvature and EPD of the finest scale, then each coarser scale (about as much work
+  // as the finest curvature step: 4^-k points with 4^k neighbours each)
   RVI::Progress progress(callback);
-  progress.start_stage(n, 0., 0.5);
+  const double coarse_share = scales > 1 ? 0.3 : 0.;
+  progress.start_stage(n, 0., 0.3 * (1. - coarse_share));
   std::vector<RVI::Point_curvature> curvatures;
   if (!RVI::compute_mls_curvatures<ConcurrencyTag>(cloud, in.mls, curvatures, progress))
     return output;
@@ -316,7 +344,7 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   settings.link_length = 2. * settings.spacing;
   settings.screening = screening;
 
-  progress.start_stage(n, 0.5, 0.5);
+  progress.start_stage(n, 0.3 * (1. - coarse_share), 0.7 * (1. - coarse_share));
   std::vector<RVI::Epd_point> result(n);
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
     thread_local RVI::Epd_buffers buffers;
@@ -326,6 +354,36 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   if (progress.interrupted())
     return output;
 
+  std::vector<RVI::Scaled_feature> features;
+  for (std::size_t i = 0; i < n; ++i)
+    if (result[i].status == RVI::Epd_point::PEAK && result[i].epd < settings.threshold)
+      features.push_back(RVI::Scaled_feature{result[i], i, settings.spacing});
+
+  // coarser scales: subsamples of spacing ~2^k rho; their peaks count where no finer feature of the
+  // same type lies within their neighbourhood radius
+  std::unique_ptr<RVI::Scale_level> finer;  // the previous coarser scale (null: the full cloud)
+  for (unsigned int k = 1; k < scales; ++k) {
+    std::unique_ptr<RVI::Scale_level> level(new RVI::Scale_level);
+    const RVI::Point_cloud& support = finer ? finer->cloud : cloud;
+    RVI::subsample_on_grid(support, finer ? &finer->source : nullptr, std::ldexp(settings.spacing, int(k)), *level);
+    if (level->cloud.size() < RVI::min_points_per_scale) break;
+    RVI::build_search_structure<ConcurrencyTag>(level->cloud, 0.);
+    level->factor =
+      level->cloud.spacing > 0. ? level->cloud.spacing / settings.spacing : std::ldexp(1., int(k));
+    const RVI::Epd_settings epd_k = RVI::scaled(settings, level->factor);
+    // scale k takes half of what is left (the last one all of it)
+    progress.start_stage(2 * level->cloud.size(), 1. - coarse_share * std::ldexp(1., 1 - int(k)),
+                         coarse_share * std::ldexp(1., -int(k)) * (k + 1 == scales ? 2. : 1.));
+    std::vector<RVI::Epd_point> coarse;
+    if (!RVI::detect_at_scale<ConcurrencyTag>(cloud, *level, RVI::scaled(in.mls, level->factor), epd_k,
+                                              coarse, progress))
+      return output;
+    RVI::add_coarser_features(coarse, level->source, epd_k.threshold, epd_k.spacing, epd_k.radius, features);
+    finer = std::move(level);
+  }
+  std::stable_sort(features.begin(), features.end(),
+                   [](const RVI::Scaled_feature& a, const RVI::Scaled_feature& b) { return a.source < b.source; });
+
   // sequential emission in index order: identical output for every concurrency tag
   const FT no_epd = RVI::no_epd_value<FT>();
   std::size_t i = 0;
@@ -333,22 +391,24 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
     const RVI::Epd_point& e = result[i];
     put(epd_map, item, e.status == RVI::Epd_point::PEAK ? FT(e.epd) : no_epd);
     put(curvature_map, item, RV::internal::to_user_curvature<Geom_traits>(curvatures[i]));
-    if (e.status == RVI::Epd_point::PEAK && e.epd < settings.threshold) {
-      RV::Feature_point<Geom_traits> f;
-      const RVI::Dpoint w = cloud.to_world(e.position);
-      f.position = Point_3(FT(w.x()), FT(w.y()), FT(w.z()));
-      f.normal = Vector_3(FT(e.normal.x()), FT(e.normal.y()), FT(e.normal.z()));
-      f.tangent = Vector_3(FT(e.tangent.x()), FT(e.tangent.y()), FT(e.tangent.z()));
-      f.type = e.type > 0 ? RV::Feature_type::RIDGE : RV::Feature_type::VALLEY;
-      f.strength = FT(e.strength);
-      f.epd = FT(e.epd);
-      f.source_index = i;
-      for (int k = 0; k < 2; ++k)
-        f.side_normals[std::size_t(k)] =
-          Vector_3(FT(e.side_normals[k].x()), FT(e.side_normals[k].y()), FT(e.side_normals[k].z()));
-      *output++ = f;
-    }
     ++i;
+  }
+  for (const RVI::Scaled_feature& sf : features) {
+    const RVI::Epd_point& e = sf.epd;
+    RV::Feature_point<Geom_traits> f;
+    const RVI::Dpoint w = cloud.to_world(e.position);
+    f.position = Point_3(FT(w.x()), FT(w.y()), FT(w.z()));
+    f.normal = Vector_3(FT(e.normal.x()), FT(e.normal.y()), FT(e.normal.z()));
+    f.tangent = Vector_3(FT(e.tangent.x()), FT(e.tangent.y()), FT(e.tangent.z()));
+    f.type = e.type > 0 ? RV::Feature_type::RIDGE : RV::Feature_type::VALLEY;
+    f.strength = FT(e.strength);
+    f.epd = FT(e.epd);
+    f.spacing = FT(sf.spacing);
+    f.source_index = sf.source;
+    for (int k = 0; k < 2; ++k)
+      f.side_normals[std::size_t(k)] =
+        Vector_3(FT(e.side_normals[k].x()), FT(e.side_normals[k].y()), FT(e.side_normals[k].z()));
+    *output++ = f;
   }
   return output;
 }

@@ -125,9 +125,10 @@ struct Feature_point_traits<Feature_point<GeomTraits> >
        \cgalParamDescription{(package parameter) the sampling density \f$ \rho \f$ of the point cloud the
                              features come from, unit of the default lengths below}
        \cgalParamType{floating scalar value}
-       \cgalParamDefault{the median, over the feature points, of the distance to the second nearest
-                         other feature point of the same type (detection gives about two feature points per
-                         sampling interval along a line); pass the cloud's value when known}
+       \cgalParamDefault{the median of the feature points' `spacing` (the sampling spacing of the
+                         scale that detected each of them); for feature points without one (`spacing`
+                         0, made by hand), the median distance to the second nearest other feature point
+                         of the same type}
      \cgalParamNEnd
      \cgalParamNBegin{merge_distance}
        \cgalParamDescription{(package parameter) feature points of the same type closer than this become one node}
@@ -208,8 +209,32 @@ OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIt
   };
   double rho = length_parameter(CGAL::to_double(FT(choose_parameter(
                                   get_parameter(np, RV::internal_np::average_spacing), FT(0)))), "average_spacing");
+  const double merge = length_parameter(CGAL::to_double(FT(choose_parameter(
+                                          get_parameter(np, RV::internal_np::merge_distance), FT(0)))), "merge_distance");
+  const double link = length_parameter(CGAL::to_double(FT(choose_parameter(
+                                         get_parameter(np, RV::internal_np::maximum_link_length), FT(0)))), "maximum_link_length");
+  const double spur = length_parameter(CGAL::to_double(FT(choose_parameter(
+                                         get_parameter(np, RV::internal_np::minimum_spur_length), FT(0)))), "minimum_spur_length");
+  const double shortest = length_parameter(CGAL::to_double(FT(choose_parameter(
+                                             get_parameter(np, RV::internal_np::minimum_line_length), FT(0)))), "minimum_line_length");
+  auto median = [](std::vector<double>& d) {
+    if (d.empty()) return 0.;
+    std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
+    return d[d.size() / 2];
+  };
+  if (!(rho > 0.)) {
+    // the sampling spacing at which the points were detected (median over the points: a few found
+    // at a coarser scale do not widen the links of the others)
+    std::vector<double> d;
+    for (const Feature& f : features) {
+      const double sp = CGAL::to_double(f.spacing);
+      if (std::isfinite(sp) && sp > 0.) d.push_back(sp);
+    }
+    rho = median(d);
+  }
   if (!(rho > 0.) && in.size() >= 3) {
-    // median distance to the second nearest other feature point of the same type
+    // feature points made by hand (no spacing): the median distance to the second nearest other
+    // feature point of the same type (detection gives about two per sampling interval along a line)
     std::vector<RVI::Dpoint> pts;
     for (const RVI::Line_input_point& q : in) pts.push_back(q.p);
     const RVI::Neighbor_query query(pts);
@@ -224,23 +249,13 @@ OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIt
           break;
         }
     }
-    if (!d.empty()) {
-      std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
-      rho = d[d.size() / 2];
-    }
+    rho = median(d);
   }
+
   if (!(rho > 0.)) return lines;  // fewer than 3 points, or all of them coincide: no line
 
   RVI::Line_settings s;
   s.spacing = rho;
-  const double merge = length_parameter(CGAL::to_double(FT(choose_parameter(
-                                          get_parameter(np, RV::internal_np::merge_distance), FT(0)))), "merge_distance");
-  const double link = length_parameter(CGAL::to_double(FT(choose_parameter(
-                                         get_parameter(np, RV::internal_np::maximum_link_length), FT(0)))), "maximum_link_length");
-  const double spur = length_parameter(CGAL::to_double(FT(choose_parameter(
-                                         get_parameter(np, RV::internal_np::minimum_spur_length), FT(0)))), "minimum_spur_length");
-  const double shortest = length_parameter(CGAL::to_double(FT(choose_parameter(
-                                             get_parameter(np, RV::internal_np::minimum_line_length), FT(0)))), "minimum_line_length");
   s.merge_distance = merge > 0. ? merge : 0.5 * rho;
   s.link_length = link > 0. ? link : 4. * rho;
   s.spur_length = spur > 0. ? spur : 4. * rho;

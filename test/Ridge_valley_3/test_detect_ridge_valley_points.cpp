@@ -179,7 +179,7 @@ struct Fp
 {
   double p[3], n[3], t[3], side[2][3];
   RV::Feature_type type;
-  double strength, epd;
+  double strength, epd, spacing;
   std::size_t source;
   bool operator==(const Fp& o) const
   {
@@ -187,7 +187,7 @@ struct Fp
       if (p[c] != o.p[c] || n[c] != o.n[c] || t[c] != o.t[c] || side[0][c] != o.side[0][c] ||
           side[1][c] != o.side[1][c])
         return false;
-    return type == o.type && strength == o.strength && epd == o.epd && source == o.source;
+    return type == o.type && strength == o.strength && epd == o.epd && spacing == o.spacing && source == o.source;
   }
 };
 
@@ -213,6 +213,7 @@ Fp to_fp(const RV::Feature_point<Kernel>& f)
   o.type = f.type;
   o.strength = CGAL::to_double(f.strength);
   o.epd = CGAL::to_double(f.epd);
+  o.spacing = CGAL::to_double(f.spacing);
   o.source = f.source_index;
   return o;
 }
@@ -394,6 +395,38 @@ bool test_sine_surface(double jitter, double radius_factor, const std::string& l
   // "far fewer": EPD keeps the points within rho of a line (about 2 per row of samples), the
   // threshold a band as wide as the strongest part of the line needs (the curvature grows with y).
   CHECK(double(f.size()) < 0.5 * double(n_baseline));
+  return true;
+}
+
+// The same surface four times denser (step 0.02: 92k points, rho ~ 0.0225). At r = 3 rho the curvature
+// drop across the neighbourhood is four times smaller than at step 0.04 and sinks below the curvature
+// noise, so the paper's single scale finds (almost) nothing; the coarser scales must recover the
+// lines as well as the step-0.04 cloud gives them: every point within 2 rho (= the step-0.04 rho, the
+// spacing of the scale that resolves this surface) of the right line, 95 % coverage at that distance.
+bool test_sine_surface_dense()
+{
+  const std::vector<Sample> samples = sine_surface(0.02, 0.1, 5);
+  const double rho = spacing_of(samples);
+  const double tol = 2. * rho, band = 6. * rho, step = rho / 2.;
+  const std::vector<True_line> lines = sine_surface_lines();
+  auto score = [&](const std::vector<Fp>& f, double& worst, double& cov) {
+    worst = max_distance(f, lines);
+    cov = (std::min)(coverage(lines[0], positions_of_type(f, RV::Feature_type::RIDGE), tol, band, step),
+                     coverage(lines[1], positions_of_type(f, RV::Feature_type::VALLEY), tol, band, step));
+  };
+  const Run multi = run<Sc>(samples, true);
+  const Run single = run<Sc>(samples, true, RV_np::number_of_scales(1));
+  double worst_m, cov_m, worst_s, cov_s;
+  score(multi.features, worst_m, cov_m);
+  score(single.features, worst_s, cov_s);
+  std::size_t coarse = 0;
+  for (const Fp& f : multi.features) if (f.spacing > 1.5 * rho) ++coarse;
+  std::cout << "  dense sine (N = " << samples.size() << ", rho = " << rho << "): scales: " << multi.features.size()
+            << " points (" << coarse << " from coarser scales), worst " << worst_m / rho << " rho, coverage " << cov_m
+            << "; one scale: " << single.features.size() << " points, coverage " << cov_s << std::endl;
+  CHECK(worst_m < tol);
+  CHECK(cov_m >= 0.95);
+  CHECK(cov_s < 0.2);  // the defect the scales repair (measured: 1 point)
   return true;
 }
 
@@ -702,7 +735,7 @@ bool test_parameters_and_bad_input()
     std::vector<RV::Feature_point<Sc> > out1, out2;
     CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(
       pn, std::back_inserter(out1),
-      RV_np::epd_threshold(rho).neighbor_screening(true).average_spacing(rho).gaussian_width(rho)
+      RV_np::epd_threshold(rho).neighbor_screening(true).number_of_scales(0).average_spacing(rho).gaussian_width(rho)
         .normal_radius(3. * rho).epd_map(By_address_map<double>{pn.data(), &epd1})
         .curvature_map(By_address_map<RV::Mls_curvature<Sc> >{pn.data(), &curv1})
         .point_map(CGAL::First_of_pair_property_map<PN>()).normal_map(CGAL::Second_of_pair_property_map<PN>())
@@ -711,7 +744,7 @@ bool test_parameters_and_bad_input()
       pn, std::back_inserter(out2),
       RV_np::point_map(CGAL::First_of_pair_property_map<PN>()).normal_map(CGAL::Second_of_pair_property_map<PN>())
         .neighbor_radius(3. * rho).callback(cb).geom_traits(Sc())
-        .epd_threshold(rho).neighbor_screening(true).average_spacing(rho).gaussian_width(rho)
+        .epd_threshold(rho).neighbor_screening(true).average_spacing(rho).gaussian_width(rho).number_of_scales(8)
         .normal_radius(3. * rho).epd_map(By_address_map<double>{pn.data(), &epd2})
         .curvature_map(By_address_map<RV::Mls_curvature<Sc> >{pn.data(), &curv2}));
     const Run reference = run<Sc>(samples, true, RV_np::average_spacing(rho));
@@ -806,6 +839,7 @@ int main()
   bool ok = true;
   ok = test_sine_surface(0.1, 0., "sine_j01") && ok;
   ok = test_sine_surface(0.3, 6., "sine_j03_r6") && ok;
+  ok = test_sine_surface_dense() && ok;
   ok = test_close_ridges() && ok;
   ok = test_constant_curvature() && ok;
   ok = test_noise() && ok;

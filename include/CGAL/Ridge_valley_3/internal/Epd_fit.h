@@ -35,7 +35,7 @@ struct Epd_settings
 
   std::size_t min_points = 10;     // screened neighbours needed (6 unknowns + 4 of redundancy)
   double max_condition = 1e6;      // sigma_max / sigma_min of the design matrix (coordinates / rho)
-  double max_offset = 0.2;         // |neighbourhood centroid - p| (tangent part) <= 0.2 r: not on a border
+  double max_offset = 0.1;         // |neighbourhood centroid - p| (tangent part) <= 0.1 r: not near a border
   std::size_t min_side_points = 3; // neighbours on each side of x_max, beyond rho / 2
   double min_contrast = 0.1;       // |b0| r^2 >= 0.1 |f(x_max)|: |c| drops by 10 % at distance r
   double min_curvature_t = 3.;     // |b0| >= 3 standard errors (curvature-fit residuals)

@@ -20,7 +20,6 @@ struct Screening_buffers
   std::vector<std::size_t> candidates;  // sorted global indices that passed the sign test
   std::vector<char> reached;            // parallel to `candidates`
   std::vector<std::size_t> queue;       // positions in `candidates`
-  std::vector<std::size_t> links;       // kd-tree answers
 };
 
 /*
@@ -30,7 +29,7 @@ struct Screening_buffers
     1. convexity: neighbours whose curvature sign differs from i's are dropped (a zero
        curvature counts as its own sign, so it only keeps zeros);
     2. connectivity: among the survivors, only those reached from i by region growing with links
-       shorter than `link_length` are kept; links are found with the shared kd-tree.
+       shorter than `link_length` are kept (links between neighbours only, as in Fig. 4).
   The result replaces `neighbors`, in increasing index order; i is always kept.
 */
 template <typename SignedCurvature>
@@ -49,24 +48,20 @@ void screen_neighbors(const Point_cloud& cloud, std::size_t i, const SignedCurva
 
   buf.reached.assign(buf.candidates.size(), 0);
   buf.queue.clear();
-  auto position = [&](std::size_t j) -> std::size_t {
-    const auto it = std::lower_bound(buf.candidates.begin(), buf.candidates.end(), j);
-    return (it != buf.candidates.end() && *it == j) ? std::size_t(it - buf.candidates.begin())
-                                                    : buf.candidates.size();
-  };
-  const std::size_t start = position(i);
+  const std::size_t start =
+    std::size_t(std::lower_bound(buf.candidates.begin(), buf.candidates.end(), i) - buf.candidates.begin());
   buf.reached[start] = 1;
   buf.queue.push_back(start);
+  // links between candidates only: every candidate lies within r of i, so comparing the pairs of
+  // the (few dozen) candidates is cheaper than one kd-tree query per reached point
+  const double link2 = link_length * link_length;
   for (std::size_t head = 0; head < buf.queue.size(); ++head) {
-    const std::size_t g = buf.candidates[buf.queue[head]];
-    cloud.query->in_radius(cloud.points[g], link_length, buf.links);
-    for (std::size_t j : buf.links) {
-      const std::size_t k = position(j);
-      if (k < buf.candidates.size() && !buf.reached[k]) {
+    const Dpoint& g = cloud.points[buf.candidates[buf.queue[head]]];
+    for (std::size_t k = 0; k < buf.candidates.size(); ++k)
+      if (!buf.reached[k] && CGAL::squared_distance(g, cloud.points[buf.candidates[k]]) < link2) {
         buf.reached[k] = 1;
         buf.queue.push_back(k);
       }
-    }
   }
   neighbors.clear();
   for (std::size_t k = 0; k < buf.candidates.size(); ++k)
