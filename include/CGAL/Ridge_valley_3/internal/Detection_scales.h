@@ -160,15 +160,17 @@ struct Scaled_feature
 
 /*
   Adds the peaks of one scale to `accepted` (the features of the finer scales), except those that
-  a finer feature f of the same type already explains: one lying within `reach` (the scale's
-  neighbourhood radius: the same line seen by a wider fit, or two close lines merged by it) across
-  f's line and within `spacing` along it. Along the line the window is short so that the coarse
-  scale fills the gaps of a finer one that sees a line only here and there (noise).
+  finer features of the same type already explain: at least `min_support` of them within `reach`
+  (the scale's neighbourhood radius: the same line seen by a wider fit, or two close lines merged
+  by it) across their line and within `spacing` along it. A finer scale that resolves a line gives
+  about two points per sampling interval of its own, hence 8 or more in that window; one that
+  sees a line only here and there (noise) leaves the gaps to the coarser scale.
 */
 inline void add_coarser_features(const std::vector<Epd_point>& results, const std::vector<std::size_t>& source,
                                  double threshold, double spacing, double reach,
                                  std::vector<Scaled_feature>& accepted)
 {
+  constexpr std::size_t min_support = 3;
   std::vector<Dpoint> finer;
   for (const Scaled_feature& f : accepted) finer.push_back(f.epd.position);
   const std::size_t n_finer = accepted.size();
@@ -178,18 +180,16 @@ inline void add_coarser_features(const std::vector<Epd_point>& results, const st
   for (std::size_t i = 0; i < results.size(); ++i) {
     const Epd_point& e = results[i];
     if (e.status != Epd_point::PEAK || !(e.epd < threshold)) continue;
-    bool explained = false;
+    std::size_t support = 0;
     if (query) {
       query->in_radius(e.position, reach, near);
       for (std::size_t j : near) {
         const Epd_point& f = accepted[j].epd;
-        if (j < n_finer && f.type == e.type && std::abs((e.position - f.position) * f.tangent) <= spacing) {
-          explained = true;
-          break;
-        }
+        if (j < n_finer && f.type == e.type && std::abs((e.position - f.position) * f.tangent) <= spacing)
+          ++support;
       }
     }
-    if (!explained) accepted.push_back(Scaled_feature{e, source[i], spacing});
+    if (support < min_support) accepted.push_back(Scaled_feature{e, source[i], spacing});
   }
 }
 
