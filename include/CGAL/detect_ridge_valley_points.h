@@ -354,13 +354,10 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   if (progress.interrupted())
     return output;
 
-  std::vector<RVI::Scaled_feature> features;
-  for (std::size_t i = 0; i < n; ++i)
-    if (result[i].status == RVI::Epd_point::PEAK && result[i].epd < settings.threshold)
-      features.push_back(RVI::Scaled_feature{result[i], i, settings.spacing});
-
-  // coarser scales: subsamples of spacing ~2^k rho; their peaks count where no finer feature of the
-  // same type lies within their neighbourhood radius
+  // coarser scales: nested grid subsamples of spacing ~2^k rho (see internal/Detection_scales.h)
+  std::vector<RVI::Scale_result> scale_results(1);
+  scale_results[0].results = std::move(result);
+  scale_results[0].settings = settings;
   std::unique_ptr<RVI::Scale_level> finer;  // the previous coarser scale (null: the full cloud)
   for (unsigned int k = 1; k < scales; ++k) {
     std::unique_ptr<RVI::Scale_level> level(new RVI::Scale_level);
@@ -370,25 +367,27 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
     RVI::build_search_structure<ConcurrencyTag>(level->cloud, 0.);
     level->factor =
       level->cloud.spacing > 0. ? level->cloud.spacing / settings.spacing : std::ldexp(1., int(k));
-    const RVI::Epd_settings epd_k = RVI::scaled(settings, level->factor);
+    RVI::Scale_result sr;
+    sr.settings = RVI::scaled(settings, level->factor);
     // scale k takes half of what is left (the last one all of it)
     progress.start_stage(2 * level->cloud.size(), 1. - coarse_share * std::ldexp(1., 1 - int(k)),
                          coarse_share * std::ldexp(1., -int(k)) * (k + 1 == scales ? 2. : 1.));
-    std::vector<RVI::Epd_point> coarse;
-    if (!RVI::detect_at_scale<ConcurrencyTag>(cloud, *level, RVI::scaled(in.mls, level->factor), epd_k,
-                                              coarse, progress))
+    if (!RVI::detect_at_scale<ConcurrencyTag>(cloud, *level, RVI::scaled(in.mls, level->factor), sr.settings,
+                                              sr.results, progress))
       return output;
-    RVI::add_coarser_features(coarse, level->source, epd_k.threshold, epd_k.spacing, epd_k.radius, features);
+    sr.source = level->source;
+    scale_results.push_back(std::move(sr));
     finer = std::move(level);
   }
-  std::stable_sort(features.begin(), features.end(),
-                   [](const RVI::Scaled_feature& a, const RVI::Scaled_feature& b) { return a.source < b.source; });
+  std::vector<RVI::Scaled_feature> features;
+  RVI::merge_scales(cloud.points, scale_results, features);
+  const std::vector<RVI::Epd_point>& finest = scale_results[0].results;
 
   // sequential emission in index order: identical output for every concurrency tag
   const FT no_epd = RVI::no_epd_value<FT>();
   std::size_t i = 0;
   for (const auto& item : points) {
-    const RVI::Epd_point& e = result[i];
+    const RVI::Epd_point& e = finest[i];
     put(epd_map, item, e.status == RVI::Epd_point::PEAK ? FT(e.epd) : no_epd);
     put(curvature_map, item, RV::internal::to_user_curvature<Geom_traits>(curvatures[i]));
     ++i;

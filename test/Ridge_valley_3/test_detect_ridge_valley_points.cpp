@@ -525,6 +525,32 @@ std::vector<Sample> cylinder(double s, double jitter, unsigned int seed)
   return out;
 }
 
+// A sphere sampled uniformly at random (20k points, as a mesh sampler or merged scans give): the MLS
+// curvature at h = rho then has bumps of up to +-50 % that the single scale takes for ridges (measured:
+// 265 false feature points, 1.3 %). Mild bumps do not persist at the doubled scale; the strongest
+// (profile contrast >= 1, which creases also have) remain: measured 19. Asserted: at most 0.2 % of the
+// points and at most a tenth of the single scale's count (a known limit of the finest scale on
+// random samples, see Detection_scales.h).
+bool test_random_sphere()
+{
+  CGAL::Random rnd(11);
+  std::vector<Sample> samples;
+  while (samples.size() < 20000) {
+    const double x = rnd.get_double(-1., 1.), y = rnd.get_double(-1., 1.), z = rnd.get_double(-1., 1.);
+    const double l = std::sqrt(x * x + y * y + z * z);
+    if (l > 1. || l < 0.1) continue;  // uniform in the ball, then projected: uniform on the sphere
+    Sample smp;
+    set_unit(smp.n, x, y, z);
+    for (int c = 0; c < 3; ++c) smp.p[c] = smp.n[c];
+    samples.push_back(smp);
+  }
+  const std::size_t multi = run<Sc>(samples, true).features.size();
+  const std::size_t single = run<Sc>(samples, true, RV_np::number_of_scales(1)).features.size();
+  std::cout << "  random sphere (20000 points): " << multi << " feature points (one scale: " << single << ")" << std::endl;
+  CHECK(double(multi) <= 0.002 * double(samples.size()) && 10 * multi <= single);
+  return true;
+}
+
 bool test_constant_curvature()
 {
   // the same jitter and neighbourhood settings as the two runs of the sine surface
@@ -842,6 +868,7 @@ int main()
   ok = test_sine_surface_dense() && ok;
   ok = test_close_ridges() && ok;
   ok = test_constant_curvature() && ok;
+  ok = test_random_sphere() && ok;
   ok = test_noise() && ok;
   ok = test_kernels_and_concurrency() && ok;
   ok = test_attributes() && ok;

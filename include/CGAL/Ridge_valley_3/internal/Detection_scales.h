@@ -150,6 +150,19 @@ bool detect_at_scale(const Point_cloud& full, const Scale_level& level, const Ml
   return !progress.interrupted();
 }
 
+/// The EPD results of one scale.
+struct Scale_result
+{
+  std::vector<Epd_point> results;
+  std::vector<std::size_t> source;  // full-cloud index of each result (empty: the identity)
+  Epd_settings settings;            // lengths of the scale
+  std::size_t source_of(std::size_t i) const { return source.empty() ? i : source[i]; }
+  bool is_feature(std::size_t i) const
+  {
+    return results[i].status == Epd_point::PEAK && results[i].epd < settings.threshold;
+  }
+};
+
 /// An accepted feature point, in the recentred frame, with the scale that found it.
 struct Scaled_feature
 {
@@ -159,38 +172,91 @@ struct Scaled_feature
 };
 
 /*
-  Adds the peaks of one scale to `accepted` (the features of the finer scales), except those that
-  finer features of the same type already explain: at least `min_support` of them within `reach`
-  (the scale's neighbourhood radius: the same line seen by a wider fit, or two close lines merged
-  by it) across their line and within `spacing` along it. A finer scale that resolves a line gives
-  about two points per sampling interval of its own, hence 8 or more in that window; one that
-  sees a line only here and there (noise) leaves the gaps to the coarser scale.
+  Combines the features of all scales (finest first), sorted by source index:
+  - persistence: a mild feature of scale k < K (K the coarsest; mild: its fitted profile drops by
+    less than its peak value across r, contrast < 1; a crease, whose curvature vanishes within r,
+    is its own evidence: near the corners of a rounded box the doubled scale misses it) is dropped
+    if scale k + 1 has a say
+    there (one of its points within 2 of its spacings has a sound fit: not degenerate, not on a
+    border) and predicts no peak of the same type within that distance (a point of scale k + 1
+    whose fit is a PEAK with EPD below its r: the extremum it extrapolates). A curvature bump made
+    by sampling noise at scale k (measured: 219 off-line points at 100k points on an anisotropic
+    grid of the sine surface; on a randomly sampled sphere of 20k points, 265 false points at one
+    scale, 19 with the scales: the strong bumps of contrast >= 1 stay) does not survive the doubled
+    Gaussian width; a ridge does. Where the coarser fits are all degenerate or on borders (its r
+    exceeds the part), the finer scale decides alone.
+  - support: a feature of scale k > 0 is dropped if at least 3 kept features of finer scales and
+    of the same type lie within its r across their line and within its spacing along it. A finer
+    scale that resolves a line gives about two points per sampling interval of its own, hence 8
+    or more in that window; one that sees a line only here and there (noise) leaves the gaps to
+    the coarser scale.
 */
-inline void add_coarser_features(const std::vector<Epd_point>& results, const std::vector<std::size_t>& source,
-                                 double threshold, double spacing, double reach,
-                                 std::vector<Scaled_feature>& accepted)
+inline void merge_scales(const std::vector<Dpoint>& points, const std::vector<Scale_result>& scales,
+                         std::vector<Scaled_feature>& features)
 {
   constexpr std::size_t min_support = 3;
-  std::vector<Dpoint> finer;
-  for (const Scaled_feature& f : accepted) finer.push_back(f.epd.position);
-  const std::size_t n_finer = accepted.size();
-  std::unique_ptr<Neighbor_query> query;
-  if (!finer.empty()) query.reset(new Neighbor_query(finer));
+  features.clear();
   std::vector<std::size_t> near;
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    const Epd_point& e = results[i];
-    if (e.status != Epd_point::PEAK || !(e.epd < threshold)) continue;
-    std::size_t support = 0;
-    if (query) {
-      query->in_radius(e.position, reach, near);
-      for (std::size_t j : near) {
-        const Epd_point& f = accepted[j].epd;
-        if (j < n_finer && f.type == e.type && std::abs((e.position - f.position) * f.tangent) <= spacing)
-          ++support;
+  for (std::size_t k = 0; k < scales.size(); ++k) {
+    const Scale_result& sc = scales[k];
+    // peaks predicted by the next coarser scale
+    std::vector<Dpoint> predicted;
+    std::vector<int> predicted_type;
+    std::vector<Dpoint> sound;  // points of the next coarser scale with a sound fit
+    std::unique_ptr<Neighbor_query> next, judges;
+    double persistence = 0.;
+    if (k + 1 < scales.size()) {
+      const Scale_result& up = scales[k + 1];
+      for (std::size_t j = 0; j < up.results.size(); ++j) {
+        const Epd_point& e = up.results[j];
+        if (e.status == Epd_point::PEAK && e.epd <= up.settings.radius) {
+          predicted.push_back(e.position);
+          predicted_type.push_back(e.type);
+        }
+        if (e.status != Epd_point::DEGENERATE && e.status != Epd_point::BORDER)
+          sound.push_back(points[up.source_of(j)]);
       }
+      if (!predicted.empty()) next.reset(new Neighbor_query(predicted));
+      if (!sound.empty()) judges.reset(new Neighbor_query(sound));
+      persistence = 2. * up.settings.spacing;
     }
-    if (support < min_support) accepted.push_back(Scaled_feature{e, source[i], spacing});
+    // features of the finer scales, for the support rule
+    std::vector<Dpoint> finer;
+    for (const Scaled_feature& f : features) finer.push_back(f.epd.position);
+    const std::size_t n_finer = features.size();
+    std::unique_ptr<Neighbor_query> query;
+    if (k > 0 && !finer.empty()) query.reset(new Neighbor_query(finer));
+
+    for (std::size_t i = 0; i < sc.results.size(); ++i) {
+      if (!sc.is_feature(i)) continue;
+      const Epd_point& e = sc.results[i];
+      if (judges && e.contrast < 1.) {
+        judges->in_radius(e.position, persistence, near);
+        if (!near.empty()) {
+          bool persists = false;
+          if (next) {
+            next->in_radius(e.position, persistence, near);
+            for (std::size_t j : near)
+              if (predicted_type[j] == e.type) { persists = true; break; }
+          }
+          if (!persists) continue;
+        }
+      }
+      std::size_t support = 0;
+      if (query) {
+        query->in_radius(e.position, sc.settings.radius, near);
+        for (std::size_t j : near) {
+          const Epd_point& f = features[j].epd;
+          if (j < n_finer && f.type == e.type &&
+              std::abs((e.position - f.position) * f.tangent) <= sc.settings.spacing)
+            ++support;
+        }
+      }
+      if (support < min_support) features.push_back(Scaled_feature{e, sc.source_of(i), sc.settings.spacing});
+    }
   }
+  std::stable_sort(features.begin(), features.end(),
+                   [](const Scaled_feature& a, const Scaled_feature& b) { return a.source < b.source; });
 }
 
 } // namespace internal
