@@ -11,3 +11,10 @@ add_executable(bench_detect_ridge_valley_points bench_detect_ridge_valley_points
 target_link_libraries(bench_detect_ridge_valley_points PRIVATE ridge_valley_3_programs)
 target_include_directories(bench_detect_ridge_valley_points PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(bench_detect_ridge_valley_points PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)
+
+# Detection quality against thresholding, VCM and Ridges_3 (Quality/run_detection_quality.sh); the
+# baselines are a second translation unit, not recompiled when the package's headers change
+add_executable(bench_detection_quality Quality/bench_detection_quality.cpp Quality/detection_quality_baselines.cpp)
+target_link_libraries(bench_detection_quality PRIVATE ridge_valley_3_programs)
+target_include_directories(bench_detection_quality PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/Quality)
+target_compile_options(bench_detection_quality PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)
