@@ -63,8 +63,8 @@ struct Epd_buffers
 {
   std::vector<std::size_t> neighbors;
   Screening_buffers screening;
-  Eigen::MatrixXd design;
-  Eigen::MatrixXd rhs;  // column 0: curvature, column 1: height
+  Eigen::Matrix<double, Eigen::Dynamic, 6> design;
+  Eigen::Matrix<double, Eigen::Dynamic, 2> rhs;  // column 0: curvature, column 1: height
 };
 
 inline Dvector to_dvector(const double* v) { return Dvector(v[0], v[1], v[2]); }
@@ -75,7 +75,7 @@ inline Dvector to_dvector(const double* v) { return Dvector(v[0], v[1], v[2]); }
   magnitude, y = z x x), neighbourhood within r screened as in Fig. 4, least-squares fits of
   c ~ b0 x^2 + b1 y^2 + b2 xy + b3 x + b4 y + b5 (neighbours' mean curvature) and of the height
   z ~ a0 x^2 + ... + a5 (neighbours' positions), both in coordinates divided by rho and solved with
-  one SVD of the shared design matrix; x_max = -b3 / (2 b0).
+  one solve of the shared normal equations; x_max = -b3 / (2 b0).
 */
 inline Epd_point epd_at(const Point_cloud& cloud, const std::vector<Point_curvature>& curv, std::size_t i,
                         const Epd_settings& s, Epd_buffers& buf)
@@ -142,20 +142,26 @@ inline Epd_point epd_at(const Point_cloud& cloud, const std::vector<Point_curvat
     buf.rhs(r, 0) = signed_curvature(j);
     buf.rhs(r, 1) = d * ez;
   }
-  // (Eigen 3.4.0's JacobiSVD leaves its state uninitialised on non-finite input: never feed it one)
   if (!buf.design.allFinite() || !buf.rhs.allFinite()) return out;
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(buf.design, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const Eigen::VectorXd& sv = svd.singularValues();
-  if (!(sv(5) > 0.) || !(sv(0) / sv(5) < s.max_condition)) return out;
-  const Eigen::MatrixXd coef = svd.solve(buf.rhs);
+  // normal equations with a 6x6 eigen-decomposition: the same solution, condition number and
+  // standard errors as an SVD of the n x 6 design matrix (cond(A)^2 = cond(A^T A) <= 1e12 stays
+  // well within double precision), at a fraction of the cost (JacobiSVD was a fifth of the run)
+  const Eigen::Matrix<double, 6, 6> ata = buf.design.transpose() * buf.design;
+  const Eigen::Matrix<double, 6, 2> atb = buf.design.transpose() * buf.rhs;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6> > eig(ata);
+  if (eig.info() != Eigen::Success) return out;
+  const Eigen::Matrix<double, 6, 1>& ev = eig.eigenvalues();  // increasing
+  if (!(ev(0) > 0.) || !(ev(5) < s.max_condition * s.max_condition * ev(0))) return out;
+  const Eigen::Matrix<double, 6, 6> inverse =
+    eig.eigenvectors() * ev.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
+  const Eigen::Matrix<double, 6, 2> coef = inverse * atb;
   if (!coef.allFinite()) return out;
-  const Eigen::VectorXd b = coef.col(0), a = coef.col(1);
+  const Eigen::Matrix<double, 6, 1> b = coef.col(0), a = coef.col(1);
 
   // standard errors of b0 and a0 from the residuals: se^2 = sigma^2 [(A^T A)^-1]_00
-  const Eigen::MatrixXd residual = buf.design * coef - buf.rhs;
+  const Eigen::Matrix<double, Eigen::Dynamic, 2> residual = buf.design * coef - buf.rhs;
   const double dof = double(n) - 6.;
-  double v00 = 0.;
-  for (int k = 0; k < 6; ++k) v00 += svd.matrixV()(0, k) * svd.matrixV()(0, k) / (sv(k) * sv(k));
+  const double v00 = inverse(0, 0);
   const double se_b0 = std::sqrt(residual.col(0).squaredNorm() / dof * v00);
   const double se_a0 = std::sqrt(residual.col(1).squaredNorm() / dof * v00);
   const double inf = std::numeric_limits<double>::infinity();
