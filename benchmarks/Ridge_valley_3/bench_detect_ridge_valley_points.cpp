@@ -19,8 +19,9 @@
 // Lines starting with '#' are comments. `seconds` is the minimum over --repeat runs; us_per_point is per input
 // point for all three functions (also for extract_ridge_valley_lines(), whose input is the feature points).
 // extract_ridge_valley_lines() has no ConcurrencyTag: its threads column is 1, it is run on the output of the
-// detection of the same block. It receives average_spacing(rho), rho = 7/6 * compute_average_spacing(k = 6)
-// (the package's definition: mean distance to the 6 nearest *other* points), computed outside the timing.
+// detection of the same block, with its defaults (link lengths from the spacing of the scale that found each
+// feature point). rho = 7/6 * compute_average_spacing(k = 6) (the package's definition: mean distance to the
+// 6 nearest *other* points) is printed for reference.
 // peak_rss_MiB: getrusage(RUSAGE_SELF).ru_maxrss, reset before each measurement through /proc/self/clear_refs
 // after malloc_trim() (as in bench_estimate_mls_curvature.cpp); a comment says so if the reset fails, then
 // run one N per process (run_detect_benchmarks.sh does so in any case).
@@ -246,7 +247,7 @@ static void print_line(const char* function, std::size_t N, int threads, const T
 }
 
 template <typename Tag>
-void run_performance(Cloud& cloud, double rho, const Options& o)
+void run_performance(Cloud& cloud, const Options& o)
 {
   const std::size_t N = cloud.size();
   const int threads = thread_count<Tag>();
@@ -267,12 +268,12 @@ void run_performance(Cloud& cloud, double rho, const Options& o)
   std::printf("feature_points, %zu, %d, %zu, %zu, %zu\n", N, threads, features.size(), ridges,
               features.size() - ridges);
 
-  // (b) lines from these feature points, the cloud's average spacing given
+  // (b) lines from these feature points (link lengths from the spacing each feature point records)
   std::vector<Feature_line> lines;
   before = start_memory_measurement();
   const Timing extract = time_min(o.repeat, [&] {
     lines.clear();
-    CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines), RV_np::average_spacing(rho));
+    CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines));
   });
   print_line("extract_ridge_valley_lines", N, 1, extract, before);
   std::size_t line_ridges = 0, nodes = 0;
@@ -321,9 +322,9 @@ int main(int argc, char** argv)
     const double rho = 7. / 6. * CGAL::compute_average_spacing<CGAL::Parallel_if_available_tag>(
                                    cloud.indices, 6, CGAL::parameters::point_map(CGAL::make_property_map(cloud.points)));
     std::printf("# N %zu: average spacing %.6g, input resident %.1f MiB\n", cloud.size(), rho, current_rss_mib());
-    if (o.sequential) run_performance<CGAL::Sequential_tag>(cloud, rho, o);
+    if (o.sequential) run_performance<CGAL::Sequential_tag>(cloud, o);
 #ifdef CGAL_LINKED_WITH_TBB
-    if (o.parallel) run_performance<CGAL::Parallel_tag>(cloud, rho, o);
+    if (o.parallel) run_performance<CGAL::Parallel_tag>(cloud, o);
 #else
     if (o.parallel) std::printf("# Parallel_tag skipped: not linked with TBB\n");
 #endif
