@@ -629,6 +629,39 @@ bool same(const Run& a, const Run& b)
   return true;
 }
 
+// Issue 6: geo-referenced offsets and unit changes. The cloud moved by t = (1e6, -2e6, 5e5) and
+// scaled by s in {1, 1e-3, 1e3} must give the same feature points, moved and scaled: the package
+// recentres on the bounding box and measures every length in rho. Coordinates near 1e6 keep about
+// 1e-10 absolute precision, i.e. 2e-6 rho at s = 1e-3, so a fit right at an acceptance threshold may
+// flip: asserted are 98 % of the points matched within 1e-3 rho (same type) and counts within 2 %.
+bool test_offset_and_scale()
+{
+  const std::vector<Sample> base = sine_surface(0.1, 0.1, 3);
+  const Run ref = run<Sc>(base, true);
+  const double rho = spacing_of(base);
+  const double t[3] = {1e6, -2e6, 5e5};
+  for (double scale : {1., 1e-3, 1e3}) {
+    std::vector<Sample> moved = base;
+    for (Sample& smp : moved)
+      for (int c = 0; c < 3; ++c) smp.p[c] = scale * smp.p[c] + t[c];
+    const Run out = run<Sc>(moved, true);
+    std::size_t matched = 0;
+    for (const Fp& f : ref.features) {
+      for (const Fp& g : out.features) {
+        double d2 = 0.;
+        for (int c = 0; c < 3; ++c) d2 += std::pow((g.p[c] - t[c]) / scale - f.p[c], 2);
+        if (g.type == f.type && d2 <= 1e-6 * rho * rho) { ++matched; break; }
+      }
+    }
+    const double n_ref = double(ref.features.size()), n_out = double(out.features.size());
+    std::cout << "  offset 1e6, scale " << scale << ": " << out.features.size() << " feature points (reference "
+              << ref.features.size() << "), " << matched << " matched within 1e-3 rho" << std::endl;
+    CHECK(!ref.features.empty());
+    CHECK(double(matched) >= 0.98 * n_ref && std::abs(n_out - n_ref) <= 0.02 * n_ref);
+  }
+  return true;
+}
+
 bool test_kernels_and_concurrency()
 {
   // a small cloud (step 0.1: 3.7k points) for Epeck; every kernel goes through the same double
@@ -871,6 +904,7 @@ int main()
   ok = test_random_sphere() && ok;
   ok = test_noise() && ok;
   ok = test_kernels_and_concurrency() && ok;
+  ok = test_offset_and_scale() && ok;
   ok = test_attributes() && ok;
   ok = test_parameters_and_bad_input() && ok;
   std::cout << (ok ? "OK" : "FAILED") << std::endl;
