@@ -1,5 +1,5 @@
 # One executable per public header (CGAL code compiles slowly: few executables, many cases each).
-set(RV3_TESTS test_estimate_mls_curvature test_parameters test_detect_ridge_valley_points test_extract_ridge_valley_lines)
+set(RV3_TESTS test_estimate_mls_curvature test_parameters test_detect_ridge_valley_points test_extract_ridge_valley_lines test_enhance_features)
 foreach(t ${RV3_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE ridge_valley_3_programs)

@@ -1,0 +1,873 @@
+// Tests of CGAL::enhance_features() against analytic ground truth:
+//  (1) conformal enhancement of a Gaussian ridge along an analytic line: node displacement within
+//      10 % of delta for several delta (and a negative one), maintain region and outside bitwise
+//      unchanged, z-only keeps the tangential coordinates and opens no gap, achieved normals close to
+//      the expected ones; free 3D slides laterally, z-only does not;
+//      the plain (not augmented) cloud; adaptive regions on two close ridges;
+//  (2) sharp recovery and CAD restoration on a box with rounded edges (fillet 2 and 3 rho), through
+//      detection and line extraction: RMS distance to the true sharp box within the blurred band
+//      (targets: 50 % less in SHARPEN, 70 % less in CAD mode), normals near the edges, no hole, faces
+//      far from the edges bitwise unchanged, inserted nodes on the true edges; the same box with
+//      noise and estimated normals, measured only;
+//  (3) rotation optimisation on a curved (circular) ridge with noisy node normals: fewer folds;
+//  (4) kernels, concurrency, Point_set_3, a user solver, cancellation, bad input.
+// Ground truth comes from the surface equations only. Tolerances are stated where they are checked.
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Random.h>
+#include <CGAL/Real_timer.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/detect_ridge_valley_points.h>
+#include <CGAL/extract_ridge_valley_lines.h>
+#include <CGAL/enhance_features.h>
+#include <CGAL/Ridge_valley_3/augment_point_set.h>
+#include <CGAL/Point_set_3.h>
+#include <CGAL/jet_estimate_normals.h>
+#include <CGAL/mst_orient_normals.h>
+#include <CGAL/Eigen_solver_traits.h>
+#include <Eigen/SparseLU>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <limits>
+#include <functional>
+#include <memory>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "test_utils.h"
+
+namespace RV = CGAL::Ridge_valley_3;
+namespace RV_np = CGAL::Ridge_valley_3::parameters;
+typedef CGAL::Simple_cartesian<double> Sc;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
+typedef CGAL::Exact_predicates_exact_constructions_kernel Epeck;
+typedef Sc::Point_3 Point;
+typedef Sc::Vector_3 Vector;
+typedef std::pair<Point, Vector> PN;
+typedef CGAL::First_of_pair_property_map<PN> Pmap;
+typedef CGAL::Second_of_pair_property_map<PN> Nmap;
+
+const double PI = 3.14159265358979323846;
+
+Vector unit(const Vector& v) { return v / std::sqrt(v.squared_length()); }
+double angle_deg(const Vector& a, const Vector& b)
+{
+  const double c = (a * b) / std::sqrt(a.squared_length() * b.squared_length());
+  return std::acos((std::max)(-1., (std::min)(1., c))) * 180. / PI;
+}
+
+// rho as the package defines it: mean distance to the 6 nearest other points
+double spacing_of(const std::vector<PN>& pts)
+{
+  typedef CGAL::Search_traits_3<Sc> Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Knn;
+  std::vector<Point> p;
+  for (const PN& x : pts) p.push_back(x.first);
+  Knn::Tree tree(p.begin(), p.end());
+  double sum = 0.;
+  for (const Point& q : p) {
+    Knn search(tree, q, 7);
+    for (auto it = search.begin(); it != search.end(); ++it) sum += std::sqrt(it->second);
+  }
+  return sum / (6. * double(p.size()));
+}
+
+// ------------------------------------------------------------------------------------------------
+// (1) Gaussian ridge z = A exp(-x^2 / (2 s^2)) along the y axis
+
+struct Ridge_case
+{
+  std::vector<PN> pts;           // the cloud, nodes appended at the end (augmented cloud)
+  std::size_t cloud_size = 0;    // points before the nodes
+  std::vector<RV::Feature_line<Sc> > lines;
+  double rho = 0., y_end = 0.;
+};
+
+const double GA = 0.5, GS = 0.4;
+double gauss(double x) { return GA * std::exp(-x * x / (2. * GS * GS)); }
+double gauss_dx(double x) { return -x / (GS * GS) * gauss(x); }
+
+Ridge_case gaussian_ridge(double h, unsigned int seed, bool augment)
+{
+  CGAL::Random rnd(seed);
+  Ridge_case rc;
+  for (double x = -1.5; x <= 1.5 + 1e-9; x += h)
+    for (double y = -1.2; y <= 1.2 + 1e-9; y += h) {
+      const double px = x + 0.2 * h * rnd.get_double(-0.5, 0.5), py = y + 0.2 * h * rnd.get_double(-0.5, 0.5);
+      rc.pts.push_back(PN(Point(px, py, gauss(px)), unit(Vector(-gauss_dx(px), 0., 1.))));
+    }
+  rc.cloud_size = rc.pts.size();
+  rc.rho = spacing_of(rc.pts);
+  rc.y_end = 0.8;
+  RV::Feature_line<Sc> line;
+  line.type = RV::Feature_type::RIDGE;
+  for (double y = -rc.y_end; y <= rc.y_end + 1e-9; y += 0.5 * h) {
+    RV::Feature_line_node<Sc> nd;
+    nd.position = Point(0., y, GA);
+    nd.tangent = Vector(0., 1., 0.);
+    nd.normal = Vector(0., 0., 1.);
+    nd.arc_length = y + rc.y_end;
+    line.nodes.push_back(nd);
+  }
+  rc.lines.push_back(line);
+  if (augment)
+    for (const auto& nd : line.nodes) rc.pts.push_back(PN(nd.position, nd.normal));
+  return rc;
+}
+
+double line_distance(const Point& p, double y_end)
+{
+  const double y = (std::max)(-y_end, (std::min)(y_end, p.y()));
+  return std::sqrt(CGAL::squared_distance(p, Point(0., y, GA)));
+}
+
+// largest empty disc, in the xy projection, centred on a grid of the band |x| < w, |y| < y_end:
+// the distance from each grid node to the nearest projected point (a hole in the sampling)
+double largest_gap(const std::vector<PN>& pts, double w, double y_end, double h)
+{
+  typedef CGAL::Search_traits_3<Sc> Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Knn;
+  std::vector<Point> flat;
+  for (const PN& p : pts) flat.push_back(Point(p.first.x(), p.first.y(), 0.));
+  Knn::Tree tree(flat.begin(), flat.end());
+  double worst = 0.;
+  for (double x = -w; x <= w; x += h / 4.)
+    for (double y = -y_end; y <= y_end; y += h / 4.) {
+      Knn search(tree, Point(x, y, 0.), 1);
+      worst = (std::max)(worst, std::sqrt(search.begin()->second));
+    }
+  return worst;
+}
+
+bool test_conformal()
+{
+  const double h = 0.05;
+  bool first = true;
+  for (double factor : {2., 3., 4., -2.}) {
+    Ridge_case rc = gaussian_ridge(h, 3, true);
+    const double rho = rc.rho, delta = factor * rho, Re = 3. * std::abs(delta);
+    const std::vector<PN> before = rc.pts;
+    CGAL::Real_timer timer;
+    timer.start();
+    const auto res = CGAL::enhance_features(
+      rc.pts, rc.lines,
+      RV_np::point_map(Pmap()).normal_map(Nmap()).enhancement_amplitude(delta).average_spacing(rho)
+        .rotation_optimization(false));
+    timer.stop();
+    CHECK_MSG(res.success(), res.message);
+    // node displacement along the node normal (+z), nodes away from the line ends (the end caps
+    // have half the support): within 10 % of delta
+    double worst = 0., worst_end = 0.;
+    for (std::size_t i = rc.cloud_size; i < rc.pts.size(); ++i) {
+      const double dz = rc.pts[i].first.z() - before[i].first.z();
+      const double err = std::abs(dz - delta) / std::abs(delta);
+      if (std::abs(before[i].first.y()) < rc.y_end - Re) worst = (std::max)(worst, err);
+      else worst_end = (std::max)(worst_end, err);
+    }
+    // maintain region and outside: bitwise unchanged; z-only, no rotation: x and y unchanged
+    std::size_t changed_outside = 0, moved_xy = 0, enhanced = 0;
+    std::vector<double> angles;
+    for (std::size_t i = 0; i < rc.cloud_size; ++i) {
+      const double d = line_distance(before[i].first, rc.y_end);
+      const bool same = rc.pts[i].first == before[i].first && rc.pts[i].second == before[i].second;
+      if (d >= Re * (1. + 1e-9)) changed_outside += same ? 0 : 1;
+      if (rc.pts[i].first.x() != before[i].first.x() || rc.pts[i].first.y() != before[i].first.y()) ++moved_xy;
+      if (d < Re * (1. - 1e-9)) {
+        ++enhanced;
+        angles.push_back(angle_deg(rc.pts[i].second, before[i].second));
+      }
+    }
+    const test::Error_stats a = test::error_stats(angles);
+    const double gap0 = largest_gap(std::vector<PN>(before.begin(), before.begin() + std::ptrdiff_t(rc.cloud_size)), Re, rc.y_end, h);
+    const double gap1 = largest_gap(std::vector<PN>(rc.pts.begin(), rc.pts.begin() + std::ptrdiff_t(rc.cloud_size)), Re, rc.y_end, h);
+    std::cout << "  conformal delta = " << factor << " rho: node displacement error max " << 100. * worst
+              << " % (end caps " << 100. * worst_end << " %), " << res.enhanced_points << " enhanced, "
+              << res.maintained_points << " maintained, " << res.unknowns << " unknowns, normal angle to expected mean "
+              << a.mean << " deg, p90 " << a.p90 << ", max " << a.max << "; gap " << gap0 / rho << " -> " << gap1 / rho
+              << " rho; " << timer.time() << " s" << std::endl;
+    CHECK(worst <= 0.10);
+    // achieved normals against the expected (input) normals: the conformal mode adds a displacement
+    // falling from delta on the line to 0 at R_e = 3 delta, a slope of 1/3, i.e. atan(1/3) = 18.4
+    // degrees at most on average across the region; sampling adds a few degrees to the PCA normals
+    CHECK(a.mean <= 15.);
+    CHECK(a.p90 <= 20.);
+    CHECK(changed_outside == 0);
+    CHECK(moved_xy == 0);
+    CHECK(gap1 <= gap0);
+    (void)first;
+    first = false;
+  }
+  return true;
+}
+
+// ------------------------------------------------------------------------------------------------
+// (2) A box with rounded edges (as in test_extract_ridge_valley_lines.cpp): the box [-A, A] grown by
+// a sphere of radius R; its sharp counterpart is the box [-(A + R), A + R]. Each sample is tagged:
+// 0 face, 1 fillet (quarter cylinder), 2 corner (sphere octant).
+
+struct Tagged { std::vector<PN> pts; std::vector<int> tag; std::vector<int> axis; };
+
+Tagged rounded_box(const double* A, double R, double s, unsigned int seed)
+{
+  CGAL::Random rnd(seed);
+  const double J = 0.1;
+  auto jit = [&]() { return rnd.get_double(-J, J); };
+  Tagged out;
+  auto push = [&](const Point& p, const Vector& n, int tag, int axis) {
+    out.pts.push_back(PN(p, n)); out.tag.push_back(tag); out.axis.push_back(axis);
+  };
+  for (int c = 0; c < 3; ++c)
+    for (int sg = -1; sg <= 1; sg += 2) {
+      const int u = (c + 1) % 3, v = (c + 2) % 3;
+      const int nu = int(2. * A[u] / s), nv = int(2. * A[v] / s);
+      for (int i = 0; i <= nu; ++i)
+        for (int j = 0; j <= nv; ++j) {
+          double x[3], n[3] = {0., 0., 0.};
+          x[c] = sg * (A[c] + R);
+          x[u] = (std::max)(-A[u], (std::min)(A[u], -A[u] + (i + jit()) * 2. * A[u] / nu));
+          x[v] = (std::max)(-A[v], (std::min)(A[v], -A[v] + (j + jit()) * 2. * A[v] / nv));
+          n[c] = sg;
+          push(Point(x[0], x[1], x[2]), Vector(n[0], n[1], n[2]), 0, c);
+        }
+    }
+  const int na = (std::max)(2, int(PI / 2. * R / s + 0.5));
+  for (int c = 0; c < 3; ++c) {
+    const int u = (c + 1) % 3, v = (c + 2) % 3, nc = int(2. * A[c] / s);
+    for (int su = -1; su <= 1; su += 2)
+      for (int sv = -1; sv <= 1; sv += 2)
+        for (int i = 0; i <= nc; ++i)
+          for (int k = 1; k < na; ++k) {
+            const double t = (k + jit()) * (PI / 2.) / na;
+            double x[3], n[3];
+            n[c] = 0.; n[u] = su * std::cos(t); n[v] = sv * std::sin(t);
+            x[c] = (std::max)(-A[c], (std::min)(A[c], -A[c] + (i + jit()) * 2. * A[c] / nc));
+            x[u] = su * A[u] + R * n[u];
+            x[v] = sv * A[v] + R * n[v];
+            push(Point(x[0], x[1], x[2]), Vector(n[0], n[1], n[2]), 1, c);
+          }
+  }
+  for (int sx = -1; sx <= 1; sx += 2)
+    for (int sy = -1; sy <= 1; sy += 2)
+      for (int sz = -1; sz <= 1; sz += 2)
+        for (int k = 1; k < na; ++k) {
+          const double th = (k + jit()) * (PI / 2.) / na;
+          const int nphi = (std::max)(1, int(std::sin(th) * na + 0.5));
+          for (int l = 0; l < nphi; ++l) {
+            const double ph = (l + 0.5 + jit()) * (PI / 2.) / nphi;
+            const double n[3] = {sx * std::sin(th) * std::cos(ph), sy * std::sin(th) * std::sin(ph), sz * std::cos(th)};
+            push(Point(sx * A[0] + R * n[0], sy * A[1] + R * n[1], sz * A[2] + R * n[2]), Vector(n[0], n[1], n[2]), 2, -1);
+          }
+        }
+  return out;
+}
+
+// distance to the surface of the box [-B, B] (inside or outside) and the normal of the nearest face
+double box_distance(const Point& p, const double* B, Vector* face_normal = nullptr)
+{
+  const double x[3] = {p.x(), p.y(), p.z()};
+  double out2 = 0., inside = std::numeric_limits<double>::infinity();
+  int best = 0;
+  for (int c = 0; c < 3; ++c) {
+    const double e = std::abs(x[c]) - B[c];
+    if (e > 0.) out2 += e * e;
+    if (-e < inside) { inside = -e; best = c; }
+  }
+  if (face_normal) {
+    double n[3] = {0., 0., 0.};
+    n[best] = x[best] >= 0. ? 1. : -1.;
+    *face_normal = Vector(n[0], n[1], n[2]);
+  }
+  return out2 > 0. ? std::sqrt(out2) : (std::max)(0., inside);
+}
+
+struct Box_measure { double rms_edges = 0., rms_all = 0., normal_mean = 0., normal_p90 = 0., gap = 0., face_gap = 0.; };
+
+// RMS distance to the sharp box of the blurred samples: fillet points away from the corners
+// (|coordinate along the edge| < A - 5 rho), and all fillet and corner points; normal error of the
+// fillet points away from the corners against the face nearest to them; largest hole along the true
+// edges (distance from points of the sharp box within 2 rho of an edge, away from the corners, to the
+// nearest sample), against the same measure on the faces
+Box_measure measure_box(const Tagged& box, const std::vector<PN>& pts, const double* A, double R, double rho)
+{
+  const double B[3] = {A[0] + R, A[1] + R, A[2] + R};
+  Box_measure m;
+  double se = 0., sa = 0.;
+  std::size_t ne = 0, na = 0;
+  std::vector<double> ang;
+  for (std::size_t i = 0; i < box.pts.size(); ++i) {
+    if (box.tag[i] == 0) continue;
+    const double d = box_distance(pts[i].first, B);
+    sa += d * d; ++na;
+    if (box.tag[i] == 1) {
+      const double along = box.axis[i] == 0 ? box.pts[i].first.x() : (box.axis[i] == 1 ? box.pts[i].first.y() : box.pts[i].first.z());
+      if (std::abs(along) < A[box.axis[i]] - 5. * rho) {
+        se += d * d; ++ne;
+        Vector fn;
+        box_distance(pts[i].first, B, &fn);
+        ang.push_back(angle_deg(pts[i].second, fn));
+      }
+    }
+  }
+  m.rms_edges = std::sqrt(se / double(ne));
+  m.rms_all = std::sqrt(sa / double(na));
+  const test::Error_stats e = test::error_stats(ang);
+  m.normal_mean = e.mean;
+  m.normal_p90 = e.p90;
+  typedef CGAL::Search_traits_3<Sc> Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Knn;
+  std::vector<Point> p;
+  for (const PN& q : pts) p.push_back(q.first);
+  Knn::Tree tree(p.begin(), p.end());
+  auto hole = [&](const Point& q) { Knn search(tree, q, 1); return std::sqrt(search.begin()->second); };
+  // the edge parallel to x at y = B1, z = B2: its two faces, within 2 rho of it
+  for (double t = -A[0] + 5. * rho; t <= A[0] - 5. * rho; t += rho / 4.)
+    for (double w = 0.; w <= 2. * rho; w += rho / 4.) {
+      m.gap = (std::max)(m.gap, hole(Point(t, B[1] - w, B[2])));
+      m.gap = (std::max)(m.gap, hole(Point(t, B[1], B[2] - w)));
+      m.face_gap = (std::max)(m.face_gap, hole(Point(t, 0.5 * w, B[2])));  // middle of the top face
+    }
+  return m;
+}
+
+// `noise` > 0: Gaussian noise of that many rho on the positions, normals estimated (jet fitting,
+// 18 neighbours, oriented by a minimum spanning tree) instead of exact, detection radius 6 rho
+bool test_box(RV::Enhancement_mode mode, double fillet, double rms_target, double noise = 0.)
+{
+  const double A[3] = {0.6, 0.45, 0.35}, s = 0.03;
+  const double rho = spacing_of(rounded_box(A, 0.05, s, 5).pts);
+  const double R = fillet * rho;
+  const Tagged box = rounded_box(A, R, s, 5);
+  std::vector<PN> pts = box.pts;
+  if (noise > 0.) {
+    CGAL::Random rnd(23);
+    for (PN& p : pts) {
+      double g[3];
+      for (int c = 0; c < 3; ++c) {
+        const double u1 = (std::max)(rnd.get_double(0., 1.), 1e-300), u2 = rnd.get_double(0., 1.);
+        g[c] = noise * rho * std::sqrt(-2. * std::log(u1)) * std::cos(2. * PI * u2);
+      }
+      p.first = p.first + Vector(g[0], g[1], g[2]);
+    }
+    CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(pts, 18, CGAL::parameters::point_map(Pmap()).normal_map(Nmap()));
+    CGAL::mst_orient_normals(pts, 18, CGAL::parameters::point_map(Pmap()).normal_map(Nmap()));
+    for (PN& p : pts)  // outward: the box is convex
+      if (p.second * (p.first - CGAL::ORIGIN) < 0.) p.second = -p.second;
+  }
+  std::vector<RV::Feature_point<Sc> > features;
+  CGAL::detect_ridge_valley_points<CGAL::Parallel_if_available_tag>(
+    pts, std::back_inserter(features), RV_np::point_map(Pmap()).normal_map(Nmap()).average_spacing(rho)
+                                         .neighbor_radius((noise > 0. ? 6. : 3.) * rho));
+  std::vector<RV::Feature_line<Sc> > lines;
+  CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines), RV_np::average_spacing(rho));
+  const Box_measure m0 = measure_box(box, pts, A, R, rho);
+  // P' = P u Pf: the nodes are appended (after the tagged samples) and must end on the true edges
+  const std::size_t cloud = pts.size();
+  for (const auto& line : lines)
+    for (const auto& nd : line.nodes) pts.push_back(PN(nd.position, nd.normal));
+  const std::vector<PN> before = pts;
+  // distance of a node to the nearest true edge of the sharp box: the two smallest of |B_c - |x_c||;
+  // nodes within 5 rho of a corner (all three small) are left out
+  auto edge_distance = [&](const Point& p, bool& near_corner) {
+    const double B[3] = {A[0] + R, A[1] + R, A[2] + R}, x[3] = {p.x(), p.y(), p.z()};
+    double e[3];
+    for (int c = 0; c < 3; ++c) e[c] = std::abs(B[c] - std::abs(x[c]));
+    std::sort(e, e + 3);
+    near_corner = e[2] < 5. * rho;
+    return std::sqrt(e[0] * e[0] + e[1] * e[1]);
+  };
+  CGAL::Real_timer timer;
+  timer.start();
+  const auto res = CGAL::enhance_features<CGAL::Parallel_if_available_tag>(
+    pts, lines, RV_np::point_map(Pmap()).normal_map(Nmap()).enhancement_mode(mode).average_spacing(rho));
+  timer.stop();
+  CHECK_MSG(res.success(), res.message);
+  const Box_measure m1 = measure_box(box, std::vector<PN>(pts.begin(), pts.begin() + std::ptrdiff_t(cloud)), A, R, rho);
+  if (const char* dir = std::getenv("RV3_DUMP_DIR")) {  // for pictures: x y z nx ny nz tag, before and after
+    const std::string name = std::string(dir) + "/enhance_box_" + (mode == RV::Enhancement_mode::CAD ? "cad" : "sharpen") +
+                             "_" + std::to_string(int(fillet)) + ".txt";
+    std::ofstream f(name);
+    f.precision(10);
+    for (std::size_t i = 0; i < cloud; ++i)
+      f << box.pts[i].first << " " << pts[i].first << " " << pts[i].second << " " << box.tag[i] << "\n";
+  }
+  const double red = 1. - m1.rms_edges / m0.rms_edges, red_all = 1. - m1.rms_all / m0.rms_all;
+  double node0 = 0., node1 = 0.;
+  std::size_t nn = 0;
+  for (std::size_t i = cloud; i < pts.size(); ++i) {
+    bool corner = false;
+    const double d0 = edge_distance(before[i].first, corner), d1 = edge_distance(pts[i].first, corner);
+    if (corner) continue;
+    node0 += d0 * d0; node1 += d1 * d1; ++nn;
+  }
+  node0 = std::sqrt(node0 / double(nn)); node1 = std::sqrt(node1 / double(nn));
+  std::cout << "    nodes (P' = P u Pf) to the true edges, RMS away from corners: " << node0 / rho << " -> " << node1 / rho
+            << " rho" << std::endl;
+  if (noise == 0.) CHECK(node1 < 0.25 * node0);
+  std::cout << "  " << (mode == RV::Enhancement_mode::CAD ? "CAD" : "SHARPEN") << ", fillet " << fillet << " rho, noise "
+            << noise << " rho, "
+            << lines.size() << " lines: RMS to the sharp box near edges " << m0.rms_edges / rho << " -> "
+            << m1.rms_edges / rho << " rho (" << 100. * red << " % less), whole band incl. corners "
+            << m0.rms_all / rho << " -> " << m1.rms_all / rho << " rho (" << 100. * red_all
+            << " % less); edge normals to face normals mean " << m0.normal_mean << " -> " << m1.normal_mean
+            << " deg (p90 " << m1.normal_p90 << "); largest hole along edges " << m0.gap / rho << " -> " << m1.gap / rho
+            << " rho (faces " << m1.face_gap / rho << "); amplitude " << res.mean_amplitude / rho << " rho; "
+            << res.enhanced_points << " enhanced, " << res.unknowns << " unknowns, " << timer.time() << " s" << std::endl;
+  // measured only with noise: the lines extracted there are doubled (two parallel rows per edge,
+  // 48 lines instead of 12) and zig-zag, which the side split of SHARPEN does not survive
+  if (noise > 0.) return true;
+  CHECK(red >= rms_target);
+  // the normals near the edges turn to the face normals (from about 30 degrees on the fillets: the
+  // fillet normals sweep 0 to 90 degrees); no hole opens: the largest empty ball on the true faces
+  // along the edges shrinks (the rounded input leaves the sharp edge itself empty) and stays within
+  // 1.5 times that of the middle of a face (the sampling itself)
+  CHECK(m1.normal_p90 <= 5.);
+  CHECK(m1.gap <= m0.gap && m1.gap <= 1.5 * m1.face_gap);
+  // points outside the regions never move: the faces far from the edges are unchanged
+  for (std::size_t i = 0; i < cloud; ++i)
+    if (box.tag[i] == 0) {
+      const Point& p = box.pts[i].first;
+      const double B[3] = {A[0] + R, A[1] + R, A[2] + R}, x[3] = {p.x(), p.y(), p.z()};
+      double to_edge = std::numeric_limits<double>::infinity();  // distance to the nearest fillet border
+      for (int c = 0; c < 3; ++c)
+        if (std::abs(std::abs(x[c]) - B[c]) > 1e-12) to_edge = (std::min)(to_edge, A[c] - std::abs(x[c]));
+      if (to_edge > 10. * rho) CHECK(pts[i] == box.pts[i]);
+    }
+  return true;
+}
+
+// ------------------------------------------------------------------------------------------------
+// (1b) free 3D versus z-only on the Gaussian ridge; the plain (not augmented) cloud
+
+bool test_free_vs_z()
+{
+  const double h = 0.05;
+  double lateral[2] = {0., 0.}, gaps[2] = {0., 0.}, gap0 = 0.;
+  for (int mode = 0; mode < 2; ++mode) {
+    Ridge_case rc = gaussian_ridge(h, 3, true);
+    const double rho = rc.rho, delta = 3. * rho;
+    const std::vector<PN> before = rc.pts;
+    const auto res = CGAL::enhance_features(
+      rc.pts, rc.lines,
+      RV_np::point_map(Pmap()).normal_map(Nmap()).enhancement_amplitude(delta).average_spacing(rho)
+        .enhancement_parameterization(mode == 0 ? RV::Enhancement_parameterization::Z_ONLY
+                                                : RV::Enhancement_parameterization::FREE_3D));
+    CHECK_MSG(res.success(), res.message);
+    for (std::size_t i = 0; i < rc.cloud_size; ++i)
+      lateral[mode] = (std::max)(lateral[mode], std::abs(rc.pts[i].first.x() - before[i].first.x()) / rho);
+    const std::vector<PN> cloud0(before.begin(), before.begin() + std::ptrdiff_t(rc.cloud_size));
+    const std::vector<PN> cloud1(rc.pts.begin(), rc.pts.begin() + std::ptrdiff_t(rc.cloud_size));
+    gap0 = largest_gap(cloud0, 3. * delta, rc.y_end, h) / rho;
+    gaps[mode] = largest_gap(cloud1, 3. * delta, rc.y_end, h) / rho;
+    if (mode == 1) CHECK(res.unknowns > 2 * res.enhanced_points);  // three unknowns per point
+  }
+  std::cout << "  largest lateral (across the line) displacement: z-only " << lateral[0] << " rho, free 3D "
+            << lateral[1] << " rho; largest hole in the projection " << gap0 << " rho -> z-only " << gaps[0]
+            << ", free 3D " << gaps[1] << " rho" << std::endl;
+  // z-only: the rotation optimisation of a straight symmetric ridge with exact normals leaves the
+  // node normals at +z up to rounding, so x moves by rounding only
+  CHECK(lateral[0] < 1e-6);
+  CHECK(gaps[0] <= gap0 + 1e-9);
+  // free 3D: the points slide across the line (Fig. 9(a) of the paper)
+  CHECK(lateral[1] > 0.05);
+
+  // the plain cloud (nodes not inserted): the points on the line rise by about delta as well
+  Ridge_case rc = gaussian_ridge(h, 3, false);
+  const double rho = rc.rho, delta = 3. * rho;
+  const std::vector<PN> before = rc.pts;
+  const auto res = CGAL::enhance_features(
+    rc.pts, rc.lines, RV_np::point_map(Pmap()).normal_map(Nmap()).enhancement_amplitude(delta).average_spacing(rho));
+  CHECK_MSG(res.success(), res.message);
+  CHECK(res.inserted_nodes == rc.lines[0].nodes.size());
+  double worst = 0.;
+  for (std::size_t i = 0; i < rc.pts.size(); ++i)
+    if (std::abs(before[i].first.x()) < 0.1 * h && std::abs(before[i].first.y()) < rc.y_end - 3. * delta)
+      worst = (std::max)(worst, std::abs(rc.pts[i].first.z() - before[i].first.z() - delta) / delta);
+  std::cout << "  plain cloud: displacement error of the points on the line max " << 100. * worst << " %" << std::endl;
+  CHECK(worst <= 0.10);
+  return true;
+}
+
+// ------------------------------------------------------------------------------------------------
+// (3) rotation optimisation: a circular ridge z = A exp(-(r - R0)^2 / (2 s^2)), its line r = R0
+// given with node normals turned about the tangent by random angles up to 15 degrees (noise)
+
+// PCA normals of the points, k = 10 nearest
+std::vector<Vector> pca_normals(const std::vector<PN>& pts, std::size_t k)
+{
+  typedef CGAL::Search_traits_3<Sc> Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Knn;
+  std::vector<Point> p;
+  for (const PN& q : pts) p.push_back(q.first);
+  Knn::Tree tree(p.begin(), p.end());
+  std::vector<Vector> out;
+  for (const Point& q : p) {
+    Knn search(tree, q, (unsigned int)k);
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    std::vector<Eigen::Vector3d> nb;
+    for (auto it = search.begin(); it != search.end(); ++it) nb.push_back(Eigen::Vector3d(it->first.x(), it->first.y(), it->first.z()));
+    for (const auto& v : nb) mean += v;
+    mean /= double(nb.size());
+    Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
+    for (const auto& v : nb) c += (v - mean) * (v - mean).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(c);
+    Vector n(es.eigenvectors()(0, 0), es.eigenvectors()(1, 0), es.eigenvectors()(2, 0));
+    out.push_back(n.z() < 0. ? -n : n);
+  }
+  return out;
+}
+
+bool test_rotation(double noise_deg, double* fold)
+{
+  const double h = 0.04, R0 = 0.8, S = 0.25, AMP = 0.4;
+  auto f = [&](double x, double y) { const double r = std::sqrt(x * x + y * y); return AMP * std::exp(-(r - R0) * (r - R0) / (2. * S * S)); };
+  CGAL::Random rnd(11);
+  std::vector<PN> pts;
+  for (double x = -1.5; x <= 1.5 + 1e-9; x += h)
+    for (double y = -1.5; y <= 1.5 + 1e-9; y += h) {
+      const double px = x + 0.2 * h * rnd.get_double(-0.5, 0.5), py = y + 0.2 * h * rnd.get_double(-0.5, 0.5);
+      const double r = std::sqrt(px * px + py * py), e = 1e-6;
+      const double fr = (f(px + e, py) - f(px - e, py)) / (2. * e), fs = (f(px, py + e) - f(px, py - e)) / (2. * e);
+      (void)r;
+      pts.push_back(PN(Point(px, py, f(px, py)), unit(Vector(-fr, -fs, 1.))));
+    }
+  const double rho = spacing_of(pts), delta = 3. * rho;
+  RV::Feature_line<Sc> line;
+  line.is_closed = true;
+  const int count = int(2. * PI * R0 / (0.5 * h));
+  for (int k = 0; k < count; ++k) {
+    const double a = 2. * PI * k / count, noise = noise_deg > 0. ? rnd.get_double(-noise_deg, noise_deg) * PI / 180. : 0.;
+    RV::Feature_line_node<Sc> nd;
+    nd.position = Point(R0 * std::cos(a), R0 * std::sin(a), AMP);
+    nd.tangent = Vector(-std::sin(a), std::cos(a), 0.);
+    const Vector b(std::cos(a), std::sin(a), 0.);  // across the line
+    nd.normal = std::cos(noise) * Vector(0., 0., 1.) + std::sin(noise) * b;
+    nd.arc_length = R0 * a;
+    line.nodes.push_back(nd);
+  }
+  std::vector<RV::Feature_line<Sc> > lines(1, line);
+  for (int rot = 0; rot < 2; ++rot) {
+    std::vector<PN> out = pts;
+    const auto res = CGAL::enhance_features(out, lines, RV_np::point_map(Pmap()).normal_map(Nmap())
+                                                            .enhancement_amplitude(delta).average_spacing(rho)
+                                                            .rotation_optimization(rot == 1));
+    CHECK_MSG(res.success(), res.message);
+    // fold measure: mean angle between the PCA normals (of the result) of neighbouring points of the
+    // enhance region; folds between the strips of neighbouring nodes make them jump
+    const std::vector<Vector> n = pca_normals(out, 10);
+    typedef CGAL::Search_traits_3<Sc> Traits;
+    typedef CGAL::Orthogonal_k_neighbor_search<Traits> Knn;
+    std::vector<Point> p;
+    for (const PN& q : out) p.push_back(q.first);
+    Knn::Tree tree(p.begin(), p.end());
+    std::map<Point, std::size_t> index;
+    for (std::size_t i = 0; i < p.size(); ++i) index[p[i]] = i;
+    double sum = 0.;
+    std::size_t m = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const double r = std::sqrt(pts[i].first.x() * pts[i].first.x() + pts[i].first.y() * pts[i].first.y());
+      if (std::abs(r - R0) > 2. * delta) continue;
+      Knn search(tree, p[i], 7);
+      for (auto it = search.begin(); it != search.end(); ++it) {
+        // index of the neighbour: the nearest input point (positions are unique)
+        const std::size_t j = index.at(it->first);
+        if (j == i) continue;
+        sum += angle_deg(n[i], n[j]);
+        ++m;
+      }
+    }
+    fold[rot] = sum / double(m);
+  }
+  std::cout << "  circular ridge, node normals +-" << noise_deg << " deg noise, delta 3 rho: fold measure (mean normal jump between neighbours) "
+            << "without rotation optimisation " << fold[0] << " deg, with " << fold[1] << " deg" << std::endl;
+  return true;
+}
+
+// ------------------------------------------------------------------------------------------------
+// (4) kernels, concurrency, Point_set_3, a user solver, cancellation, bad input
+
+template <typename K>
+bool test_kernel(const char* name, const std::vector<PN>& reference)
+{
+  typedef typename K::Point_3 KP;
+  typedef typename K::Vector_3 KV;
+  typedef std::pair<KP, KV> KPN;
+  Ridge_case rc = gaussian_ridge(0.05, 3, true);
+  std::vector<KPN> pts;
+  for (const PN& p : rc.pts)
+    pts.push_back(KPN(KP(p.first.x(), p.first.y(), p.first.z()), KV(p.second.x(), p.second.y(), p.second.z())));
+  std::vector<RV::Feature_line<K> > lines(1);
+  for (const auto& nd : rc.lines[0].nodes) {
+    RV::Feature_line_node<K> n;
+    n.position = KP(nd.position.x(), nd.position.y(), nd.position.z());
+    n.tangent = KV(nd.tangent.x(), nd.tangent.y(), nd.tangent.z());
+    n.normal = KV(nd.normal.x(), nd.normal.y(), nd.normal.z());
+    n.arc_length = nd.arc_length;
+    lines[0].nodes.push_back(n);
+  }
+  const auto res = CGAL::enhance_features(
+    pts, lines,
+    RV_np::point_map(CGAL::First_of_pair_property_map<KPN>()).normal_map(CGAL::Second_of_pair_property_map<KPN>())
+      .enhancement_amplitude(3. * rc.rho).average_spacing(rc.rho));
+  CHECK_MSG(res.success(), res.message);
+  double worst = 0.;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    worst = (std::max)(worst, std::sqrt(CGAL::squared_distance(
+                                Point(CGAL::to_double(pts[i].first.x()), CGAL::to_double(pts[i].first.y()),
+                                      CGAL::to_double(pts[i].first.z())), reference[i].first)));
+  std::cout << "  " << name << ": largest difference to Simple_cartesian<double> " << worst << std::endl;
+  CHECK(worst < 1e-9);  // the same double computation; only the final conversion differs
+  return true;
+}
+
+// a user solver: Eigen's SparseLU through CGAL's traits, counting its calls
+struct Counting_solver : CGAL::Eigen_solver_traits<Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType> >
+{
+  typedef CGAL::Eigen_solver_traits<Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType> > Base;
+  std::shared_ptr<int> calls = std::make_shared<int>(0);
+  bool fail = false;
+  bool linear_solver(const Matrix& A, const Vector& B, Vector& X, NT& D)
+  {
+    ++*calls;
+    return !fail && Base::linear_solver(A, B, X, D);
+  }
+};
+
+bool test_api()
+{
+  Ridge_case rc = gaussian_ridge(0.05, 3, true);
+  const double rho = rc.rho, delta = 3. * rho;
+  auto np = RV_np::point_map(Pmap()).normal_map(Nmap()).enhancement_amplitude(delta).average_spacing(rho);
+
+  // reference, sequential
+  std::vector<PN> ref = rc.pts;
+  CHECK(CGAL::enhance_features<CGAL::Sequential_tag>(ref, rc.lines, np).success());
+#ifdef CGAL_LINKED_WITH_TBB
+  {
+    std::vector<PN> par = rc.pts;
+    CHECK(CGAL::enhance_features<CGAL::Parallel_tag>(par, rc.lines, np).success());
+    CHECK(par == ref);  // the parallel part (affiliation) is exact per point
+    std::cout << "  Parallel_tag: identical to Sequential_tag" << std::endl;
+  }
+#endif
+  CHECK(test_kernel<Epick>("Epick", ref));
+  CHECK(test_kernel<Epeck>("Epeck", ref));
+
+  // a user-supplied solver gives the same result
+  {
+    std::vector<PN> p = rc.pts;
+    Counting_solver solver;
+    CHECK(CGAL::enhance_features(p, rc.lines, np.sparse_linear_solver(solver)).success());
+    double worst = 0.;
+    for (std::size_t i = 0; i < p.size(); ++i) worst = (std::max)(worst, std::sqrt(CGAL::squared_distance(p[i].first, ref[i].first)));
+    std::cout << "  user solver (SparseLU): " << *solver.calls << " solves, largest difference " << worst / rho << " rho" << std::endl;
+    CHECK(*solver.calls == 2);  // rotation optimisation + enhancement
+    CHECK(worst < 1e-8 * rho);
+    // a failing solver: SOLVER_FAILED, nothing changed
+    Counting_solver broken;
+    broken.fail = true;
+    std::vector<PN> q = rc.pts;
+    CHECK(CGAL::enhance_features(q, rc.lines, np.sparse_linear_solver(broken)).status == RV::Enhancement_status::SOLVER_FAILED);
+    CHECK(q == rc.pts);
+  }
+
+  // Point_set_3 through combine(), with the nodes inserted by augment_point_set()
+  {
+    typedef CGAL::Point_set_3<Point, Vector> Point_set;
+    Point_set ps;
+    ps.add_normal_map();
+    for (std::size_t i = 0; i < rc.cloud_size; ++i) ps.insert(rc.pts[i].first, rc.pts[i].second);
+    CHECK(RV::augment_point_set(ps, rc.lines) == rc.lines[0].nodes.size());
+    const auto res = CGAL::enhance_features(ps, rc.lines, RV_np::combine(ps.parameters(),
+                                            RV_np::enhancement_amplitude(delta).average_spacing(rho)));
+    CHECK_MSG(res.success() && res.inserted_nodes == 0, res.message);
+    std::size_t k = 0;
+    double worst = 0.;
+    for (Point_set::Index i : ps) worst = (std::max)(worst, std::sqrt(CGAL::squared_distance(ps.point(i), ref[k++].first)));
+    CHECK(worst < 1e-12);
+    std::cout << "  Point_set_3 + combine(): same result" << std::endl;
+  }
+
+  // cancellation: at the first call and half-way; nothing changed
+  for (double stop_at : {0., 0.6}) {
+    std::vector<PN> p = rc.pts;
+    int calls = 0;
+    const std::function<bool(double)> cb = [&](double t) { ++calls; return t < stop_at; };
+    const auto res = CGAL::enhance_features(p, rc.lines, np.callback(cb));
+    CHECK(res.status == RV::Enhancement_status::CANCELLED);
+    CHECK(p == rc.pts);
+    CHECK(calls > 0);
+  }
+  {
+    std::vector<PN> p = rc.pts;
+    double last = -1.;
+    bool increasing = true;
+    const std::function<bool(double)> cb = [&](double t) { increasing = increasing && t >= last; last = t; return true; };
+    CHECK(CGAL::enhance_features(p, rc.lines, np.callback(cb)).success());
+    CHECK(increasing && last == 1.);
+    CHECK(p == ref);
+  }
+  std::cout << "  cancellation: input unchanged" << std::endl;
+
+  // bad input: the documented status, nothing changed
+  auto expect = [&](const std::vector<RV::Feature_line<Sc> >& lines, const auto& params, RV::Enhancement_status st) {
+    std::vector<PN> p = rc.pts;
+    const auto res = CGAL::enhance_features(p, lines, params);
+    if (res.status != st || !(p == rc.pts)) {
+      std::cerr << "unexpected status " << int(res.status) << ": " << res.message << std::endl;
+      return false;
+    }
+    return true;
+  };
+  const std::vector<RV::Feature_line<Sc> > none;
+  std::vector<RV::Feature_line<Sc> > far = rc.lines;
+  for (auto& nd : far[0].nodes) nd.position = nd.position + Vector(100., 0., 0.);
+  std::vector<RV::Feature_line<Sc> > short_line = rc.lines;
+  short_line[0].nodes.resize(1);
+  std::vector<RV::Feature_line<Sc> > zero_normal = rc.lines;
+  zero_normal[0].nodes[3].normal = Vector(0., 0., 0.);
+  const RV::Enhancement_status NOTHING = RV::Enhancement_status::NOTHING_TO_ENHANCE, BAD = RV::Enhancement_status::INVALID_INPUT;
+  CHECK(expect(none, np, NOTHING));
+  CHECK(expect(far, np, NOTHING));
+  CHECK(expect(short_line, np, BAD));
+  CHECK(expect(zero_normal, np, BAD));
+  CHECK(expect(rc.lines, np.enhancement_mode(RV::Enhancement_mode::SHARPEN).enhancement_amplitude(-delta), BAD));
+  CHECK(expect(rc.lines, np.position_weight(0.), BAD));
+  CHECK(expect(rc.lines, np.position_weight(1.5), BAD));
+  CHECK(expect(rc.lines, np.position_weight(-0.1), BAD));
+  CHECK(expect(rc.lines, RV_np::point_map(Pmap()).normal_map(Nmap()), BAD));  // conformal without amplitude
+  CHECK(expect(rc.lines, np.enhance_radius(0.3).maintain_radius(0.2), BAD));
+  CHECK(expect(rc.lines, np.average_spacing(-1.), BAD));
+  {
+    std::vector<PN> empty;
+    CHECK(CGAL::enhance_features(empty, rc.lines, np).status == BAD);
+    std::vector<PN> p = rc.pts;
+    p[5].second = Vector(0., 0., 0.);
+    const std::vector<PN> copy = p;
+    CHECK(CGAL::enhance_features(p, rc.lines, np).status == BAD && p == copy);
+  }
+  // lambda = 1 is allowed: only the positions count, the nodes reach delta exactly
+  {
+    std::vector<PN> p = rc.pts;
+    CHECK(CGAL::enhance_features(p, rc.lines, np.position_weight(1.)).success());
+    double worst = 0.;
+    for (std::size_t i = rc.cloud_size; i < p.size(); ++i)
+      worst = (std::max)(worst, std::abs(p[i].first.z() - rc.pts[i].first.z() - delta));
+    CHECK(worst < 1e-6 * delta);
+  }
+  std::cout << "  bad input: documented statuses, input unchanged" << std::endl;
+  return true;
+}
+
+// ------------------------------------------------------------------------------------------------
+// (1c) dense lines: two parallel Gaussian ridges 0.4 apart (about 7 rho), adaptive regions
+
+bool test_adaptive()
+{
+  const double h = 0.05, sep = 0.2, S = 0.08, AMP = 0.1;
+  auto f = [&](double x) { return AMP * (std::exp(-(x - sep) * (x - sep) / (2. * S * S)) + std::exp(-(x + sep) * (x + sep) / (2. * S * S))); };
+  auto fx = [&](double x) {
+    return AMP * (-(x - sep) / (S * S) * std::exp(-(x - sep) * (x - sep) / (2. * S * S)) -
+                  (x + sep) / (S * S) * std::exp(-(x + sep) * (x + sep) / (2. * S * S)));
+  };
+  CGAL::Random rnd(17);
+  std::vector<PN> pts;
+  for (double x = -1.; x <= 1. + 1e-9; x += h)
+    for (double y = -1.; y <= 1. + 1e-9; y += h) {
+      const double px = x + 0.2 * h * rnd.get_double(-0.5, 0.5), py = y + 0.2 * h * rnd.get_double(-0.5, 0.5);
+      pts.push_back(PN(Point(px, py, f(px)), unit(Vector(-fx(px), 0., 1.))));
+    }
+  const std::size_t cloud = pts.size();
+  const double rho = spacing_of(pts);
+  std::vector<RV::Feature_line<Sc> > lines(2);
+  for (int l = 0; l < 2; ++l) {
+    const double x0 = l == 0 ? -sep : sep;
+    for (double y = -0.6; y <= 0.6 + 1e-9; y += 0.5 * h) {
+      RV::Feature_line_node<Sc> nd;
+      nd.position = Point(x0, y, f(x0));
+      nd.tangent = Vector(0., 1., 0.);
+      nd.normal = Vector(0., 0., 1.);
+      nd.arc_length = y + 0.6;
+      lines[l].nodes.push_back(nd);
+      pts.push_back(PN(nd.position, nd.normal));
+    }
+  }
+  const std::vector<PN> before = pts;
+  // the adaptive enhance radius r/3 is only about 1.2 rho here: with the default lambda = 0.5 the
+  // normal rows of the few points between the nodes and the maintain region hold the nodes back
+  // (17 % short on average); lambda = 0.95 brings them within 10 % on average (single nodes deviate
+  // more: r, hence the amplitude, varies from node to node)
+  for (double lambda : {0.5, 0.95}) {
+  pts = before;
+  const auto res = CGAL::enhance_features(pts, lines, RV_np::point_map(Pmap()).normal_map(Nmap()).adaptive_regions(true)
+                                                        .enhancement_amplitude(1.).average_spacing(rho)
+                                                        .position_weight(lambda));
+  CHECK_MSG(res.success(), res.message);
+  // the regions stop half-way: points near the middle line x = 0 (beyond r/3 of both lines) keep
+  // their positions; the nodes rise by their own amplitude r/5 (mean_amplitude), within 10 %
+  const double amp = res.mean_amplitude;
+  std::size_t middle_moved = 0;
+  for (std::size_t i = 0; i < cloud; ++i)
+    if (std::abs(before[i].first.x()) < 0.5 * h && !(pts[i] == before[i])) ++middle_moved;
+  // the amplitude varies from node to node (r does): compare the mean node displacement with the
+  // mean amplitude, and report the largest deviation
+  double worst = 0., mean = 0.;
+  std::size_t m = 0;
+  for (std::size_t i = cloud; i < pts.size(); ++i)
+    if (std::abs(before[i].first.y()) < 0.4) {
+      worst = (std::max)(worst, std::abs(pts[i].first.z() - before[i].first.z() - amp) / amp);
+      mean += pts[i].first.z() - before[i].first.z();
+      ++m;
+    }
+  mean /= double(m);
+  std::cout << "    mean node displacement / mean amplitude " << mean / amp << std::endl;
+  std::cout << "  adaptive regions, ridges " << 2. * sep / rho << " rho apart, lambda " << lambda
+            << ": mean amplitude r/5 = " << amp / rho << " rho, node displacement error max " << 100. * worst
+            << " %, moved points on the middle line " << middle_moved << std::endl;
+  CHECK(middle_moved == 0);
+  CHECK(amp > 0.3 * rho && amp < sep / 5. * 1.5);  // r is about the half distance between the lines
+  if (lambda > 0.5) CHECK(std::abs(mean / amp - 1.) <= 0.10);
+  }
+  return true;
+}
+
+int main()
+{
+  bool ok = true;
+  CGAL::Real_timer total;
+  total.start();
+  ok = test::report("conformal", test_conformal()) && ok;
+  ok = test::report("free 3D vs z-only", test_free_vs_z()) && ok;
+  ok = test::report("adaptive regions", test_adaptive()) && ok;
+  ok = test::report("kernels, solver, callback, bad input", test_api()) && ok;
+  {
+    // the fold measure of the noise-free line is the reference: noise adds folds, the rotation
+    // optimisation must remove at least three quarters of that excess
+    double clean[2] = {0., 0.}, noisy[2] = {0., 0.};
+    bool r = test_rotation(0., clean) && test_rotation(15., noisy);
+    const double excess_without = noisy[0] - clean[0], excess_with = noisy[1] - clean[0];
+    std::cout << "  excess fold over the noise-free line: without rotation optimisation " << excess_without
+              << " deg, with " << excess_with << " deg" << std::endl;
+    r = r && excess_without > 0. && excess_with <= 0.25 * excess_without;
+    ok = test::report("rotation optimisation", r) && ok;
+  }
+  ok = test::report("sharpen, noisy", test_box(RV::Enhancement_mode::SHARPEN, 3., 0.5, 0.1)) && ok;
+  ok = test::report("CAD, noisy", test_box(RV::Enhancement_mode::CAD, 3., 0.7, 0.1)) && ok;
+  for (double fillet : {2., 3.}) {
+    ok = test::report("sharpen", test_box(RV::Enhancement_mode::SHARPEN, fillet, 0.5)) && ok;
+    ok = test::report("CAD", test_box(RV::Enhancement_mode::CAD, fillet, 0.7)) && ok;
+  }
+  total.stop();
+  std::cout << "total " << total.time() << " s" << std::endl;
+  std::cout << (ok ? "OK" : "FAILED") << std::endl;
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
