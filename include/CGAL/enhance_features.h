@@ -39,13 +39,6 @@
 namespace CGAL {
 namespace Ridge_valley_3 {
 
-/// \ingroup PkgRidgeValley3NamedParameters
-/// How `CGAL::enhance_features()` lets the points move (section 5 of the paper).
-enum class Enhancement_parameterization
-{
-  Z_ONLY,  ///< each point moves along the (rotation-optimised) normal of its feature-line node only: one unknown per point, no lateral sliding
-  FREE_3D  ///< each point moves freely in space: three unknowns per point (Fig. 9(a) of the paper: points slide laterally)
-};
 
 /// \ingroup PkgRidgeValley3Algorithms
 /// Outcome of `CGAL::enhance_features()`.

@@ -33,6 +33,13 @@ bool read_back(const NP& np, bool expect_cgal_maps)
   CHECK(choose_parameter(get_parameter(np, RV::internal_np::position_weight), 0.) == 0.3);
   CHECK(choose_parameter(get_parameter(np, RV::internal_np::enhancement_mode), RV::Enhancement_mode::CONFORMAL) ==
         RV::Enhancement_mode::CAD);
+  CHECK(choose_parameter(get_parameter(np, RV::internal_np::number_of_scales), 0u) == 3u);
+  CHECK(choose_parameter(get_parameter(np, RV::internal_np::enhance_radius), 0.) == 4.);
+  CHECK(choose_parameter(get_parameter(np, RV::internal_np::maintain_radius), 0.) == 7.);
+  CHECK(choose_parameter(get_parameter(np, RV::internal_np::adaptive_regions), false) == true);
+  CHECK(choose_parameter(get_parameter(np, RV::internal_np::rotation_optimization), true) == false);
+  CHECK(choose_parameter(get_parameter(np, RV::internal_np::enhancement_parameterization),
+                         RV::Enhancement_parameterization::Z_ONLY) == RV::Enhancement_parameterization::FREE_3D);
   CHECK(choose_parameter(get_parameter(np, CGAL::internal_np::neighbor_radius), 0.) == 3.);
   CHECK((!is_default_parameter<NP, CGAL::internal_np::callback_t>::value));
   if (expect_cgal_maps) {
@@ -53,19 +60,26 @@ bool test_chains()
   CHECK(read_back(RV_np::epd_threshold(0.25).normal_radius(6.).gaussian_width(1.5).average_spacing(0.5)
                     .neighbor_screening(false).enhancement_amplitude(2.).position_weight(0.3)
                     .enhancement_mode(RV::Enhancement_mode::CAD)
+                    .number_of_scales(3u).enhance_radius(4.).maintain_radius(7.).adaptive_regions(true)
+                    .rotation_optimization(false).enhancement_parameterization(RV::Enhancement_parameterization::FREE_3D)
                     .point_map(ps.point_map()).normal_map(ps.normal_map()).callback(cb).neighbor_radius(3.),
                   true));
   // CGAL's names first, then the package's
   CHECK(read_back(RV_np::point_map(ps.point_map()).normal_map(ps.normal_map()).callback(cb).neighbor_radius(3.)
                     .epd_threshold(0.25).normal_radius(6.).gaussian_width(1.5).average_spacing(0.5)
                     .neighbor_screening(false).enhancement_amplitude(2.).position_weight(0.3)
-                    .enhancement_mode(RV::Enhancement_mode::CAD),
+                    .enhancement_mode(RV::Enhancement_mode::CAD)
+                    .number_of_scales(3u).enhance_radius(4.).maintain_radius(7.).adaptive_regions(true)
+                    .rotation_optimization(false).enhancement_parameterization(RV::Enhancement_parameterization::FREE_3D),
                   true));
   // a pack built by CGAL, combined with package parameters
   CHECK(read_back(RV_np::combine(ps.parameters().callback(cb).neighbor_radius(3.),
                                  RV_np::epd_threshold(0.25).normal_radius(6.).gaussian_width(1.5)
                                    .average_spacing(0.5).neighbor_screening(false).enhancement_amplitude(2.)
-                                   .position_weight(0.3).enhancement_mode(RV::Enhancement_mode::CAD)),
+                                   .position_weight(0.3).enhancement_mode(RV::Enhancement_mode::CAD)
+                                   .number_of_scales(3u).enhance_radius(4.).maintain_radius(7.).adaptive_regions(true)
+                                   .rotation_optimization(false)
+                                   .enhancement_parameterization(RV::Enhancement_parameterization::FREE_3D)),
                   true));
   // in combine(), the second pack wins
   auto both = RV_np::combine(RV_np::epd_threshold(1.), RV_np::epd_threshold(2.));

@@ -24,6 +24,14 @@ enum class Enhancement_mode
   CAD         ///< CAD restoration: points projected onto the side mean planes fitted away from the line
 };
 
+/// \ingroup PkgRidgeValley3NamedParameters
+/// How `CGAL::enhance_features()` lets the points move (section 5 of the paper).
+enum class Enhancement_parameterization
+{
+  Z_ONLY,  ///< each point moves along the (rotation-optimised) normal of its feature-line node only: one unknown per point, no lateral sliding
+  FREE_3D  ///< each point moves freely in space: three unknowns per point (Fig. 9(a) of the paper: points slide laterally)
+};
+
 /// \cond SKIP_IN_MANUAL
 namespace internal_np {
 #define CGAL_RV3_add_named_parameter(X, Y, Z) enum X { Y };
