@@ -236,7 +236,7 @@ template <typename GT> struct Feature_line_traits<Feature_line<GT> > { typedef G
        \cgalParamDescription{an instance of the sparse linear solver used for the normal equations (symmetric
                              positive definite) of the enhancement and of the rotation optimisation}
        \cgalParamType{a class model of `SparseLinearAlgebraWithFactorTraits_d`}
-       \cgalParamDefault{if \ref thirdpartyEigen "Eigen" 3.2 (or greater) is available and `CGAL_EIGEN3_ENABLED` is defined,
+       \cgalParamDefault{if Eigen 3.3 (or greater) is available and `CGAL_EIGEN3_ENABLED` is defined,
                          `CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType> >`;
                          otherwise the parameter is required}
      \cgalParamNEnd
