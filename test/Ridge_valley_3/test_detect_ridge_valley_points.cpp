@@ -154,21 +154,12 @@ std::vector<True_line> sine_surface_lines()
   return {ridge, valley};
 }
 
-// rho, the package's average spacing: mean distance of a point to its 6 nearest neighbours, computed
-// here with CGAL's own kd-tree search, independently of the package.
+// rho as the package defines it (test_utils.h)
 double spacing_of(const std::vector<Sample>& samples)
 {
-  typedef CGAL::Search_traits_3<Sc> Traits;
-  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Knn;
   std::vector<Sc::Point_3> pts;
   for (const Sample& s : samples) pts.push_back(Sc::Point_3(s.p[0], s.p[1], s.p[2]));
-  Knn::Tree tree(pts.begin(), pts.end());
-  double sum = 0.;
-  for (const Sc::Point_3& p : pts) {
-    Knn search(tree, p, 7);  // the point itself comes first, at distance 0
-    for (auto it = search.begin(); it != search.end(); ++it) sum += std::sqrt(it->second);
-  }
-  return sum / (6. * double(pts.size()));
+  return test::reference_spacing(pts);
 }
 
 // ------------------------------------------------------------------------------------------------

@@ -66,20 +66,12 @@ double angle_deg(const Vector& a, const Vector& b)
   return std::acos((std::max)(-1., (std::min)(1., c))) * 180. / PI;
 }
 
-// rho as the package defines it: mean distance to the 6 nearest other points
+// rho as the package defines it (test_utils.h)
 double spacing_of(const std::vector<PN>& pts)
 {
-  typedef CGAL::Search_traits_3<Sc> Traits;
-  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Knn;
   std::vector<Point> p;
   for (const PN& x : pts) p.push_back(x.first);
-  Knn::Tree tree(p.begin(), p.end());
-  double sum = 0.;
-  for (const Point& q : p) {
-    Knn search(tree, q, 7);
-    for (auto it = search.begin(); it != search.end(); ++it) sum += std::sqrt(it->second);
-  }
-  return sum / (6. * double(p.size()));
+  return test::reference_spacing(p);
 }
 
 // ------------------------------------------------------------------------------------------------

@@ -64,20 +64,12 @@ struct Segment_truth
 
 Vector unit(const Vector& v) { return v / std::sqrt(v.squared_length()); }
 
-// rho as the package defines it: mean distance to the 6 nearest other points (CGAL's kd-tree).
+// rho as the package defines it (test_utils.h)
 double spacing_of(const std::vector<PN>& pts)
 {
-  typedef CGAL::Search_traits_3<Sc> Traits;
-  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Knn;
   std::vector<Point> p;
   for (const PN& x : pts) p.push_back(x.first);
-  Knn::Tree tree(p.begin(), p.end());
-  double sum = 0.;
-  for (const Point& q : p) {
-    Knn search(tree, q, 7);
-    for (auto it = search.begin(); it != search.end(); ++it) sum += std::sqrt(it->second);
-  }
-  return sum / (6. * double(p.size()));
+  return test::reference_spacing(p);
 }
 
 std::vector<RV::Feature_point<Sc> > detect(const std::vector<PN>& pts)

@@ -8,6 +8,9 @@
 #define RIDGE_VALLEY_3_TEST_UTILS_H
 
 #include <CGAL/Random.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
@@ -178,6 +181,21 @@ inline bool report(const std::string& name, bool ok)
 {
   std::cout << name << ": " << (ok ? "OK" : "FAILED") << std::endl;
   return ok;
+}
+
+/// rho as the package defines it (mean distance to the 6 nearest other points), computed with CGAL's
+/// own kd-tree search, independently of the package.
+inline double reference_spacing(const std::vector<CGAL::Simple_cartesian<double>::Point_3>& p)
+{
+  typedef CGAL::Search_traits_3<CGAL::Simple_cartesian<double> > Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Knn;
+  Knn::Tree tree(p.begin(), p.end());
+  double sum = 0.;
+  for (const auto& q : p) {
+    Knn search(tree, q, 7);  // the point itself comes first, at distance 0
+    for (auto it = search.begin(); it != search.end(); ++it) sum += std::sqrt(it->second);
+  }
+  return sum / (6. * double(p.size()));
 }
 
 } // namespace test
