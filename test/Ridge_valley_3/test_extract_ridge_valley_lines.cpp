@@ -331,59 +331,10 @@ bool test_sine_surface()
 // ------------------------------------------------------------------------------------------------
 // (3) A box with slightly rounded edges
 
-// The box [-A, A] (half sizes A) grown by a sphere of radius R: flat faces, quarter cylinders along
-// the 12 edges, sphere octants at the 8 corners, each sampled with step s and jitter +-0.1 s,
-// analytic normals.
+// The rounded box of test_utils.h (flat faces, quarter-cylinder edges, sphere-octant corners).
 std::vector<PN> rounded_box(const double* A, double R, double s, unsigned int seed)
 {
-  CGAL::Random rnd(seed);
-  const double J = 0.1;
-  auto jit = [&]() { return rnd.get_double(-J, J); };
-  std::vector<PN> pts;
-  for (int c = 0; c < 3; ++c)
-    for (int sg = -1; sg <= 1; sg += 2) {
-      const int u = (c + 1) % 3, v = (c + 2) % 3;
-      const int nu = int(2. * A[u] / s), nv = int(2. * A[v] / s);
-      for (int i = 0; i <= nu; ++i)
-        for (int j = 0; j <= nv; ++j) {
-          double x[3], n[3] = {0., 0., 0.};
-          x[c] = sg * (A[c] + R);
-          x[u] = (std::max)(-A[u], (std::min)(A[u], -A[u] + (i + jit()) * 2. * A[u] / nu));
-          x[v] = (std::max)(-A[v], (std::min)(A[v], -A[v] + (j + jit()) * 2. * A[v] / nv));
-          n[c] = sg;
-          pts.push_back(PN(Point(x[0], x[1], x[2]), Vector(n[0], n[1], n[2])));
-        }
-    }
-  const int na = (std::max)(2, int(PI / 2. * R / s + 0.5));
-  for (int c = 0; c < 3; ++c) {
-    const int u = (c + 1) % 3, v = (c + 2) % 3, nc = int(2. * A[c] / s);
-    for (int su = -1; su <= 1; su += 2)
-      for (int sv = -1; sv <= 1; sv += 2)
-        for (int i = 0; i <= nc; ++i)
-          for (int k = 1; k < na; ++k) {
-            const double t = (k + jit()) * (PI / 2.) / na;
-            double x[3], n[3];
-            n[c] = 0.; n[u] = su * std::cos(t); n[v] = sv * std::sin(t);
-            x[c] = (std::max)(-A[c], (std::min)(A[c], -A[c] + (i + jit()) * 2. * A[c] / nc));
-            x[u] = su * A[u] + R * n[u];
-            x[v] = sv * A[v] + R * n[v];
-            pts.push_back(PN(Point(x[0], x[1], x[2]), Vector(n[0], n[1], n[2])));
-          }
-  }
-  for (int sx = -1; sx <= 1; sx += 2)
-    for (int sy = -1; sy <= 1; sy += 2)
-      for (int sz = -1; sz <= 1; sz += 2)
-        for (int k = 1; k < na; ++k) {
-          const double th = (k + jit()) * (PI / 2.) / na;
-          const int nphi = (std::max)(1, int(std::sin(th) * na + 0.5));
-          for (int l = 0; l < nphi; ++l) {
-            const double ph = (l + 0.5 + jit()) * (PI / 2.) / nphi;
-            const double n[3] = {sx * std::sin(th) * std::cos(ph), sy * std::sin(th) * std::sin(ph), sz * std::cos(th)};
-            pts.push_back(PN(Point(sx * A[0] + R * n[0], sy * A[1] + R * n[1], sz * A[2] + R * n[2]),
-                             Vector(n[0], n[1], n[2])));
-          }
-        }
-  return pts;
+  return test::rounded_box(A, R, s, seed).pts;
 }
 
 // `fillet`: radius of the rounded edges in rho
