@@ -2,6 +2,8 @@
 # The test suite again, built with AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/.
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
+# ccache: paths relative to the checkout, so that clones (CI) share hits, also for -g builds
+export CCACHE_BASEDIR="$top" CCACHE_NOHASHDIR=1
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S "$top" -B "$top/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRIDGE_VALLEY_3_SANITIZE=ON \
