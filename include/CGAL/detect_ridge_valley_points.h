@@ -365,14 +365,14 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
     RVI::subsample_on_grid(support, finer ? &finer->source : nullptr, std::ldexp(settings.spacing, int(k)), *level);
     if (level->cloud.size() < RVI::min_points_per_scale) break;
     RVI::build_search_structure<ConcurrencyTag>(level->cloud, 0.);
-    level->factor =
+    const double factor =
       level->cloud.spacing > 0. ? level->cloud.spacing / settings.spacing : std::ldexp(1., int(k));
     RVI::Scale_result sr;
-    sr.settings = RVI::scaled(settings, level->factor);
+    sr.settings = RVI::scaled(settings, factor);
     // scale k takes half of what is left (the last one all of it)
     progress.start_stage(2 * level->cloud.size(), 1. - coarse_share * std::ldexp(1., 1 - int(k)),
                          coarse_share * std::ldexp(1., -int(k)) * (k + 1 == scales ? 2. : 1.));
-    if (!RVI::detect_at_scale<ConcurrencyTag>(cloud, *level, RVI::scaled(in.mls, level->factor), sr.settings,
+    if (!RVI::detect_at_scale<ConcurrencyTag>(cloud, *level, RVI::scaled(in.mls, factor), sr.settings,
                                               sr.results, progress))
       return output;
     sr.source = level->source;

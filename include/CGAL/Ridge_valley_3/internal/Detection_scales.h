@@ -40,7 +40,6 @@ struct Scale_level
 {
   Point_cloud cloud;                // the subsample, in the recentred frame of the full cloud
   std::vector<std::size_t> source;  // index of each subsample point in the full cloud, increasing
-  double factor = 1.;               // spacing of the subsample / spacing of the full cloud
 };
 
 /// fewest points a coarser scale must keep to be worth testing (below, a feature line spans few samples)
@@ -220,10 +219,9 @@ inline void merge_scales(const std::vector<Dpoint>& points, const std::vector<Sc
       if (!sound.empty()) judges.reset(new Neighbor_query(sound));
       persistence = 2. * up.settings.spacing;
     }
-    // features of the finer scales, for the support rule
+    // features of the finer scales, for the support rule (indexed before this scale adds any)
     std::vector<Dpoint> finer;
     for (const Scaled_feature& f : features) finer.push_back(f.epd.position);
-    const std::size_t n_finer = features.size();
     std::unique_ptr<Neighbor_query> query;
     if (k > 0 && !finer.empty()) query.reset(new Neighbor_query(finer));
 
@@ -247,7 +245,7 @@ inline void merge_scales(const std::vector<Dpoint>& points, const std::vector<Sc
         query->in_radius(e.position, sc.settings.radius, near);
         for (std::size_t j : near) {
           const Epd_point& f = features[j].epd;
-          if (j < n_finer && f.type == e.type &&
+          if (f.type == e.type &&
               std::abs((e.position - f.position) * f.tangent) <= sc.settings.spacing)
             ++support;
         }
