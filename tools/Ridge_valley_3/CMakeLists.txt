@@ -1,0 +1,2 @@
+# The command-line program ridge_valley_3: every step and the whole pipeline on files, with pictures.
+find_package(PNG REQUIRED)
