@@ -1,0 +1,135 @@
+// Files of ridge_valley_3: reading point clouds with checks, and writing every output through a
+// temporary file renamed at the end, so that a failure never leaves a partial file behind and the
+// input is never overwritten.
+
+#ifndef RV3_TOOL_FILES_H
+#define RV3_TOOL_FILES_H
+
+#include <CGAL/Point_set_3.h>
+#include <CGAL/Point_set_3/IO.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <vector>
+
+namespace rv3_tool {
+
+/// an unreadable, malformed or empty input: exit code 3
+struct Input_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+/// an output that cannot be written: exit code 4
+struct Output_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+inline std::string lower_extension(const std::string& file)
+{
+  std::string e = std::filesystem::path(file).extension().string();
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+/// Reads a PLY, XYZ, OFF or PWN point file into `points` (PLY properties are kept). Throws
+/// Input_error naming the problem: missing file, unknown format, unreadable content, no point,
+/// non-finite coordinates or normals.
+template <typename PointSet>
+void read_point_cloud(const std::string& file, PointSet& points)
+{
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw Input_error("cannot open '" + file + "': no such file");
+  if (fs::is_directory(file, ec)) throw Input_error("'" + file + "' is a directory, not a point file");
+  if (fs::file_size(file, ec) == 0) throw Input_error("'" + file + "' is empty");
+  const std::string ext = lower_extension(file);
+  if (ext != ".ply" && ext != ".xyz" && ext != ".off" && ext != ".pwn")
+    throw Input_error("'" + file + "': unknown format '" + ext + "' (expected .ply, .xyz, .off or .pwn)");
+  bool ok = false;
+  try {
+    ok = CGAL::IO::read_point_set(file, points);
+  } catch (const std::exception& e) {
+    throw Input_error("'" + file + "' is malformed: " + e.what());
+  }
+  if (!ok) throw Input_error("'" + file + "' is malformed or truncated (not a readable " + ext.substr(1) + " point file)");
+  if (points.empty()) throw Input_error("'" + file + "' contains no point");
+  std::size_t bad = 0;
+  for (typename PointSet::Index i : points) {
+    const auto& p = points.point(i);
+    bad += !(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()));
+  }
+  if (bad > 0)
+    throw Input_error("'" + file + "': " + std::to_string(bad) + " point(s) with NaN or infinite coordinates");
+  if (points.has_normal_map()) {
+    std::size_t zero = 0;
+    for (typename PointSet::Index i : points) {
+      const auto& n = points.normal(i);
+      const double l2 = n.squared_length();
+      zero += !(std::isfinite(l2) && l2 > 0.);
+    }
+    if (zero == points.size()) points.remove_normal_map();  // e.g. OFF/XYZ readers giving null normals
+    else if (zero > 0)
+      throw Input_error("'" + file + "': " + std::to_string(zero) + " point(s) with a zero or non-finite normal");
+  }
+}
+
+/// `true` if `a` and `b` name the same existing file
+inline bool same_file(const std::string& a, const std::string& b)
+{
+  std::error_code ec;
+  return std::filesystem::exists(b, ec) && std::filesystem::equivalent(a, b, ec);
+}
+
+/// Writes `file` through `write(temporary_name)`, then renames; the temporary keeps the extension so
+/// that CGAL picks the format from it. Throws Output_error (nothing left behind) on failure.
+inline void write_atomically(const std::string& file, const std::string& input,
+                             const std::function<bool(const std::string&)>& write)
+{
+  namespace fs = std::filesystem;
+  if (same_file(input, file)) throw Output_error("refusing to overwrite the input '" + input + "'");
+  const fs::path target(file);
+  const fs::path tmp = target.parent_path() / ("." + target.stem().string() + ".partial" + target.extension().string());
+  bool ok = false;
+  try {
+    ok = write(tmp.string());
+  } catch (const std::exception&) {
+    ok = false;
+  }
+  std::error_code ec;
+  if (ok) fs::rename(tmp, target, ec);
+  if (!ok || ec) {
+    fs::remove(tmp, ec);
+    throw Output_error("cannot write '" + file + "'");
+  }
+}
+
+/// A text output (summary, polylines) through write_atomically()
+inline void write_text_atomically(const std::string& file, const std::string& input, const std::string& text)
+{
+  write_atomically(file, input, [&](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    return static_cast<bool>(out);
+  });
+}
+
+template <typename PointSet>
+void write_point_cloud(const std::string& file, const std::string& input, PointSet& points, bool ascii)
+{
+  write_atomically(file, input, [&](const std::string& tmp) {
+    return CGAL::IO::write_point_set(tmp, points, CGAL::parameters::use_binary_mode(!ascii).stream_precision(10));
+  });
+}
+
+} // namespace rv3_tool
+
+#endif // RV3_TOOL_FILES_H

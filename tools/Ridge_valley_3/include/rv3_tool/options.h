@@ -1,0 +1,270 @@
+// Command-line options of ridge_valley_3: one flag per parameter of the package's functions.
+// Lengths are given in the unit of the coordinates or, with the suffix "rho", in multiples of the
+// average spacing (for example `--radius 3rho`); the values used are printed and saved in the summary.
+
+#ifndef RV3_TOOL_OPTIONS_H
+#define RV3_TOOL_OPTIONS_H
+
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace rv3_tool {
+
+/// a bad command line: reported with the usage hint and exit code 2
+struct Usage_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+/// A length option: unset (the package's default), absolute, or a multiple of the spacing rho.
+struct Length
+{
+  bool set = false;
+  bool in_rho = false;
+  double value = 0.;
+  double resolve(double rho) const { return !set ? 0. : (in_rho ? value * rho : value); }
+};
+
+enum class Step { CURVATURE, DETECT, LINES, ENHANCE, ALL, SAMPLE };
+
+struct Options
+{
+  Step step = Step::ALL;
+  std::string input;
+  std::string output_dir = "out";
+  std::string name;  // prefix of the output files (default: the input's file stem)
+  bool ascii = false;
+  bool render = false;
+  double azimuth = 30., elevation = 35.;
+  bool quiet = false;
+  unsigned int threads = 0;  // 0: all cores
+
+  // curvature and detection
+  Length spacing, radius, gaussian_width, normal_radius, epd_threshold;
+  unsigned int scales = 0;
+  bool screening = true;
+  // lines
+  Length max_link, min_spur, min_line, merge_distance;
+  // enhancement
+  std::string mode = "conformal";  // conformal | sharp | cad
+  bool amplitude_auto = false;
+  Length amplitude;
+  double position_weight = 0.5;
+  Length enhance_radius, maintain_radius;
+  bool adaptive = false;
+  bool free_3d = false;
+  bool rotation = true;
+  // sample (mesh to point cloud)
+  std::size_t sample_points = 30000;
+  double blur = 0.;  // blur radius in multiples of the sample spacing (0: sharp)
+  unsigned int seed = 1;
+};
+
+inline const char* usage_text()
+{
+  return
+    "Usage: ridge_valley_3 STEP INPUT [options]\n"
+    "Ridge/valley feature lines of a point cloud and their enhancement (Nie et al., position and normal guidance).\n"
+    "\n"
+    "STEP\n"
+    "  curvature   MLS mean, Gaussian and principal curvatures of every point\n"
+    "  detect      curvature, then ridge/valley points by the extreme-point-distance criterion\n"
+    "  lines       detect, then feature polylines and the augmented cloud P' = P u Pf\n"
+    "  enhance     lines, then feature enhancement (--mode)\n"
+    "  all         every step and every output (the same as enhance)\n"
+    "  sample      sample the surface of an OFF triangle mesh into a point cloud with normals\n"
+    "INPUT         PLY, XYZ, OFF (vertices) or PWN point file, with or without normals\n"
+    "              (absent normals are estimated by jet fitting and oriented by a spanning tree)\n"
+    "\n"
+    "Output\n"
+    "  -o, --output-dir DIR     directory of the outputs (default out; created)\n"
+    "  --name NAME              prefix of the output files (default: the input's file stem)\n"
+    "  --ascii                  ASCII PLY instead of binary\n"
+    "  --render                 also write PNG pictures (curvature, EPD heat map, lines, before/after)\n"
+    "  --view AZ,EL             camera azimuth and elevation in degrees (default 30,35)\n"
+    "  --quiet                  no progress bars nor report\n"
+    "  --threads N              worker threads (default: all cores; 1 = sequential)\n"
+    "Lengths L are in the unit of the coordinates, or multiples of the average spacing with the suffix rho (3rho).\n"
+    "Curvature and detection\n"
+    "  --spacing L              average spacing rho (default: mean distance to the 6 nearest points)\n"
+    "  --radius L               neighbourhood radius r of the MLS surface and the EPD fits (default 3rho)\n"
+    "  --gaussian-width L       MLS Gaussian width h (default r/3)\n"
+    "  --normal-radius L        radius of normal estimation when the input has none (default r)\n"
+    "  --epd-threshold L        EPD threshold tau (default rho)\n"
+    "  --scales N               number of scales (default 0: automatic; 1: the paper's single scale)\n"
+    "  --no-screening           no convexity/connectivity screening of the EPD neighbours\n"
+    "Lines\n"
+    "  --max-link L             longest spanning-tree edge (default 3 x the features' spacing)\n"
+    "  --min-spur L             spurs shorter than this are pruned\n"
+    "  --min-line L             lines shorter than this are dropped\n"
+    "  --merge-distance L       feature points closer than this are merged\n"
+    "Enhancement\n"
+    "  --mode conformal|sharp|cad   conformal amplitude, sharp feature recovery, or CAD restoration\n"
+    "  --amplitude L|auto       amplitude delta (conformal default 3rho; sharp/cad default auto);\n"
+    "                           a negative conformal amplitude attenuates the features\n"
+    "  --position-weight W      lambda of objective (7), in (0, 1] (default 0.5)\n"
+    "  --enhance-radius L       enhance region (default 3|delta|, or 5rho when automatic)\n"
+    "  --maintain-radius L      outer radius of the maintain region (default 5|delta|)\n"
+    "  --adaptive               amplitude and regions per node from its affiliated points (dense lines)\n"
+    "  --free-3d                three unknowns per point instead of the height-field parameterization\n"
+    "  --no-rotation            no rotation optimization of the node frames (equations (8)-(9))\n"
+    "Sample (INPUT is an OFF triangle mesh)\n"
+    "  --points N               number of samples (default 30000)\n"
+    "  --blur B                 rounds the sharp edges over B sample spacings (default 0)\n"
+    "  --seed S                 random seed (default 1)\n"
+    "  -h, --help               this text;  --version   the version\n";
+}
+
+namespace detail {
+
+inline double parse_number(const std::string& flag, const std::string& text)
+{
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
+    throw Usage_error("option " + flag + ": '" + text + "' is not a finite number");
+  return v;
+}
+
+inline unsigned long parse_count(const std::string& flag, const std::string& text)
+{
+  const double v = parse_number(flag, text);
+  if (v < 0. || v != std::floor(v) || v > 1e12)
+    throw Usage_error("option " + flag + ": '" + text + "' is not a non-negative integer");
+  return static_cast<unsigned long>(v);
+}
+
+/// "0.02" or "3rho"; `allow_negative` only for the conformal amplitude
+inline Length parse_length(const std::string& flag, const std::string& text, bool allow_negative = false)
+{
+  Length l;
+  l.set = true;
+  std::string number = text;
+  if (number.size() > 3 && number.compare(number.size() - 3, 3, "rho") == 0) {
+    l.in_rho = true;
+    number.resize(number.size() - 3);
+  }
+  l.value = parse_number(flag, number);
+  if (l.value < 0. && !allow_negative)
+    throw Usage_error("option " + flag + ": a length must not be negative (got " + text + ")");
+  if (l.value == 0. && !allow_negative)
+    throw Usage_error("option " + flag + ": a length must be positive (omit the flag for the default)");
+  return l;
+}
+
+inline Step parse_step(const std::string& s)
+{
+  if (s == "curvature") return Step::CURVATURE;
+  if (s == "detect") return Step::DETECT;
+  if (s == "lines") return Step::LINES;
+  if (s == "enhance") return Step::ENHANCE;
+  if (s == "all") return Step::ALL;
+  if (s == "sample") return Step::SAMPLE;
+  throw Usage_error("unknown step '" + s + "' (curvature, detect, lines, enhance, all or sample)");
+}
+
+} // namespace detail
+
+/// Parses argv; throws Usage_error. Sets `help` / `version` instead of failing for those flags.
+inline Options parse_options(int argc, char** argv, bool& help, bool& version)
+{
+  using namespace detail;
+  Options o;
+  help = version = false;
+  std::vector<std::string> positional;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw Usage_error("option " + a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "-h" || a == "--help") { help = true; return o; }
+    else if (a == "--version") { version = true; return o; }
+    else if (a == "-o" || a == "--output-dir") o.output_dir = value();
+    else if (a == "--name") o.name = value();
+    else if (a == "--ascii") o.ascii = true;
+    else if (a == "--render") o.render = true;
+    else if (a == "--view") {
+      const std::string v = value();
+      const std::size_t comma = v.find(',');
+      if (comma == std::string::npos) throw Usage_error("option --view: expected AZ,EL in degrees, got '" + v + "'");
+      o.azimuth = parse_number(a, v.substr(0, comma));
+      o.elevation = parse_number(a, v.substr(comma + 1));
+      if (std::abs(o.elevation) > 90.) throw Usage_error("option --view: the elevation must lie in [-90, 90]");
+    }
+    else if (a == "--quiet") o.quiet = true;
+    else if (a == "--threads") {
+      const unsigned long t = parse_count(a, value());
+      if (t == 0 || t > 4096) throw Usage_error("option --threads: expected 1 to 4096");
+      o.threads = static_cast<unsigned int>(t);
+    }
+    else if (a == "--spacing") o.spacing = parse_length(a, value());
+    else if (a == "--radius") o.radius = parse_length(a, value());
+    else if (a == "--gaussian-width") o.gaussian_width = parse_length(a, value());
+    else if (a == "--normal-radius") o.normal_radius = parse_length(a, value());
+    else if (a == "--epd-threshold") o.epd_threshold = parse_length(a, value());
+    else if (a == "--scales") {
+      const unsigned long s = parse_count(a, value());
+      if (s > 16) throw Usage_error("option --scales: expected 0 (automatic) to 16");
+      o.scales = static_cast<unsigned int>(s);
+    }
+    else if (a == "--no-screening") o.screening = false;
+    else if (a == "--max-link") o.max_link = parse_length(a, value());
+    else if (a == "--min-spur") o.min_spur = parse_length(a, value());
+    else if (a == "--min-line") o.min_line = parse_length(a, value());
+    else if (a == "--merge-distance") o.merge_distance = parse_length(a, value());
+    else if (a == "--mode") {
+      o.mode = value();
+      if (o.mode != "conformal" && o.mode != "sharp" && o.mode != "cad")
+        throw Usage_error("option --mode: expected conformal, sharp or cad, got '" + o.mode + "'");
+    }
+    else if (a == "--amplitude") {
+      const std::string v = value();
+      if (v == "auto") o.amplitude_auto = true;
+      else {
+        o.amplitude = parse_length(a, v, true);
+        if (o.amplitude.value == 0.) throw Usage_error("option --amplitude: must not be 0 (use auto or omit it)");
+      }
+    }
+    else if (a == "--position-weight") {
+      o.position_weight = parse_number(a, value());
+      if (!(o.position_weight > 0. && o.position_weight <= 1.))
+        throw Usage_error("option --position-weight: lambda must lie in (0, 1]");
+    }
+    else if (a == "--enhance-radius") o.enhance_radius = parse_length(a, value());
+    else if (a == "--maintain-radius") o.maintain_radius = parse_length(a, value());
+    else if (a == "--adaptive") o.adaptive = true;
+    else if (a == "--free-3d") o.free_3d = true;
+    else if (a == "--no-rotation") o.rotation = false;
+    else if (a == "--points") {
+      const unsigned long n = parse_count(a, value());
+      if (n < 100 || n > 100000000ul) throw Usage_error("option --points: expected 100 to 1e8");
+      o.sample_points = n;
+    }
+    else if (a == "--blur") {
+      o.blur = parse_number(a, value());
+      if (o.blur < 0. || o.blur > 100.) throw Usage_error("option --blur: expected 0 to 100 spacings");
+    }
+    else if (a == "--seed") o.seed = static_cast<unsigned int>(parse_count(a, value()));
+    else if (a.size() > 1 && a[0] == '-') throw Usage_error("unknown option '" + a + "'");
+    else positional.push_back(a);
+  }
+  if (positional.size() != 2)
+    throw Usage_error(positional.empty() ? "missing STEP and INPUT"
+                      : positional.size() == 1 ? "missing INPUT" : "unexpected argument '" + positional[2] + "'");
+  o.step = parse_step(positional[0]);
+  o.input = positional[1];
+  if (o.amplitude_auto && o.mode == "conformal")
+    throw Usage_error("option --amplitude auto: only for --mode sharp or cad (conformal needs a value)");
+  if (o.enhance_radius.set && o.maintain_radius.set && o.maintain_radius.in_rho == o.enhance_radius.in_rho &&
+      o.maintain_radius.value < o.enhance_radius.value)
+    throw Usage_error("option --maintain-radius must not be smaller than --enhance-radius");
+  return o;
+}
+
+} // namespace rv3_tool
+
+#endif // RV3_TOOL_OPTIONS_H

@@ -1,0 +1,176 @@
+// The output files of ridge_valley_3: the annotated cloud, the feature points, the feature lines
+// (CGAL's polylines text format and a PLY with edges), the augmented and the enhanced clouds.
+// Colours are the PLY properties red/green/blue that MeshLab and CloudCompare display.
+
+#ifndef RV3_TOOL_OUTPUTS_H
+#define RV3_TOOL_OUTPUTS_H
+
+#include <rv3_tool/color_maps.h>
+#include <rv3_tool/files.h>
+#include <rv3_tool/pipeline.h>
+
+#include <iomanip>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace rv3_tool {
+
+const Rgb ridge_color{220, 30, 30};
+const Rgb valley_color{30, 70, 220};
+
+inline Rgb feature_color(RV::Feature_type t) { return t == RV::Feature_type::RIDGE ? ridge_color : valley_color; }
+
+/// colour of each input point by its mean curvature (blue concave, white flat, red convex)
+inline std::vector<Rgb> mean_curvature_colors(const Results& r)
+{
+  std::vector<double> h;
+  for (const auto& c : r.curvature) h.push_back(CGAL::to_double(c.mean_curvature));
+  const double range = robust_abs_range(h);
+  std::vector<Rgb> colors;
+  for (const double v : h) colors.push_back(diverging_color(v, range));
+  return colors;
+}
+
+/// EPD heat map (Fig. 5(d)): hot where the curvature peak is within the threshold, dark far from it
+inline std::vector<Rgb> epd_colors(const Results& r, double tau)
+{
+  std::vector<Rgb> colors;
+  for (const double d : r.epd) colors.push_back(std::isfinite(d) ? heat_color(1. - (std::min)(d / (4. * tau), 1.)) : heat_color(0.));
+  return colors;
+}
+
+template <typename T>
+typename Point_set::template Property_map<T> new_property(Point_set& s, const std::string& name)
+{
+  return s.add_property_map<T>(name, T()).first;
+}
+
+inline void add_colors(Point_set& s, const std::vector<Rgb>& colors)
+{
+  auto red = new_property<unsigned char>(s, "red");
+  auto green = new_property<unsigned char>(s, "green");
+  auto blue = new_property<unsigned char>(s, "blue");
+  std::size_t k = 0;
+  for (Point_set::Index i : s) {
+    red[i] = colors[k].r;
+    green[i] = colors[k].g;
+    blue[i] = colors[k].b;
+    ++k;
+  }
+}
+
+/// The input cloud with its normals and the per-point results: curvatures, EPD (-1 where no
+/// peak), feature_type (+1 / -1 at the sources of feature points, else 0), colours by mean curvature.
+inline void write_annotated_cloud(const std::string& file, const Options& o, const Results& r)
+{
+  Point_set s = r.input;
+  auto mean = new_property<float>(s, "mean_curvature");
+  auto gauss = new_property<float>(s, "gaussian_curvature");
+  auto kmax = new_property<float>(s, "k_max");
+  auto kmin = new_property<float>(s, "k_min");
+  std::size_t k = 0;
+  for (Point_set::Index i : s) {
+    const auto& c = r.curvature[k++];
+    mean[i] = static_cast<float>(CGAL::to_double(c.mean_curvature));
+    gauss[i] = static_cast<float>(CGAL::to_double(c.gaussian_curvature));
+    kmax[i] = static_cast<float>(CGAL::to_double(c.k_max));
+    kmin[i] = static_cast<float>(CGAL::to_double(c.k_min));
+  }
+  if (!r.epd.empty()) {
+    auto epd = new_property<float>(s, "epd");
+    auto type = new_property<int>(s, "feature_type");
+    k = 0;
+    for (Point_set::Index i : s) {
+      const double d = r.epd[k++];
+      epd[i] = std::isfinite(d) ? static_cast<float>(d) : -1.f;
+    }
+    for (const auto& f : r.features)
+      type[*(s.begin() + f.source_index)] = f.type == RV::Feature_type::RIDGE ? 1 : -1;
+  }
+  add_colors(s, mean_curvature_colors(r));
+  write_point_cloud(file, o.input, s, o.ascii);
+}
+
+/// feature points with normal, type, strength, EPD and the spacing of the scale that found them
+inline void write_feature_points(const std::string& file, const Options& o, const Results& r)
+{
+  Point_set s;
+  s.add_normal_map();
+  auto type = new_property<int>(s, "feature_type");
+  auto strength = new_property<float>(s, "strength");
+  auto epd = new_property<float>(s, "epd");
+  auto spacing = new_property<float>(s, "scale_spacing");
+  std::vector<Rgb> colors;
+  for (const auto& f : r.features) {
+    const Point_set::Index i = *s.insert(f.position, f.normal);
+    type[i] = f.type == RV::Feature_type::RIDGE ? 1 : -1;
+    strength[i] = static_cast<float>(CGAL::to_double(f.strength));
+    epd[i] = static_cast<float>(CGAL::to_double(f.epd));
+    spacing[i] = static_cast<float>(CGAL::to_double(f.spacing));
+    colors.push_back(feature_color(f.type));
+  }
+  add_colors(s, colors);
+  write_point_cloud(file, o.input, s, o.ascii);
+}
+
+/// CGAL's polylines format: per line, the vertex count then the coordinates (a loop repeats its first vertex)
+inline void write_polylines(const std::string& file, const Options& o, const Results& r)
+{
+  std::ostringstream out;
+  out << std::setprecision(10);
+  for (const auto& line : r.lines) {
+    const std::size_t count = line.nodes.size() + (line.is_closed ? 1 : 0);
+    out << count;
+    for (std::size_t k = 0; k < count; ++k) out << " " << line.nodes[k % line.nodes.size()].position;
+    out << "\n";
+  }
+  write_text_atomically(file, o.input, out.str());
+}
+
+/// the lines as a PLY of vertices (normal, tangent, arc length, line index, type, colour) and edges
+inline void write_lines_ply(const std::string& file, const Options& o, const Results& r)
+{
+  std::size_t vertices = 0, edges = 0;
+  for (const auto& l : r.lines) {
+    vertices += l.nodes.size();
+    edges += l.nodes.size() - 1 + (l.is_closed ? 1 : 0);
+  }
+  std::ostringstream out;
+  out << std::setprecision(10)
+      << "ply\nformat ascii 1.0\ncomment Ridge_valley_3 feature lines\nelement vertex " << vertices
+      << "\nproperty double x\nproperty double y\nproperty double z\nproperty float nx\nproperty float ny\n"
+         "property float nz\nproperty float tx\nproperty float ty\nproperty float tz\nproperty float arc_length\n"
+         "property int line\nproperty int feature_type\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+         "element edge "
+      << edges << "\nproperty int vertex1\nproperty int vertex2\nend_header\n";
+  for (std::size_t l = 0; l < r.lines.size(); ++l) {
+    const auto& line = r.lines[l];
+    const Rgb c = feature_color(line.type);
+    for (const auto& n : line.nodes)
+      out << n.position << " " << n.normal << " " << n.tangent << " " << n.arc_length << " " << l << " "
+          << (line.type == RV::Feature_type::RIDGE ? 1 : -1) << " " << int(c.r) << " " << int(c.g) << " "
+          << int(c.b) << "\n";
+  }
+  std::size_t first = 0;
+  for (const auto& line : r.lines) {
+    const std::size_t n = line.nodes.size();
+    for (std::size_t k = 0; k + 1 < n; ++k) out << first + k << " " << first + k + 1 << "\n";
+    if (line.is_closed) out << first + n - 1 << " " << first << "\n";
+    first += n;
+  }
+  write_text_atomically(file, o.input, out.str());
+}
+
+/// P' with feature_type (0 input, +1 ridge node, -1 valley node); the Boolean is_feature is
+/// implied by it (PLY has no Boolean type)
+inline void write_flagged_cloud(const std::string& file, const Options& o, Point_set s)
+{
+  auto flag = s.property_map<bool>("is_feature");  // CGAL 5.5: (map, found)
+  if (flag.second) s.remove_property_map(flag.first);
+  write_point_cloud(file, o.input, s, o.ascii);
+}
+
+} // namespace rv3_tool
+
+#endif // RV3_TOOL_OUTPUTS_H

@@ -1,0 +1,108 @@
+// The pictures of `--render`: the cloud coloured by mean curvature, the EPD heat map (Fig. 5(d) of
+// the paper), the feature lines over the cloud, and the enhancement before/after side by side from
+// one camera, shaded with the normals (the paper's argument: enhanced features show in shading).
+
+#ifndef RV3_TOOL_PICTURES_H
+#define RV3_TOOL_PICTURES_H
+
+#include <rv3_tool/files.h>
+#include <rv3_tool/outputs.h>
+#include <rv3_tool/png_renderer.h>
+
+#include <string>
+#include <vector>
+
+namespace rv3_tool {
+
+struct Cloud_arrays
+{
+  std::vector<Vec3> positions, normals;
+};
+
+inline Cloud_arrays arrays_of(const Point_set& s)
+{
+  Cloud_arrays a;
+  for (Point_set::Index i : s) {
+    const Point& p = s.point(i);
+    a.positions.push_back(Vec3{p.x(), p.y(), p.z()});
+    if (s.has_normal_map()) {
+      const Vector& n = s.normal(i);
+      a.normals.push_back(Vec3{n.x(), n.y(), n.z()});
+    }
+  }
+  return a;
+}
+
+class Pictures
+{
+public:
+  Pictures(const Options& o, const Results& r)
+    : o_(o), r_(r), cloud_(arrays_of(r.input)), box_(bounding_box(cloud_.positions))
+  {
+    view_.azimuth_deg = o.azimuth;
+    view_.elevation_deg = o.elevation;
+    if (r.has_enhanced) box_ = united(box_, bounding_box(arrays_of(r.enhanced).positions));
+  }
+
+  /// writes `file` and returns its name
+  void save(const Image& image, const std::string& file) const
+  {
+    write_atomically(file, o_.input, [&](const std::string& tmp) {
+      std::string error;
+      return image.write_png(tmp, error);
+    });
+  }
+
+  Image colored(const std::vector<Rgb>& colors) const
+  {
+    Renderer renderer(view_, box_);
+    renderer.draw_points(cloud_.positions, cloud_.normals, colors, splat_radius());
+    return renderer.image();
+  }
+
+  Image mean_curvature() const { return colored(mean_curvature_colors(r_)); }
+
+  Image epd(double tau) const { return colored(epd_colors(r_, tau)); }
+
+  Image lines() const
+  {
+    Renderer renderer(view_, box_);
+    renderer.draw_points(cloud_.positions, cloud_.normals, std::vector<Rgb>(cloud_.positions.size(), surface_color),
+                         splat_radius());
+    for (const auto& line : r_.lines) {
+      std::vector<Vec3> v;
+      for (const auto& n : line.nodes) v.push_back(Vec3{n.position.x(), n.position.y(), n.position.z()});
+      if (line.is_closed) v.push_back(v.front());
+      renderer.draw_polyline(v, feature_color(line.type), 3.);
+    }
+    return renderer.image();
+  }
+
+  /// the augmented cloud before and the enhanced cloud after, grey, shaded by their normals
+  Image before_after() const
+  {
+    return side_by_side(shaded(r_.augmented), shaded(r_.enhanced));
+  }
+
+private:
+  Image shaded(const Point_set& s) const
+  {
+    const Cloud_arrays a = arrays_of(s);
+    Renderer renderer(view_, box_);
+    renderer.draw_points(a.positions, a.normals, std::vector<Rgb>(a.positions.size(), surface_color), splat_radius());
+    return renderer.image();
+  }
+
+  double splat_radius() const { return 0.75 * r_.rho; }
+
+  const Rgb surface_color{200, 200, 200};
+  const Options& o_;
+  const Results& r_;
+  Cloud_arrays cloud_;
+  Bounding_box box_;
+  View view_;
+};
+
+} // namespace rv3_tool
+
+#endif // RV3_TOOL_PICTURES_H

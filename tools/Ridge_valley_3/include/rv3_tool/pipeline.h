@@ -1,0 +1,320 @@
+// The steps of ridge_valley_3 on one Point_set_3: normals, curvature, detection, lines, augmented
+// cloud, enhancement. Each step prints what it used and found, and records it in the summary.
+
+#ifndef RV3_TOOL_PIPELINE_H
+#define RV3_TOOL_PIPELINE_H
+
+#include <rv3_tool/files.h>
+#include <rv3_tool/json_writer.h>
+#include <rv3_tool/options.h>
+#include <rv3_tool/progress_bar.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Point_set_3.h>
+#include <CGAL/compute_average_spacing.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/estimate_mls_curvature.h>
+#include <CGAL/detect_ridge_valley_points.h>
+#include <CGAL/extract_ridge_valley_lines.h>
+#include <CGAL/Ridge_valley_3/augment_point_set.h>
+#include <CGAL/enhance_features.h>
+
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace rv3_tool {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+typedef Kernel::Point_3 Point;
+typedef Kernel::Vector_3 Vector;
+typedef CGAL::Point_set_3<Point> Point_set;
+typedef CGAL::Parallel_if_available_tag Concurrency_tag;
+namespace RV = CGAL::Ridge_valley_3;
+
+/// a step that ran but failed (enhancement status other than success): exit code 1
+struct Processing_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+/// What the steps produce, kept for the outputs and the pictures.
+struct Results
+{
+  Point_set input;           // the cloud as read, with normals (estimated if absent)
+  bool normals_estimated = false;
+  double rho = 0.;           // average spacing used by every step
+  std::vector<RV::Mls_curvature<Kernel> > curvature;  // per input point
+  std::vector<double> epd;                            // per input point, +inf without a peak
+  std::vector<RV::Feature_point<Kernel> > features;
+  std::vector<RV::Feature_line<Kernel> > lines;
+  Point_set augmented;       // P' = P u Pf (line nodes inserted)
+  Point_set enhanced;        // the augmented cloud after enhancement
+  bool has_enhanced = false;
+};
+
+class Pipeline
+{
+public:
+  Pipeline(const Options& o, Json_writer& summary) : o_(o), json_(summary) {}
+
+  /// the message stream: standard output unless --quiet
+  std::ostream& say() { return o_.quiet ? null_ : std::cout; }
+
+  void prepare(Results& r)
+  {
+    json_.begin("input");
+    json_.value("file", o_.input);
+    json_.value("points", r.input.size());
+    json_.value("normals", r.input.has_normal_map() ? "given" : "estimated");
+    json_.end();
+    say() << "read " << r.input.size() << " points from " << o_.input
+          << (r.input.has_normal_map() ? " (with normals)" : " (no normals)") << "\n";
+
+    r.rho = o_.spacing.set && !o_.spacing.in_rho ? o_.spacing.value : 0.;
+    if (r.rho == 0.) {
+      if (o_.spacing.set) throw Usage_error("option --spacing: give an absolute length (rho is what it defines)");
+      Progress_bar bar("average spacing", o_.quiet);
+      // CGAL divides the sum of the 6 nearest distances by 7 (it counts the point itself)
+      r.rho = r.input.size() > 1 ? CGAL::compute_average_spacing<Concurrency_tag>(r.input, 6, r.input.parameters()) * 7. / 6. : 1.;
+      timing("spacing", bar.finish());
+    }
+    if (!(r.rho > 0.) || !std::isfinite(r.rho))
+      throw Input_error("all points of '" + o_.input + "' coincide: no average spacing (give --spacing)");
+    radius_ = o_.radius.set ? o_.radius.resolve(r.rho) : 3. * r.rho;
+
+  }
+
+  /// the named parameters shared by curvature and detection (lengths resolved against rho)
+  template <typename Extra>
+  auto curvature_parameters(const Results& r, const Extra& extra) const
+  {
+    return RV::parameters::combine(
+      RV::parameters::combine(r.input.parameters(),
+                              RV::parameters::average_spacing(r.rho)
+                                .neighbor_radius(radius_)
+                                .gaussian_width(o_.gaussian_width.resolve(r.rho))
+                                .normal_radius(o_.normal_radius.resolve(r.rho))),
+      extra);
+  }
+
+  void record_curvature_parameters(const Results& r)
+  {
+    const double h = o_.gaussian_width.set ? o_.gaussian_width.resolve(r.rho) : radius_ / 3.;
+    json_.begin("parameters");
+    json_.value("average_spacing", r.rho);
+    json_.value("neighbor_radius", radius_);
+    json_.value("gaussian_width", h);
+    say() << "parameters: rho = " << r.rho << ", r = " << radius_ << " (" << radius_ / r.rho << " rho), h = " << h;
+  }
+
+  void curvature(Results& r)
+  {
+    record_curvature_parameters(r);
+    json_.end();
+    say() << "\n";
+    Point_set::Property_map<RV::Mls_curvature<Kernel> > map =
+      r.input.add_property_map<RV::Mls_curvature<Kernel> >("rv3_curvature").first;
+    Progress_bar bar("MLS curvature", o_.quiet);
+    CGAL::estimate_mls_curvature<Concurrency_tag>(r.input, map, curvature_parameters(r, RV::parameters::callback(bar.callback())));
+    timing("curvature", bar.finish());
+    collect(r, map);
+  }
+
+  void detect(Results& r)
+  {
+    const double tau = o_.epd_threshold.set ? o_.epd_threshold.resolve(r.rho) : r.rho;
+    record_curvature_parameters(r);
+    json_.value("epd_threshold", tau);
+    json_.value("number_of_scales", o_.scales);
+    json_.value("neighbor_screening", o_.screening);
+    json_.end();
+    say() << ", tau = " << tau << ", scales = " << (o_.scales == 0 ? std::string("auto") : std::to_string(o_.scales))
+          << ", screening " << (o_.screening ? "on" : "off") << "\n";
+
+    Point_set::Property_map<RV::Mls_curvature<Kernel> > curvature_map =
+      r.input.add_property_map<RV::Mls_curvature<Kernel> >("rv3_curvature").first;
+    Point_set::Property_map<double> epd_map = r.input.add_property_map<double>("rv3_epd", 0.).first;
+    Progress_bar bar("ridge/valley points", o_.quiet);
+    CGAL::detect_ridge_valley_points<Concurrency_tag>(
+      r.input, std::back_inserter(r.features),
+      curvature_parameters(r, RV::parameters::epd_threshold(tau)
+                                .number_of_scales(o_.scales)
+                                .neighbor_screening(o_.screening)
+                                .curvature_map(curvature_map)
+                                .epd_map(epd_map)
+                                .callback(bar.callback())));
+    timing("detection", bar.finish());
+    collect(r, curvature_map);
+    r.epd.assign(epd_map.begin(), epd_map.end());
+    r.input.remove_property_map(epd_map);
+
+    std::size_t ridges = 0;
+    for (const auto& f : r.features) ridges += f.type == RV::Feature_type::RIDGE;
+    json_.begin("detection");
+    json_.value("feature_points", r.features.size());
+    json_.value("ridge_points", ridges);
+    json_.value("valley_points", r.features.size() - ridges);
+    json_.end();
+    say() << r.features.size() << " feature points (" << ridges << " ridge, " << r.features.size() - ridges
+          << " valley)\n";
+  }
+
+  void lines(Results& r)
+  {
+    Progress_bar bar("feature lines", o_.quiet);
+    const double rho_lines = features_spacing(r);
+    CGAL::extract_ridge_valley_lines(
+      r.features, std::back_inserter(r.lines),
+      RV::parameters::maximum_link_length(o_.max_link.resolve(rho_lines))
+        .minimum_spur_length(o_.min_spur.resolve(rho_lines))
+        .minimum_line_length(o_.min_line.resolve(rho_lines))
+        .merge_distance(o_.merge_distance.resolve(rho_lines)));
+    timing("lines", bar.finish());
+    r.augmented = r.input;
+    const std::size_t inserted = RV::augment_point_set(r.augmented, r.lines);
+
+    std::size_t ridge_lines = 0, nodes = 0;
+    double length = 0.;
+    for (const auto& l : r.lines) {
+      ridge_lines += l.type == RV::Feature_type::RIDGE;
+      nodes += l.nodes.size();
+      length += CGAL::to_double(l.nodes.back().arc_length);
+    }
+    json_.begin("lines");
+    json_.value("lines", r.lines.size());
+    json_.value("ridge_lines", ridge_lines);
+    json_.value("valley_lines", r.lines.size() - ridge_lines);
+    json_.value("nodes", nodes);
+    json_.value("total_length", length);
+    json_.value("augmented_points", r.augmented.size());
+    json_.end();
+    say() << r.lines.size() << " feature lines (" << ridge_lines << " ridge, " << r.lines.size() - ridge_lines
+          << " valley), " << nodes << " nodes, total length " << length << "; augmented cloud "
+          << r.augmented.size() << " points (" << inserted << " inserted)\n";
+  }
+
+  void enhance(Results& r)
+  {
+    const RV::Enhancement_mode mode = o_.mode == "sharp" ? RV::Enhancement_mode::SHARPEN
+                                      : o_.mode == "cad" ? RV::Enhancement_mode::CAD
+                                                         : RV::Enhancement_mode::CONFORMAL;
+    // conformal needs an amplitude: 3 rho by default (a visible but moderate change)
+    double amplitude = o_.amplitude.resolve(r.rho);
+    if (mode == RV::Enhancement_mode::CONFORMAL && !o_.amplitude.set && !o_.adaptive) amplitude = 3. * r.rho;
+    r.enhanced = r.augmented;
+    Progress_bar bar("enhancement", o_.quiet);
+    const RV::Enhancement_result<Kernel> result = CGAL::enhance_features<Concurrency_tag>(
+      r.enhanced, r.lines,
+      RV::parameters::combine(
+        r.enhanced.parameters(),
+        RV::parameters::enhancement_mode(mode)
+          .enhancement_amplitude(amplitude)
+          .position_weight(o_.position_weight)
+          .enhance_radius(o_.enhance_radius.resolve(r.rho))
+          .maintain_radius(o_.maintain_radius.resolve(r.rho))
+          .adaptive_regions(o_.adaptive)
+          .enhancement_parameterization(o_.free_3d ? RV::Enhancement_parameterization::FREE_3D
+                                                   : RV::Enhancement_parameterization::Z_ONLY)
+          .rotation_optimization(o_.rotation)
+          .average_spacing(r.rho)
+          .callback(bar.callback())));
+    timing("enhancement", bar.finish());
+    json_.begin("enhancement");
+    json_.value("mode", o_.mode);
+    json_.value("amplitude", amplitude == 0. ? std::string("auto") : std::to_string(amplitude));
+    json_.value("mean_amplitude", CGAL::to_double(result.mean_amplitude));
+    json_.value("position_weight", o_.position_weight);
+    json_.value("adaptive_regions", o_.adaptive);
+    json_.value("parameterization", o_.free_3d ? "free_3d" : "z_only");
+    json_.value("rotation_optimization", o_.rotation);
+    json_.value("status", result.message);
+    json_.value("enhanced_points", result.enhanced_points);
+    json_.value("maintained_points", result.maintained_points);
+    json_.value("unknowns", result.unknowns);
+    json_.end();
+    say() << "enhancement (" << o_.mode << ", amplitude "
+          << (amplitude == 0. ? std::string("auto") : std::to_string(amplitude)) << ", mean "
+          << CGAL::to_double(result.mean_amplitude) << ", lambda " << o_.position_weight << "): " << result.message
+          << "\n";
+    if (result.status == RV::Enhancement_status::NOTHING_TO_ENHANCE) return;  // the cloud is unchanged: not an error
+    if (!result.success()) throw Processing_error("enhancement failed: " + result.message);
+    r.has_enhanced = true;
+  }
+
+  void record_timings()
+  {
+    json_.begin("seconds");
+    for (const auto& t : timings_) json_.value(t.first, t.second);
+    json_.end();
+  }
+
+private:
+  /// keeps the curvatures; a cloud without normals gets the MLS normals, oriented as the normals the
+  /// package estimated (jet fits within the normal radius, spanning-tree orientation)
+  template <typename Map>
+  void collect(Results& r, Map map)
+  {
+    r.curvature.assign(map.begin(), map.end());
+    r.input.remove_property_map(map);
+    if (r.input.has_normal_map()) return;
+    r.input.add_normal_map();
+    std::size_t k = 0, missing = 0;
+    for (Point_set::Index i : r.input) {
+      const Vector& n = r.curvature[k++].normal;
+      r.input.normal(i) = n;
+      missing += !(n.squared_length() > 0.);
+    }
+    if (missing > 0) copy_nearest_normals(r.input);
+    r.normals_estimated = true;
+    say() << "normals estimated (jet fits within the normal radius " << (o_.normal_radius.set ? o_.normal_radius.resolve(r.rho) : radius_)
+          << ", spanning-tree orientation; the points keep the MLS normals)\n";
+  }
+
+  /// points whose MLS fit was degenerate (no normal) take the normal of the nearest point that has one
+  static void copy_nearest_normals(Point_set& s)
+  {
+    typedef CGAL::Search_traits_3<Kernel> Base;
+    typedef CGAL::Search_traits_adapter<Point_set::Index, Point_set::Point_map, Base> Traits;
+    typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
+    std::vector<Point_set::Index> with;
+    for (Point_set::Index i : s) if (s.normal(i).squared_length() > 0.) with.push_back(i);
+    if (with.empty()) throw Processing_error("no point has a defined MLS normal: the cloud spans no surface");
+    Search::Tree tree(with.begin(), with.end(), Search::Tree::Splitter(), Traits(s.point_map()));
+    for (Point_set::Index i : s) {
+      if (s.normal(i).squared_length() > 0.) continue;
+      Search search(tree, s.point(i), 1, 0., true, Search::Distance(s.point_map()));
+      s.normal(i) = s.normal(search.begin()->first);
+    }
+  }
+
+  /// the spacing the lines' lengths refer to: the median spacing of the scales that found the points
+  static double features_spacing(const Results& r)
+  {
+    if (r.features.empty()) return r.rho;
+    std::vector<double> s;
+    for (const auto& f : r.features) s.push_back(CGAL::to_double(f.spacing));
+    std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end());
+    return s[s.size() / 2];
+  }
+
+  void timing(const std::string& step, double seconds) { timings_.emplace_back(step, seconds); }
+
+  struct Null_buffer : std::streambuf { int overflow(int c) override { return c; } };
+  Null_buffer null_buffer_;
+  std::ostream null_{&null_buffer_};
+
+  const Options& o_;
+  Json_writer& json_;
+  double radius_ = 0.;
+  std::vector<std::pair<std::string, double> > timings_;
+};
+
+} // namespace rv3_tool
+
+#endif // RV3_TOOL_PIPELINE_H

@@ -1,0 +1,208 @@
+// ridge_valley_3: the package's steps and the whole pipeline on files (see `ridge_valley_3 --help`).
+// Exit codes: 0 success, 1 processing failure, 2 bad command line or parameter, 3 unreadable or
+// malformed input, 4 an output cannot be written. Outputs are written through temporary files.
+
+#include <rv3_tool/options.h>
+#include <rv3_tool/outputs.h>
+#include <rv3_tool/pictures.h>
+#include <rv3_tool/pipeline.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <new>
+#include <string>
+#include <vector>
+
+#if __has_include(<rv3_tool/blurred_mesh_sample.h>)
+#include <rv3_tool/blurred_mesh_sample.h>
+#else
+namespace rv3_tool { struct Blurred_sample { std::vector<std::array<double,3>> points, normals; double spacing = 0; };
+inline Blurred_sample sample_blurred_mesh(const std::string&, std::size_t, double, unsigned) { throw std::runtime_error("TODO"); } }
+#endif
+
+namespace {
+
+using namespace rv3_tool;
+
+class Run
+{
+public:
+  explicit Run(const Options& o) : o_(o), pipeline_(o, json_)
+  {
+    namespace fs = std::filesystem;
+    name_ = !o.name.empty() ? o.name : fs::path(o.input).stem().string();
+    std::error_code ec;
+    fs::create_directories(o.output_dir, ec);
+    if (ec || !fs::is_directory(o.output_dir))
+      throw Output_error("cannot create the output directory '" + o.output_dir + "'");
+    json_.value("program", "ridge_valley_3");
+    json_.value("step", step_name());
+  }
+
+  void execute()
+  {
+    if (o_.step == Step::SAMPLE) return sample();
+    Results r;
+    read_point_cloud(o_.input, r.input);
+    pipeline_.prepare(r);
+    if (o_.step == Step::CURVATURE) {
+      pipeline_.curvature(r);
+    } else {
+      pipeline_.detect(r);
+      write_feature_points(output("_features.ply"), o_, r);
+    }
+    write_annotated_cloud(output("_points.ply"), o_, r);
+    const bool lines = o_.step == Step::LINES || o_.step == Step::ENHANCE || o_.step == Step::ALL;
+    if (lines) {
+      pipeline_.lines(r);
+      write_polylines(output("_lines.polylines.txt"), o_, r);
+      write_lines_ply(output("_lines.ply"), o_, r);
+      write_flagged_cloud(output("_augmented.ply"), o_, r.augmented);
+    }
+    if (o_.step == Step::ENHANCE || o_.step == Step::ALL) {
+      pipeline_.enhance(r);
+      if (r.has_enhanced) write_flagged_cloud(output("_enhanced.ply"), o_, r.enhanced);
+    }
+    if (o_.render) render(r);
+    finish();
+  }
+
+private:
+  void sample()
+  {
+    Progress_bar bar("sampling the mesh", o_.quiet);
+    Blurred_sample s;
+    try {
+      s = sample_blurred_mesh(o_.input, o_.sample_points, o_.blur, o_.seed);
+    } catch (const std::runtime_error& e) {
+      throw Input_error(e.what());
+    }
+    json_.value("sample_seconds", bar.finish());
+    Point_set points;
+    points.add_normal_map();
+    for (std::size_t i = 0; i < s.points.size(); ++i)
+      points.insert(Point(s.points[i][0], s.points[i][1], s.points[i][2]),
+                    Vector(s.normals[i][0], s.normals[i][1], s.normals[i][2]));
+    const std::string file = output(o_.blur > 0. ? "_blurred.ply" : "_sample.ply");
+    write_point_cloud(file, o_.input, points, o_.ascii);
+    json_.begin("sample");
+    json_.value("points", points.size());
+    json_.value("spacing", s.spacing);
+    json_.value("blur_spacings", o_.blur);
+    json_.value("seed", o_.seed);
+    json_.end();
+    pipeline_.say() << points.size() << " points sampled on " << o_.input << " (spacing " << s.spacing
+                    << (o_.blur > 0. ? ", edges blurred over " + std::to_string(o_.blur) + " spacings" : std::string())
+                    << ")\n";
+    finish();
+  }
+
+  void render(const Results& r)
+  {
+    Progress_bar bar("pictures", o_.quiet);
+    Pictures pictures(o_, r);
+    pictures.save(pictures.mean_curvature(), output("_mean_curvature.png"));
+    if (!r.epd.empty()) {
+      const double tau = o_.epd_threshold.set ? o_.epd_threshold.resolve(r.rho) : r.rho;
+      pictures.save(pictures.epd(tau), output("_epd.png"));
+    }
+    if (o_.step != Step::CURVATURE && o_.step != Step::DETECT) pictures.save(pictures.lines(), output("_lines.png"));
+    if (r.has_enhanced) pictures.save(pictures.before_after(), output("_before_after.png"));
+    json_.value("render_seconds", bar.finish());
+  }
+
+  void finish()
+  {
+    pipeline_.record_timings();
+    json_.begin("outputs");
+    for (std::size_t i = 0; i < outputs_.size(); ++i) json_.value(std::to_string(i), outputs_[i]);
+    json_.end();
+    const std::string summary = path("_summary.json");
+    write_text_atomically(summary, o_.input, json_.str());
+    pipeline_.say() << "outputs in " << o_.output_dir << ":";
+    for (const std::string& f : outputs_) pipeline_.say() << " " << std::filesystem::path(f).filename().string();
+    pipeline_.say() << " " << std::filesystem::path(summary).filename().string() << "\n";
+  }
+
+  std::string path(const std::string& suffix) const
+  {
+    return (std::filesystem::path(o_.output_dir) / (name_ + suffix)).string();
+  }
+
+  /// the path of an output, recorded for the summary
+  std::string output(const std::string& suffix)
+  {
+    outputs_.push_back(path(suffix));
+    return outputs_.back();
+  }
+
+  const char* step_name() const
+  {
+    switch (o_.step) {
+      case Step::CURVATURE: return "curvature";
+      case Step::DETECT: return "detect";
+      case Step::LINES: return "lines";
+      case Step::ENHANCE: return "enhance";
+      case Step::SAMPLE: return "sample";
+      default: return "all";
+    }
+  }
+
+  const Options& o_;
+  Json_writer json_;
+  Pipeline pipeline_;
+  std::string name_;
+  std::vector<std::string> outputs_;
+};
+
+int fail(int code, const std::string& message)
+{
+  std::cerr << "ridge_valley_3: error: " << message << std::endl;
+  return code;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  Options o;
+  bool help = false, version = false;
+  try {
+    o = parse_options(argc, argv, help, version);
+  } catch (const Usage_error& e) {
+    std::cerr << "ridge_valley_3: error: " << e.what() << "\n(see ridge_valley_3 --help)" << std::endl;
+    return 2;
+  }
+  if (help) { std::cout << usage_text(); return 0; }
+  if (version) { std::cout << "ridge_valley_3 " << RV3_VERSION << std::endl; return 0; }
+#ifdef CGAL_LINKED_WITH_TBB
+  std::unique_ptr<tbb::global_control> threads;
+  if (o.threads > 0)
+    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, o.threads);
+#endif
+  try {
+    Run run(o);
+    run.execute();
+  } catch (const Usage_error& e) {
+    return fail(2, e.what());
+  } catch (const std::invalid_argument& e) {  // the package's precondition checks
+    return fail(2, std::string("invalid parameter: ") + e.what());
+  } catch (const Input_error& e) {
+    return fail(3, e.what());
+  } catch (const Output_error& e) {
+    return fail(4, e.what());
+  } catch (const Processing_error& e) {
+    return fail(1, e.what());
+  } catch (const std::bad_alloc&) {
+    return fail(1, "out of memory");
+  } catch (const std::exception& e) {
+    return fail(1, e.what());
+  }
+  return 0;
+}
