@@ -2,6 +2,7 @@
 // Exit codes: 0 success, 1 processing failure, 2 bad command line or parameter, 3 unreadable or
 // malformed input, 4 an output cannot be written. Outputs are written through temporary files.
 
+#include <rv3_tool/blurred_mesh_sample.h>
 #include <rv3_tool/options.h>
 #include <rv3_tool/outputs.h>
 #include <rv3_tool/pictures.h>
@@ -18,13 +19,6 @@
 #include <new>
 #include <string>
 #include <vector>
-
-#if __has_include(<rv3_tool/blurred_mesh_sample.h>)
-#include <rv3_tool/blurred_mesh_sample.h>
-#else
-namespace rv3_tool { struct Blurred_sample { std::vector<std::array<double,3>> points, normals; double spacing = 0; };
-inline Blurred_sample sample_blurred_mesh(const std::string&, std::size_t, double, unsigned) { throw std::runtime_error("TODO"); } }
-#endif
 
 namespace {
 

@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -39,6 +41,25 @@ inline std::string lower_extension(const std::string& file)
   return e;
 }
 
+/// CGAL's OFF reader accepts a file that ends before its announced vertices: count them ourselves
+inline void check_off_vertex_count(const std::string& file, std::size_t read)
+{
+  std::ifstream in(file);
+  std::string word;
+  in >> word;  // OFF, NOFF, COFF, ...: the counts follow, after comments
+  std::string line;
+  long vertices = -1;
+  while (vertices < 0 && std::getline(in, line)) {
+    const std::size_t hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    std::istringstream counts(line);
+    if (!(counts >> vertices)) vertices = -1;
+  }
+  if (vertices >= 0 && static_cast<std::size_t>(vertices) != read)
+    throw Input_error("'" + file + "' is truncated: " + std::to_string(vertices) + " vertices announced, " +
+                      std::to_string(read) + " read");
+}
+
 /// Reads a PLY, XYZ, OFF or PWN point file into `points` (PLY properties are kept). Throws
 /// Input_error naming the problem: missing file, unknown format, unreadable content, no point,
 /// non-finite coordinates or normals.
@@ -54,13 +75,26 @@ void read_point_cloud(const std::string& file, PointSet& points)
   if (ext != ".ply" && ext != ".xyz" && ext != ".off" && ext != ".pwn")
     throw Input_error("'" + file + "': unknown format '" + ext + "' (expected .ply, .xyz, .off or .pwn)");
   bool ok = false;
-  try {
-    ok = CGAL::IO::read_point_set(file, points);
-  } catch (const std::exception& e) {
-    throw Input_error("'" + file + "' is malformed: " + e.what());
+  std::string reader_message;
+  {
+    // CGAL's readers report on std::cerr: keep their words for our one-line error
+    std::ostringstream captured;
+    std::streambuf* previous = std::cerr.rdbuf(captured.rdbuf());
+    try {
+      ok = CGAL::IO::read_point_set(file, points);
+    } catch (const std::exception& e) {
+      captured << e.what();
+      ok = false;
+    }
+    std::cerr.rdbuf(previous);
+    reader_message = captured.str();
+    const std::size_t eol = reader_message.find('\n');
+    if (eol != std::string::npos) reader_message.resize(eol);
   }
-  if (!ok) throw Input_error("'" + file + "' is malformed or truncated (not a readable " + ext.substr(1) + " point file)");
-  if (points.empty()) throw Input_error("'" + file + "' contains no point");
+  const std::string detail = reader_message.empty() ? std::string() : " (reader: " + reader_message + ")";
+  if (!ok) throw Input_error("'" + file + "' is malformed or truncated, not a readable " + ext.substr(1) + " point file" + detail);
+  if (points.empty()) throw Input_error("'" + file + "' contains no point" + detail);
+  if (ext == ".off") check_off_vertex_count(file, points.size());
   std::size_t bad = 0;
   for (typename PointSet::Index i : points) {
     const auto& p = points.point(i);

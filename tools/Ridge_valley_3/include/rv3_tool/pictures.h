@@ -72,7 +72,7 @@ public:
     for (const auto& line : r_.lines) {
       std::vector<Vec3> v;
       for (const auto& n : line.nodes) v.push_back(Vec3{n.position.x(), n.position.y(), n.position.z()});
-      if (line.is_closed) v.push_back(v.front());
+      if (line.is_closed && !v.empty()) v.push_back(v.front());
       renderer.draw_polyline(v, feature_color(line.type), 3.);
     }
     return renderer.image();

@@ -284,7 +284,7 @@ private:
     typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
     std::vector<Point_set::Index> with;
     for (Point_set::Index i : s) if (s.normal(i).squared_length() > 0.) with.push_back(i);
-    if (with.empty()) throw Processing_error("no point has a defined MLS normal: the cloud spans no surface");
+    if (with.empty()) throw Input_error("the points span no surface: no normal could be estimated (give normals or more points)");
     Search::Tree tree(with.begin(), with.end(), Search::Tree::Splitter(), Traits(s.point_map()));
     for (Point_set::Index i : s) {
       if (s.normal(i).squared_length() > 0.) continue;

@@ -1,0 +1,151 @@
+#!/usr/bin/env bash
+# The command-line program on good and bad input: exit codes, one-line errors naming the problem,
+# no partial output left behind, the input never overwritten, and the expected outputs of a run.
+# Usage: test_cli.sh PATH_TO_ridge_valley_3 SINE_SURFACE.xyz WORK_DIR
+set -uo pipefail
+tool="$1"; sine="$2"; work="$3"
+rm -rf "$work"; mkdir -p "$work"
+failures=0
+
+# expect CODE PATTERN ARGS...: exit code CODE, and stderr's first line matching PATTERN
+expect() {
+  local code="$1" pattern="$2"; shift 2
+  "$tool" "$@" > "$work/stdout" 2> "$work/stderr"
+  local rc=$?
+  local first; first="$(grep -m1 '^ridge_valley_3: error' "$work/stderr" || true)"
+  local errors; errors="$(grep -c 'rror' "$work/stderr")"
+  if [ "$errors" -gt 1 ]; then
+    echo "FAIL: ridge_valley_3 $* -> more than one error line: $(cat "$work/stderr")"; failures=$((failures + 1))
+  fi
+  if [ "$rc" -ne "$code" ] || ! grep -qE -- "$pattern" <<< "$first"; then
+    echo "FAIL: ridge_valley_3 $* -> exit $rc (expected $code), stderr: '$first' (expected /$pattern/)"
+    failures=$((failures + 1))
+  fi
+  if [ "$rc" -gt 128 ]; then echo "FAIL: crashed (signal $((rc - 128))) on: $*"; failures=$((failures + 1)); fi
+}
+# no_partial DIR: no temporary file left behind
+no_partial() {
+  if ls -a "$1" 2>/dev/null | grep -q '\.partial'; then
+    echo "FAIL: a temporary .partial file was left in $1"; failures=$((failures + 1))
+  fi
+}
+
+# --- command line
+expect 0 '^$' --help
+expect 2 'missing STEP' 
+expect 2 'missing INPUT' all
+expect 2 "unknown step 'smooth'" smooth "$sine"
+expect 2 "unknown option '--frobnicate'" all "$sine" --frobnicate
+expect 2 'needs a value' all "$sine" --radius
+expect 2 'must not be negative' all "$sine" --radius -1
+expect 2 "'abc' is not a finite number" all "$sine" --radius abc
+expect 2 'not a finite number' all "$sine" --radius nanrho
+expect 2 'must be positive' all "$sine" --epd-threshold 0
+expect 2 'expected conformal, sharp or cad' all "$sine" --mode smooth
+expect 2 'lambda must lie in' all "$sine" --position-weight 1.5
+expect 2 'must not be 0' all "$sine" --amplitude 0
+expect 2 'only for --mode sharp or cad' all "$sine" --amplitude auto
+expect 2 'expected 1 to 4096' all "$sine" --threads 0
+expect 2 'non-negative integer' all "$sine" --scales 2.5
+expect 2 'expected AZ,EL' all "$sine" --view 30
+expect 2 'unexpected argument' all "$sine" extra
+
+# --- bad files (exit 3), nothing written
+expect 3 'no such file' all "$work/missing.ply" -o "$work/o1"
+: > "$work/empty.xyz"
+expect 3 'is empty' all "$work/empty.xyz" -o "$work/o1"
+echo "1 2 3" > "$work/points.txt"
+expect 3 "unknown format '.txt'" all "$work/points.txt" -o "$work/o1"
+mkdir -p "$work/dir.ply"
+expect 3 'is a directory' all "$work/dir.ply" -o "$work/o1"
+printf 'ply\nformat ascii 1.0\nelement vertex 1000\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n1 0 0\n' > "$work/truncated.ply"
+expect 3 'malformed or truncated' all "$work/truncated.ply" -o "$work/o1"
+printf 'ply\nformat binary_little_endian 1.0\nelement vertex 500\nproperty float x\nproperty float y\nproperty float z\nend_header\n' > "$work/truncated_binary.ply"
+head -c 100 /dev/urandom >> "$work/truncated_binary.ply"
+expect 3 'malformed or truncated' all "$work/truncated_binary.ply" -o "$work/o1"
+head -c 4096 /dev/urandom > "$work/garbage.ply"
+expect 3 'malformed|no point' all "$work/garbage.ply" -o "$work/o1"
+printf 'this is not\na point file\n' > "$work/words.xyz"
+expect 3 'malformed|no point' all "$work/words.xyz" -o "$work/o1"
+printf 'OFF\n3 1 0\n0 0 0\n1 0\n' > "$work/truncated.off"
+expect 3 'truncated: 3 vertices announced, 1 read' all "$work/truncated.off" -o "$work/o1"
+python3 -c "
+import struct, sys
+pts = [(0, 0, 0), (1, 0, 0), (float('nan'), 1, 0), (0, 1, float('inf')), (1, 1, 1)]
+head = 'ply\\nformat binary_little_endian 1.0\\nelement vertex %d\\nproperty float x\\nproperty float y\\nproperty float z\\nend_header\\n' % len(pts)
+open(sys.argv[1], 'wb').write(head.encode() + b''.join(struct.pack('<3f', *p) for p in pts))" "$work/nan.ply"
+expect 3 'NaN or infinite' all "$work/nan.ply" -o "$work/o1"
+for i in $(seq 1 50); do echo "1 2 3"; done > "$work/identical.xyz"
+expect 3 'coincide' all "$work/identical.xyz" -o "$work/o1"
+printf '0 0 0 0 0 0\n1 0 0 0 0 1\n0 1 0 0 0 1\n' > "$work/zero_normal.xyz"
+expect 3 'zero or non-finite normal' all "$work/zero_normal.xyz" -o "$work/o1"
+if [ -e "$work/o1" ] && [ -n "$(ls -A "$work/o1")" ]; then
+  echo "FAIL: a failed read wrote outputs: $(ls -A "$work/o1")"; failures=$((failures + 1))
+fi
+
+# --- degenerate but readable clouds: a defined outcome, never a crash
+printf '0 0 0\n1 0 0\n0 1 0\n' > "$work/three.xyz"
+expect 0 '' detect "$work/three.xyz" -o "$work/o3" --quiet
+for i in $(seq 0 99); do echo "$i 0 0"; done > "$work/collinear.xyz"
+expect 0 '' lines "$work/collinear.xyz" -o "$work/o4" --quiet
+
+# --- outputs that cannot be written (exit 4), nothing partial
+expect 4 'cannot create the output directory' all "$sine" -o /proc/rv3_not_writable --quiet
+cp "$sine" "$work/keep.xyz"
+before="$(md5sum < "$work/keep.xyz")"
+mkdir -p "$work/ro" && chmod 555 "$work/ro"
+if [ "$(id -u)" -ne 0 ]; then  # root ignores permissions
+  expect 4 'cannot write' curvature "$work/keep.xyz" -o "$work/ro" --quiet
+  no_partial "$work/ro"
+fi
+# an output named like the input is refused, the input kept bitwise
+"$tool" curvature "$work/keep.xyz" -o "$work/same" --quiet > /dev/null 2>&1
+input_sum="$(md5sum < "$work/same/keep_points.ply")"
+expect 4 'refusing to overwrite the input' curvature "$work/same/keep_points.ply" -o "$work/same" --name keep --quiet
+[ "$(md5sum < "$work/same/keep_points.ply")" = "$input_sum" ] || { echo "FAIL: the input was modified"; failures=$((failures + 1)); }
+no_partial "$work/same"
+[ "$(md5sum < "$work/keep.xyz")" = "$before" ] || { echo "FAIL: keep.xyz was modified"; failures=$((failures + 1)); }
+
+# --- a full run on the paper's sine surface: every output, the 2 true lines (one ridge at
+# x = pi/2, one valley at x = 3 pi/2), a summary that names them
+expect 0 '' all "$sine" -o "$work/run" --render --quiet
+for f in points.ply features.ply lines.polylines.txt lines.ply augmented.ply enhanced.ply summary.json \
+         mean_curvature.png epd.png lines.png before_after.png; do
+  [ -s "$work/run/sine_surface_$f" ] || { echo "FAIL: missing output sine_surface_$f"; failures=$((failures + 1)); }
+done
+no_partial "$work/run"
+summary="$work/run/sine_surface_summary.json"
+python3 - "$summary" "$work/run/sine_surface_lines.polylines.txt" <<'EOF' || failures=$((failures + 1))
+import json, math, sys
+s = json.load(open(sys.argv[1]))
+ok = True
+def check(cond, what):
+    global ok
+    if not cond: print("FAIL:", what); ok = False
+check(s["lines"]["ridge_lines"] == 1 and s["lines"]["valley_lines"] == 1, "one ridge and one valley line, got %s" % s["lines"])
+check(s["enhancement"]["enhanced_points"] > 0, "enhanced points")
+check(abs(s["parameters"]["neighbor_radius"] / s["parameters"]["average_spacing"] - 3) < 1e-6, "r = 3 rho by default")
+for line in open(sys.argv[2]):
+    v = list(map(float, line.split()))
+    n = int(v[0]); xs = v[1::3]
+    check(len(v) == 1 + 3 * n, "polyline vertex count")
+    mean_x = sum(xs) / n
+    check(min(abs(mean_x - math.pi / 2), abs(mean_x - 3 * math.pi / 2)) < 0.1, "line at x = pi/2 or 3pi/2, got %.3f" % mean_x)
+sys.exit(0 if ok else 1)
+EOF
+# PLY properties of the input survive: a PLY with an extra property keeps it in the outputs
+python3 - "$sine" "$work/extra.ply" <<'EOF'
+import sys
+pts = [l.split() for l in open(sys.argv[1]) if l.strip()]
+with open(sys.argv[2], "w") as f:
+    f.write("ply\nformat ascii 1.0\nelement vertex %d\nproperty float x\nproperty float y\nproperty float z\nproperty int scan_id\nend_header\n" % len(pts))
+    for i, p in enumerate(pts): f.write("%s %s %s %d\n" % (p[0], p[1], p[2], i % 7))
+EOF
+expect 0 '' curvature "$work/extra.ply" -o "$work/extra" --ascii --quiet
+grep -q 'property int scan_id' "$work/extra/extra_points.ply" \
+  || { echo "FAIL: the input's PLY property scan_id was lost"; failures=$((failures + 1)); }
+grep -q 'property float mean_curvature' "$work/extra/extra_points.ply" \
+  || { echo "FAIL: no mean_curvature property"; failures=$((failures + 1)); }
+
+if [ "$failures" -ne 0 ]; then echo "$failures failure(s)"; exit 1; fi
+echo "all command-line checks passed"
