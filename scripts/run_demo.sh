@@ -1,24 +1,31 @@
 #!/usr/bin/env bash
-# README command 1: installs what is missing, builds the example program and runs the package's
-# main job on the built-in default input (the paper's sine surface), writing results to out/:
-# curvature, ridge/valley points, feature lines, augmented cloud, enhanced cloud.
+# README command 1: installs what is missing, builds the command-line program ridge_valley_3 and runs
+# the whole pipeline (curvature, ridge/valley points, feature lines, augmented cloud, enhancement,
+# pictures) on the two built-in inputs, writing everything to out/:
+#  - the paper's synthetic surface z = 2 sin x (1 + y/10) (no normals: estimated), conformal mode;
+#  - a blurred CAD part: CGAL's fandisk mesh (Debian's libcgal-demo) sampled with 30000 points and
+#    its sharp edges rounded over 3 spacings, restored by sharp feature recovery.
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 bash "$top/scripts/install_dependencies.sh"
-bash "$top/scripts/configure.sh" -DRIDGE_VALLEY_3_BUILD_EXAMPLES=ON
-cmake --build "$top/build" --target estimate_mls_curvature_example detect_ridge_valley_points_example \
-  enhance_features_example -j "$(nproc)"
-mkdir -p "$top/out"
-input="$top/examples/Ridge_valley_3/data/sine_surface.xyz"
-echo "== curvature (equations (1)-(2)) of $input"
-"$top/build/examples/Ridge_valley_3/estimate_mls_curvature_example" "$input" "$top/out/sine_surface_curvature.ply"
-echo "== ridge/valley points (EPD criterion) and feature lines"
-"$top/build/examples/Ridge_valley_3/detect_ridge_valley_points_example" "$input" \
-  "$top/out/sine_surface_features.ply" "$top/out/sine_surface_lines.polylines.txt" \
-  "$top/out/sine_surface_augmented.ply"
-echo "== conformal enhancement of the feature lines (objective (7), amplitude 3 rho)"
-"$top/build/examples/Ridge_valley_3/enhance_features_example" "$input" "$top/out/sine_surface_enhanced.ply"
-echo "Results in out/: sine_surface_curvature.ply (scalar fields mean_curvature, gaussian_curvature),"
-echo "sine_surface_features.ply (feature_type +1 ridge / -1 valley), sine_surface_lines.polylines.txt,"
-echo "sine_surface_augmented.ply (input + feature points; feature_type 0 input, +1 ridge, -1 valley),"
-echo "sine_surface_enhanced.ply (the cloud with its ridge raised and its valley deepened, new normals)."
+bash "$top/scripts/configure.sh" -DRIDGE_VALLEY_3_BUILD_TOOLS=ON
+cmake --build "$top/build" --target rv3_tool -j "$(nproc)"
+tool="$top/build/tools/Ridge_valley_3/ridge_valley_3"
+out="$top/out"
+mkdir -p "$out"
+
+echo "== 1. the paper's sine surface (section 3, Fig. 5): conformal enhancement by 3 rho"
+"$tool" all "$top/examples/Ridge_valley_3/data/sine_surface.xyz" -o "$out/sine_surface" --render --view=-110,50
+
+echo
+echo "== 2. a blurred CAD part (fandisk): sampled, edges rounded, then sharp feature recovery"
+"$tool" sample "$top/data/cgal/fandisk.off" -o "$out/fandisk" --points 30000 --blur 3
+"$tool" all "$out/fandisk/fandisk_blurred.ply" -o "$out/fandisk" --mode sharp --render
+
+echo
+echo "Pictures (PNG): $out/sine_surface/ and $out/fandisk/"
+echo "  *_mean_curvature.png  the cloud coloured by MLS mean curvature (red convex, blue concave)"
+echo "  *_epd.png             the extreme-point-distance heat map (bright: a curvature peak within reach)"
+echo "  *_lines.png           the feature lines over the cloud (red ridges, blue valleys)"
+echo "  *_before_after.png    the cloud before and after enhancement, same view, shaded by the normals"
+echo "Point clouds (PLY, for MeshLab / CloudCompare), lines (CGAL polylines and PLY) and *_summary.json beside them."

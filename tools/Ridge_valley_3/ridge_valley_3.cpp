@@ -92,8 +92,9 @@ private:
     json_.value("seed", o_.seed);
     json_.end();
     pipeline_.say() << points.size() << " points sampled on " << o_.input << " (spacing " << s.spacing
-                    << (o_.blur > 0. ? ", edges blurred over " + std::to_string(o_.blur) + " spacings" : std::string())
-                    << ")\n";
+                    << (o_.blur > 0. ? ", edges blurred over " : "");
+    if (o_.blur > 0.) pipeline_.say() << o_.blur << " spacings";
+    pipeline_.say() << ")\n";
     finish();
   }
 

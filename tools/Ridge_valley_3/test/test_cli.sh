@@ -48,6 +48,9 @@ expect 2 'only for --mode sharp or cad' all "$sine" --amplitude auto
 expect 2 'expected 1 to 4096' all "$sine" --threads 0
 expect 2 'non-negative integer' all "$sine" --scales 2.5
 expect 2 'expected AZ,EL' all "$sine" --view 30
+expect 2 'expected WxH' all "$sine" --image-size 300
+expect 2 '16 to 8192 pixels' all "$sine" --image-size 100000x10
+expect 2 'takes no value' all "$sine" --quiet=yes
 expect 2 'unexpected argument' all "$sine" extra
 
 # --- bad files (exit 3), nothing written

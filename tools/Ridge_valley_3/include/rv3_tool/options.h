@@ -39,6 +39,7 @@ struct Options
   bool ascii = false;
   bool render = false;
   double azimuth = 30., elevation = 35.;
+  int image_width = 1200, image_height = 900;
   bool quiet = false;
   unsigned int threads = 0;  // 0: all cores
 
@@ -85,6 +86,7 @@ inline const char* usage_text()
     "  --ascii                  ASCII PLY instead of binary\n"
     "  --render                 also write PNG pictures (curvature, EPD heat map, lines, before/after)\n"
     "  --view AZ,EL             camera azimuth and elevation in degrees (default 30,35)\n"
+    "  --image-size WxH         size of each picture in pixels (default 1200x900)\n"
     "  --quiet                  no progress bars nor report\n"
     "  --threads N              worker threads (default: all cores; 1 = sequential)\n"
     "Lengths L are in the unit of the coordinates, or multiples of the average spacing with the suffix rho (3rho).\n"
@@ -176,8 +178,18 @@ inline Options parse_options(int argc, char** argv, bool& help, bool& version)
   help = version = false;
   std::vector<std::string> positional;
   for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
+    std::string a = argv[i];
+    // --flag=value as well as --flag value (a negative number after a flag is a value)
+    std::string inline_value;
+    bool has_inline = false;
+    const std::size_t eq = a.find('=');
+    if (a.compare(0, 2, "--") == 0 && eq != std::string::npos) {
+      inline_value = a.substr(eq + 1);
+      a.resize(eq);
+      has_inline = true;
+    }
     auto value = [&]() -> std::string {
+      if (has_inline) { has_inline = false; return inline_value; }
       if (i + 1 >= argc) throw Usage_error("option " + a + " needs a value");
       return argv[++i];
     };
@@ -194,6 +206,15 @@ inline Options parse_options(int argc, char** argv, bool& help, bool& version)
       o.azimuth = parse_number(a, v.substr(0, comma));
       o.elevation = parse_number(a, v.substr(comma + 1));
       if (std::abs(o.elevation) > 90.) throw Usage_error("option --view: the elevation must lie in [-90, 90]");
+    }
+    else if (a == "--image-size") {
+      const std::string v = value();
+      const std::size_t x = v.find('x');
+      if (x == std::string::npos) throw Usage_error("option --image-size: expected WxH, got '" + v + "'");
+      const unsigned long w = parse_count(a, v.substr(0, x)), h = parse_count(a, v.substr(x + 1));
+      if (w < 16 || h < 16 || w > 8192 || h > 8192) throw Usage_error("option --image-size: 16 to 8192 pixels per side");
+      o.image_width = static_cast<int>(w);
+      o.image_height = static_cast<int>(h);
     }
     else if (a == "--quiet") o.quiet = true;
     else if (a == "--threads") {
@@ -251,6 +272,7 @@ inline Options parse_options(int argc, char** argv, bool& help, bool& version)
     else if (a == "--seed") o.seed = static_cast<unsigned int>(parse_count(a, value()));
     else if (a.size() > 1 && a[0] == '-') throw Usage_error("unknown option '" + a + "'");
     else positional.push_back(a);
+    if (has_inline) throw Usage_error("option " + a + " takes no value");
   }
   if (positional.size() != 2)
     throw Usage_error(positional.empty() ? "missing STEP and INPUT"

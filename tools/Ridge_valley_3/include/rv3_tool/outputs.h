@@ -32,11 +32,12 @@ inline std::vector<Rgb> mean_curvature_colors(const Results& r)
   return colors;
 }
 
-/// EPD heat map (Fig. 5(d)): hot where the curvature peak is within the threshold, dark far from it
+/// EPD heat map (Fig. 5(d)): bright where the curvature peak is at the point, dark from 8 tau on
+/// (about the reach of the EPD fits, r = 3 rho, at the coarser scales) and where there is no peak
 inline std::vector<Rgb> epd_colors(const Results& r, double tau)
 {
   std::vector<Rgb> colors;
-  for (const double d : r.epd) colors.push_back(std::isfinite(d) ? heat_color(1. - (std::min)(d / (4. * tau), 1.)) : heat_color(0.));
+  for (const double d : r.epd) colors.push_back(std::isfinite(d) ? heat_color(1. - (std::min)(d / (8. * tau), 1.)) : heat_color(0.));
   return colors;
 }
 

@@ -41,6 +41,8 @@ public:
   {
     view_.azimuth_deg = o.azimuth;
     view_.elevation_deg = o.elevation;
+    view_.width = o.image_width;
+    view_.height = o.image_height;
     if (r.has_enhanced) box_ = united(box_, bounding_box(arrays_of(r.enhanced).positions));
   }
 
