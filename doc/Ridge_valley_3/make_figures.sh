@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Regenerates the manual's figures (doc/Ridge_valley_3/fig/*.png) with the command-line program's
+# renderer, from the two inputs of README command 1. Run after `bash scripts/run_demo.sh` (which builds
+# the program and fetches fandisk).
+set -euo pipefail
+top="$(cd "$(dirname "$0")/../.." && pwd)"
+tool="${RV3_TOOL:-$top/build/tools/Ridge_valley_3/ridge_valley_3}"
+fig="$top/doc/Ridge_valley_3/fig"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+"$tool" all "$top/examples/Ridge_valley_3/data/sine_surface.xyz" -o "$work/sine" --render --quiet \
+  --view=-110,50 --image-size 560x420
+"$tool" sample "$top/data/cgal/fandisk.off" -o "$work/fandisk" --points 30000 --blur 3 --quiet
+"$tool" all "$work/fandisk/fandisk_blurred.ply" -o "$work/fandisk" --mode sharp --render --quiet --image-size 480x480
+cp "$work/sine/sine_surface_mean_curvature.png" "$fig/sine_mean_curvature.png"
+cp "$work/sine/sine_surface_epd.png" "$fig/sine_epd.png"
+cp "$work/sine/sine_surface_lines.png" "$fig/sine_lines.png"
+cp "$work/sine/sine_surface_before_after.png" "$fig/sine_before_after.png"
+cp "$work/fandisk/fandisk_blurred_lines.png" "$fig/fandisk_lines.png"
+cp "$work/fandisk/fandisk_blurred_before_after.png" "$fig/fandisk_before_after.png"
+ls -la "$fig"
