@@ -34,6 +34,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <random>
 #include <vector>
 
 #include "test_utils.h"  // CHECK: a check that survives Release builds
@@ -684,6 +685,50 @@ bool test_kernels_and_concurrency()
   return true;
 }
 
+// Issue 6: the order of the input points does not matter (beyond floating-point tolerance), and
+// repeated runs are identical. The sine cloud, once with given and once with estimated normals, is
+// permuted; every feature point must reappear (same type, position within 1e-6 rho, source mapped by
+// the permutation) and every EPD value must agree within 1e-6 rho. The tolerance covers the order of
+// floating-point sums over neighbours (kd-tree order), far below the rho/10 accuracy of the positions.
+bool test_input_order()
+{
+  for (const bool with_normals : {true, false}) {
+    const std::vector<Sample> samples = sine_surface(with_normals ? 0.04 : 0.08, 0.1, 5);
+    const double rho = spacing_of(samples);
+    std::vector<std::size_t> perm(samples.size());
+    for (std::size_t i = 0; i < perm.size(); ++i) perm[i] = i;
+    std::mt19937 gen(12345);
+    std::shuffle(perm.begin(), perm.end(), gen);
+    std::vector<Sample> shuffled(samples.size());
+    for (std::size_t i = 0; i < perm.size(); ++i) shuffled[perm[i]] = samples[i];  // sample i moves to perm[i]
+
+    const Run a = run<Sc>(samples, with_normals);
+    CHECK(same(a, run<Sc>(samples, with_normals)));  // repeated runs: identical
+    const Run b = run<Sc>(shuffled, with_normals);
+    std::size_t matched = 0;
+    for (const Fp& f : a.features) {
+      for (const Fp& g : b.features) {
+        double d2 = 0.;
+        for (int c = 0; c < 3; ++c) d2 += (f.p[c] - g.p[c]) * (f.p[c] - g.p[c]);
+        if (g.source == perm[f.source] && g.type == f.type && d2 <= 1e-12 * rho * rho) { ++matched; break; }
+      }
+    }
+    double worst_epd = 0.;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const double x = a.epd[i], y = b.epd[perm[i]];
+      if (std::isinf(x) || std::isinf(y)) { CHECK(std::isinf(x) && std::isinf(y)); continue; }
+      worst_epd = (std::max)(worst_epd, std::abs(x - y));
+    }
+    std::cout << "  input order (" << (with_normals ? "given" : "estimated") << " normals, " << samples.size()
+              << " points): " << a.features.size() << " / " << b.features.size() << " feature points, " << matched
+              << " matched, largest EPD difference " << worst_epd / rho << " rho" << std::endl;
+    CHECK(!a.features.empty());
+    CHECK(matched == a.features.size() && a.features.size() == b.features.size());
+    CHECK(worst_epd <= 1e-6 * rho);
+  }
+  return true;
+}
+
 // The attributes of each feature point against the analytic surface.
 bool test_attributes()
 {
@@ -896,6 +941,7 @@ int main()
   ok = test_noise() && ok;
   ok = test_kernels_and_concurrency() && ok;
   ok = test_offset_and_scale() && ok;
+  ok = test_input_order() && ok;
   ok = test_attributes() && ok;
   ok = test_parameters_and_bad_input() && ok;
   std::cout << (ok ? "OK" : "FAILED") << std::endl;
