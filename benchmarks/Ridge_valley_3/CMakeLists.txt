@@ -18,3 +18,9 @@ add_executable(bench_detection_quality Quality/bench_detection_quality.cpp Quali
 target_link_libraries(bench_detection_quality PRIVATE ridge_valley_3_programs)
 target_include_directories(bench_detection_quality PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/Quality)
 target_compile_options(bench_detection_quality PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)
+
+# Enhancement (SHARPEN, CAD) on a rounded box against one bilateral_smooth_point_set() iteration
+add_executable(bench_enhance_features bench_enhance_features.cpp)
+target_link_libraries(bench_enhance_features PRIVATE ridge_valley_3_programs)
+target_include_directories(bench_enhance_features PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(bench_enhance_features PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)

@@ -59,6 +59,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "bench_memory.h"
 #include "bench_surfaces.h"
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
@@ -72,49 +73,10 @@ namespace RV_np = CGAL::Ridge_valley_3::parameters;
 // ---------------------------------------------------------------------------------------------
 // Memory (same method as bench_estimate_mls_curvature.cpp)
 
-static bool g_peak_reset_works = true;
-
-static bool reset_peak_rss()
-{
-  std::ofstream f("/proc/self/clear_refs");
-  f << "5";
-  f.close();
-  return !f.fail();
-}
-
-static double peak_rss_mib()
-{
-  rusage u;
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_maxrss) / 1024.;  // KiB on Linux
-}
-
-static double cpu_seconds()
-{
-  rusage u;
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
-static double current_rss_mib()
-{
-  std::ifstream f("/proc/self/statm");
-  long pages_total = 0, pages_resident = 0;
-  f >> pages_total >> pages_resident;
-  return double(pages_resident) * double(sysconf(_SC_PAGESIZE)) / (1024. * 1024.);
-}
-
-static double start_memory_measurement()
-{
-#ifdef __GLIBC__
-  malloc_trim(0);
-#endif
-  if (g_peak_reset_works && !reset_peak_rss()) {
-    g_peak_reset_works = false;
-    std::printf("# /proc/self/clear_refs unavailable: peak_rss_MiB is monotone over the process\n");
-  }
-  return current_rss_mib();
-}
+using bench::cpu_seconds;
+using bench::current_rss_mib;
+using bench::peak_rss_mib;
+using bench::start_memory_measurement;
 
 // ---------------------------------------------------------------------------------------------
 // Input
@@ -241,7 +203,7 @@ static void print_line(const char* function, std::size_t N, int threads, const T
   const double peak = peak_rss_mib();
   std::printf("%s, %zu, %d, %.6f, %.4f, %.1f\n", function, N, threads, t.seconds, 1e6 * t.seconds / double(N), peak);
   std::printf("#   cpu %.3f s, resident before the call %.1f MiB", t.cpu, resident_before);
-  if (g_peak_reset_works) std::printf(", peak above it %.1f MiB", (std::max)(0., peak - resident_before));
+  if (bench::peak_reset_works()) std::printf(", peak above it %.1f MiB", (std::max)(0., peak - resident_before));
   std::printf("\n");
   std::fflush(stdout);
 }
