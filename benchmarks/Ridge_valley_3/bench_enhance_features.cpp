@@ -137,6 +137,10 @@ void run(std::size_t n_target, int threads)
           .normal_map(CGAL::Second_of_pair_property_map<std::pair<Point, Vector> >())
           .sharpness_angle(25.));
     });
+    Point_set smoothed;  // the same indices as `points`: the band applies
+    for (const auto& pn : pwn) smoothed.insert(pn.first);
+    std::printf("bilateral, %zu, rms_before_rho %.4f, rms_after_rho %.4f\n", n, rms_to_sharp_box(points, band, R) / step,
+                rms_to_sharp_box(smoothed, band, R) / step);
   }
   for (const RV::Enhancement_mode mode : {RV::Enhancement_mode::SHARPEN, RV::Enhancement_mode::CAD}) {
     const char* name = mode == RV::Enhancement_mode::SHARPEN ? "sharpen" : "cad";
