@@ -24,6 +24,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <tuple>
 #include <vector>
 
 namespace CGAL {
@@ -91,7 +92,7 @@ struct Feature_point_traits<Feature_point<GeomTraits> >
       clearly linear (largest eigenvalue above 80 % of the trace, so not at junctions); detections from
       both sides of a sharp crest form two rows a fraction of \f$ \rho \f$ apart, which this collapses;
    2. feature points closer than `merge_distance` are merged into one node (mean position, normal and
-      tangent), in the order of `features`;
+      tangent), in lexicographic order of the positions: the lines do not depend on the order of `features`;
    3. a minimum spanning forest joins the nodes with edges shorter than `maximum_link_length`; the
       cost of an edge is its length, up to doubled when it runs across both its ends' tangents, so
       that the trees follow the lines rather than zig-zag across them;
@@ -192,6 +193,14 @@ OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIt
         throw std::invalid_argument(std::string(caller) + ": a feature point has a NaN or infinite coordinate");
     in.push_back(q);
   }
+  // a canonical order (lexicographic: position, type, normal, tangent), so that the greedy merge and
+  // the spanning forest, and hence the lines, do not depend on the order of `features`
+  std::sort(in.begin(), in.end(), [](const RVI::Line_input_point& a, const RVI::Line_input_point& b) {
+    const auto key = [](const RVI::Line_input_point& q) {
+      return std::make_tuple(q.p.x(), q.p.y(), q.p.z(), q.type, q.n.x(), q.n.y(), q.n.z(), q.t.x(), q.t.y(), q.t.z());
+    };
+    return key(a) < key(b);
+  });
   // recentre, as the detection does, for precision far from the origin
   RVI::Dvector offset = CGAL::NULL_VECTOR;
   if (!in.empty()) {

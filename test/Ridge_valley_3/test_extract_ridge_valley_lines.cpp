@@ -29,6 +29,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <random>
 #include <vector>
 
 #include "test_utils.h"  // CHECK: a check that survives Release builds
@@ -412,6 +413,44 @@ bool test_rounded_box(double fillet)
   return true;
 }
 
+// Issue 6: the order of the feature points does not matter. The rounded box's feature points,
+// permuted, give the same lines: same count, and every node of each line within 1e-6 rho of a node of
+// the corresponding line (the line whose middle node is nearest), same type and node count.
+bool test_feature_order()
+{
+  const double A[3] = {0.6, 0.45, 0.35}, s = 0.03;
+  const double rho = spacing_of(rounded_box(A, 0.05, s, 5));
+  const std::vector<PN> pts = rounded_box(A, 2. * rho, s, 5);
+  std::vector<RV::Feature_point<Sc> > features = detect(pts);
+  std::vector<RV::Feature_line<Sc> > a, b;
+  CGAL::extract_ridge_valley_lines(features, std::back_inserter(a), RV_np::average_spacing(rho));
+  std::mt19937 gen(99);
+  std::shuffle(features.begin(), features.end(), gen);
+  CGAL::extract_ridge_valley_lines(features, std::back_inserter(b), RV_np::average_spacing(rho));
+  CHECK(!a.empty() && a.size() == b.size());
+  double worst = 0.;
+  for (const auto& la : a) {
+    const Point mid = la.nodes[la.nodes.size() / 2].position;
+    const RV::Feature_line<Sc>* best = nullptr;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (const auto& lb : b)
+      for (const auto& nd : lb.nodes) {
+        const double d = CGAL::squared_distance(nd.position, mid);
+        if (d < best_d) { best_d = d; best = &lb; }
+      }
+    CHECK(best != nullptr && best->type == la.type && best->nodes.size() == la.nodes.size());
+    for (const auto& nd : la.nodes) {
+      double d = std::numeric_limits<double>::infinity();
+      for (const auto& other : best->nodes) d = (std::min)(d, CGAL::squared_distance(nd.position, other.position));
+      worst = (std::max)(worst, std::sqrt(d));
+    }
+  }
+  std::cout << "  feature order: " << a.size() << " lines before and after a permutation, largest node offset "
+            << worst / rho << " rho" << std::endl;
+  CHECK(worst <= 1e-6 * rho);
+  return true;
+}
+
 // ------------------------------------------------------------------------------------------------
 
 // The augmented cloud P' = P u Pf: sizes add up, flags and types are right, the original points keep
@@ -470,6 +509,7 @@ int main()
   // "slightly rounded" edges: fillet radii from 1 to 3 rho (at 3 rho the quarter-cylinder is 4.7 rho
   // wide, the curvature profile a plateau, the crest still found within rho)
   for (double fillet : {1., 1.5, 2., 3.}) ok = test_rounded_box(fillet) && ok;
+  ok = test_feature_order() && ok;
   ok = test::report("augmented cloud", test_augmented_cloud()) && ok;
   std::cout << (ok ? "OK" : "FAILED") << std::endl;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
