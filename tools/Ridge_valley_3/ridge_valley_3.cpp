@@ -12,6 +12,9 @@
 #include <tbb/global_control.h>
 #endif
 
+#include <CGAL/Random.h>
+
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -80,20 +83,33 @@ private:
     json_.value("sample_seconds", bar.finish());
     Point_set points;
     points.add_normal_map();
-    for (std::size_t i = 0; i < s.points.size(); ++i)
-      points.insert(Point(s.points[i][0], s.points[i][1], s.points[i][2]),
+    CGAL::Random random(o_.seed + 1);
+    // Box-Muller: Gaussian noise of o_.noise spacings per coordinate (a scanner's range noise)
+    auto gaussian = [&]() {
+      const double u = 1. - random.get_double(), v = random.get_double();
+      return std::sqrt(-2. * std::log(u)) * std::cos(2. * CGAL_PI * v);
+    };
+    const double sigma = o_.noise * s.spacing;
+    for (std::size_t i = 0; i < s.points.size(); ++i) {
+      const double dx = sigma > 0. ? sigma * gaussian() : 0., dy = sigma > 0. ? sigma * gaussian() : 0.,
+                   dz = sigma > 0. ? sigma * gaussian() : 0.;
+      points.insert(Point(s.points[i][0] + dx, s.points[i][1] + dy, s.points[i][2] + dz),
                     Vector(s.normals[i][0], s.normals[i][1], s.normals[i][2]));
-    const std::string file = output(o_.blur > 0. ? "_blurred.ply" : "_sample.ply");
+    }
+    if (sigma > 0.) points.remove_normal_map();  // as from a scanner: the pipeline estimates them
+    const std::string file = output(o_.noise > 0. ? "_noisy.ply" : o_.blur > 0. ? "_blurred.ply" : "_sample.ply");
     write_point_cloud(file, o_.input, points, o_.ascii);
     json_.begin("sample");
     json_.value("points", points.size());
     json_.value("spacing", s.spacing);
     json_.value("blur_spacings", o_.blur);
+    json_.value("noise_spacings", o_.noise);
     json_.value("seed", o_.seed);
     json_.end();
     pipeline_.say() << points.size() << " points sampled on " << o_.input << " (spacing " << s.spacing
                     << (o_.blur > 0. ? ", edges blurred over " : "");
     if (o_.blur > 0.) pipeline_.say() << o_.blur << " spacings";
+    if (o_.noise > 0.) pipeline_.say() << ", Gaussian noise of " << o_.noise << " spacings";
     pipeline_.say() << ")\n";
     finish();
   }

@@ -150,5 +150,16 @@ grep -q 'property int scan_id' "$work/extra/extra_points.ply" \
 grep -q 'property float mean_curvature' "$work/extra/extra_points.ply" \
   || { echo "FAIL: no mean_curvature property"; failures=$((failures + 1)); }
 
+# --- sample: a cube mesh (12 triangles) to a cloud of the requested size; noise drops the normals
+printf 'OFF\n8 12 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n' > "$work/cube.off"
+expect 0 '' sample "$work/cube.off" -o "$work/sample" --points 2000 --blur 2 --ascii --quiet
+grep -q 'element vertex 2000' "$work/sample/cube_blurred.ply" && grep -q 'property double nx' "$work/sample/cube_blurred.ply" \
+  || { echo "FAIL: sample: expected 2000 points with normals"; failures=$((failures + 1)); }
+expect 0 '' sample "$work/cube.off" -o "$work/sample" --points 2000 --noise 0.2 --ascii --quiet
+grep -q 'property double nx' "$work/sample/cube_noisy.ply" && { echo "FAIL: sample --noise kept the normals"; failures=$((failures + 1)); }
+printf 'OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n' > "$work/quad.off"
+expect 3 'triangle' sample "$work/quad.off" -o "$work/sample" --quiet
+expect 2 'expected 100 to 1e8' sample "$work/cube.off" --points 5
+
 if [ "$failures" -ne 0 ]; then echo "$failures failure(s)"; exit 1; fi
 echo "all command-line checks passed"

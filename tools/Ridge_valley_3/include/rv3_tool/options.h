@@ -61,6 +61,7 @@ struct Options
   // sample (mesh to point cloud)
   std::size_t sample_points = 30000;
   double blur = 0.;  // blur radius in multiples of the sample spacing (0: sharp)
+  double noise = 0.; // standard deviation of Gaussian noise added to the positions, in sample spacings
   unsigned int seed = 1;
 };
 
@@ -116,6 +117,8 @@ inline const char* usage_text()
     "Sample (INPUT is an OFF triangle mesh)\n"
     "  --points N               number of samples (default 30000)\n"
     "  --blur B                 rounds the sharp edges over B sample spacings (default 0)\n"
+    "  --noise S                adds Gaussian noise of standard deviation S spacings and drops the\n"
+    "                           normals, as a scan (default 0)\n"
     "  --seed S                 random seed (default 1)\n"
     "  -h, --help               this text;  --version   the version\n";
 }
@@ -268,6 +271,10 @@ inline Options parse_options(int argc, char** argv, bool& help, bool& version)
     else if (a == "--blur") {
       o.blur = parse_number(a, value());
       if (o.blur < 0. || o.blur > 100.) throw Usage_error("option --blur: expected 0 to 100 spacings");
+    }
+    else if (a == "--noise") {
+      o.noise = parse_number(a, value());
+      if (o.noise < 0. || o.noise > 10.) throw Usage_error("option --noise: expected 0 to 10 spacings");
     }
     else if (a == "--seed") o.seed = static_cast<unsigned int>(parse_count(a, value()));
     else if (a.size() > 1 && a[0] == '-') throw Usage_error("unknown option '" + a + "'");
