@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # README command 2: installs what is missing, builds everything and runs every test with ctest,
-# then the same tests built with AddressSanitizer + UndefinedBehaviorSanitizer.
+# then the same tests built with AddressSanitizer + UndefinedBehaviorSanitizer, then the fuzzers.
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 bash "$top/scripts/install_dependencies.sh"
@@ -8,3 +8,5 @@ bash "$top/scripts/configure.sh" -DBUILD_TESTING=ON -DRIDGE_VALLEY_3_BUILD_EXAMP
 cmake --build "$top/build" -j "$(nproc)"
 (cd "$top/build" && ctest --output-on-failure -j "$(nproc)" --timeout 1500)
 bash "$top/scripts/run_sanitizer_tests.sh"
+# the libFuzzer targets (clang): replay of the kept crash inputs and the seeds, then 60 s per target
+RV3_FUZZ_SECONDS="${RV3_FUZZ_SECONDS:-60}" bash "$top/scripts/run_fuzzers.sh"

@@ -5,6 +5,8 @@
 #ifndef RV3_TOOL_FILES_H
 #define RV3_TOOL_FILES_H
 
+#include <rv3_tool/ply_header_check.h>
+
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Point_set_3/IO.h>
 
@@ -21,12 +23,6 @@
 #include <vector>
 
 namespace rv3_tool {
-
-/// an unreadable, malformed or empty input: exit code 3
-struct Input_error : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
 
 /// an output that cannot be written: exit code 4
 struct Output_error : std::runtime_error
@@ -74,6 +70,7 @@ void read_point_cloud(const std::string& file, PointSet& points)
   const std::string ext = lower_extension(file);
   if (ext != ".ply" && ext != ".xyz" && ext != ".off" && ext != ".pwn")
     throw Input_error("'" + file + "': unknown format '" + ext + "' (expected .ply, .xyz, .off or .pwn)");
+  if (ext == ".ply") check_ply_file(file);
   bool ok = false;
   std::string reader_message;
   {
