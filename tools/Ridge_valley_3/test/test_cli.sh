@@ -84,7 +84,7 @@ head = 'ply\\nformat binary_little_endian 1.0\\nelement vertex %d\\nproperty flo
 open(sys.argv[1], 'wb').write(head.encode() + b''.join(struct.pack('<3f', *p) for p in pts))" "$work/nan.ply"
 expect 3 'NaN or infinite' all "$work/nan.ply" -o "$work/o1"
 for i in $(seq 1 50); do echo "1 2 3"; done > "$work/identical.xyz"
-expect 3 'coincide' all "$work/identical.xyz" -o "$work/o1"
+expect 3 'coincide: no surface' all "$work/identical.xyz" -o "$work/o1"
 printf '0 0 0 0 0 0\n1 0 0 0 0 1\n0 1 0 0 0 1\n' > "$work/zero_normal.xyz"
 expect 3 'zero or non-finite normal' all "$work/zero_normal.xyz" -o "$work/o1"
 if [ -e "$work/o1" ] && [ -n "$(ls -A "$work/o1")" ]; then

@@ -76,6 +76,10 @@ public:
     say() << "read " << r.input.size() << " points from " << o_.input
           << (r.input.has_normal_map() ? " (with normals)" : " (no normals)") << "\n";
 
+    // all points at one place: no surface (and CGAL 5.5's kd-tree recurses once per point on it)
+    const CGAL::Bbox_3 box = CGAL::bbox_3(r.input.points().begin(), r.input.points().end());
+    if (r.input.size() > 1 && box.xmin() == box.xmax() && box.ymin() == box.ymax() && box.zmin() == box.zmax())
+      throw Input_error("all points of '" + o_.input + "' coincide: no surface");
     r.rho = o_.spacing.set && !o_.spacing.in_rho ? o_.spacing.value : 0.;
     if (r.rho == 0.) {
       if (o_.spacing.set) throw Usage_error("option --spacing: give an absolute length (rho is what it defines)");
