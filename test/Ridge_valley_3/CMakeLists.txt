@@ -9,6 +9,14 @@ foreach(t ${RV3_TESTS})
   add_test(NAME ${t} COMMAND ${t})
 endforeach()
 
+# The enhancement tests also run on fandisk of CGAL's data set, sampled and blurred by the tools'
+# header rv3_tool/blurred_mesh_sample.h; scripts/fetch_cgal_data.sh (run by install_dependencies.sh)
+# puts the mesh there. Without it the test fails and says so.
+set(RIDGE_VALLEY_3_CGAL_DATA_DIR "${PROJECT_SOURCE_DIR}/data/cgal" CACHE PATH
+    "Directory of the meshes of CGAL's data set used by the tests (fandisk.off; see scripts/fetch_cgal_data.sh)")
+target_include_directories(test_enhance_features PRIVATE ${PROJECT_SOURCE_DIR}/tools/Ridge_valley_3/include)
+target_compile_definitions(test_enhance_features PRIVATE RV3_CGAL_DATA_DIR="${RIDGE_VALLEY_3_CGAL_DATA_DIR}")
+
 # A separate CGAL application consuming the installed package through find_package()
 # (not part of the sanitizer build: it compiles a plain application).
 if(NOT RIDGE_VALLEY_3_SANITIZE)

@@ -45,6 +45,7 @@
 #include <vector>
 
 #include "test_utils.h"
+#include <rv3_tool/blurred_mesh_sample.h>
 
 namespace RV = CGAL::Ridge_valley_3;
 namespace RV_np = CGAL::Ridge_valley_3::parameters;
@@ -382,6 +383,267 @@ bool test_box(RV::Enhancement_mode mode, double fillet, double rms_target, doubl
       if (to_edge > 10. * rho) CHECK(pts[i] == box.pts[i]);
     }
   return true;
+}
+
+// ------------------------------------------------------------------------------------------------
+// (2b) fandisk of CGAL's data set (scripts/fetch_cgal_data.sh puts it in RV3_CGAL_DATA_DIR), sampled
+// evenly (blue noise) and blurred over 3 rho by rv3_tool::sample_blurred_mesh()
+// (tools/Ridge_valley_3/include): the blurred CAD mesh of the issue, through detection, lines,
+// P' = P u Pf and enhancement as for the box. Ground truth is the mesh itself: its surface (AABB tree)
+// and its sharp edges, the edges whose face normals make more than 30 degrees (fandisk: 722 edges, 35
+// chains; the next angles, 18-25 degrees, are the facets of its tessellated rounds, which are not
+// features), with their corners (junctions, open ends, turns). Nothing of the package measures.
+//  - blurred band: the samples whose unblurred position lies within the blur radius of a sharp edge
+//    and farther than blur radius + 5 rho from every corner (as on the box, corners are reported, not
+//    asserted); "incl. corners": all samples within the blur radius of a sharp edge;
+//  - RMS distance of the band to the mesh, before and after: goals of the issue, 50 % less in SHARPEN
+//    mode, 70 % less in CAD mode;
+//  - normals of the band against the normal of the nearest mesh face: the mean angle at least halves
+//    and the 90th percentile falls;
+//  - no hole: probes on the mesh faces within 2 rho of the sharp edges (away from corners) and their
+//    distance to the nearest point of the cloud. The largest must stay (a) within 1.5 times the largest
+//    hole of the sampling itself (the input, on the faces farther than 8 rho from sharp edges), as on
+//    the box, and (b) within sqrt 2 times the input's largest (along the edges or on the faces). The
+//    box's other check, "the largest does not grow", fits its grid, where the rounded edges are
+//    emptier than the faces; a blue-noise sample has holes of its own as large (here the largest along
+//    the edges before enhancement is 0.92 times the faces'), and z-only sharpening adds no point:
+//    moved along the bisector of a 90 degree round of radius R onto the faces, a point at angle t
+//    lands at R (cos t - sin t) from the edge, which stretches the spacing across the edge by
+//    sin t + cos t, up to sqrt 2 at the edge, without any point sliding away (Fig. 9(a): a band wider
+//    than that opens).
+//  - density: fandisk's narrowest faces between two parallel sharp edges (its steps) are 0.055 wide;
+//    with the default regions (R_e = 5 rho, CAD planes fitted 3-5 rho from the line) they must be
+//    about 10 rho wide for each line to see unblurred points of the face: 80000 points (rho = 0.0058,
+//    9.5 rho). At 30000 (5.8 rho) the lines of a step see only each other's blurred points.
+
+typedef rv3_tool::Vec3 Vec3;
+Vec3 v3(const Point& p) { return Vec3{{p.x(), p.y(), p.z()}}; }
+Vector vec(const Vec3& v) { return Vector(v[0], v[1], v[2]); }
+Point pt(const Vec3& v) { return Point(v[0], v[1], v[2]); }
+
+struct Fandisk_probes { std::vector<Point> edge, face; };
+
+Fandisk_probes fandisk_probes(const rv3_tool::Reference_mesh& mesh, double rho, double corner_gap)
+{
+  Fandisk_probes pr;
+  for (const rv3_tool::Sharp_edge& e : mesh.sharp_edges()) {
+    const Vector u = vec(e.pb) - vec(e.pa);
+    const double L = std::sqrt(u.squared_length());
+    for (std::size_t f : {e.f0, e.f1}) {
+      // the direction into the face, across the edge, in the face's plane
+      Vector dir = unit(CGAL::cross_product(vec(mesh.face_normal(f)), u));
+      for (std::size_t v : mesh.faces()[f])
+        if (v != e.a && v != e.b && dir * (vec(mesh.vertex(v)) - vec(e.pa)) < 0.) dir = -dir;
+      for (double t = 0.5 * rho / 4.; t < L; t += rho / 4.)
+        for (double w = 0.; w <= 2. * rho + 1e-12; w += rho / 4.) {
+          Vec3 q;
+          mesh.distance(v3(pt(e.pa) + (t / L) * u + w * dir), nullptr, &q);  // back onto the mesh
+          if (mesh.distance_to_corners(q) > corner_gap) pr.edge.push_back(pt(q));
+        }
+    }
+  }
+  CGAL::Random rnd(29);  // area-uniform probes, kept far from the sharp edges
+  const auto& faces = mesh.faces();
+  std::vector<double> cdf;
+  double acc = 0.;
+  for (std::size_t f = 0; f < faces.size(); ++f) cdf.push_back(acc += mesh.face_area(f));
+  for (int k = 0; k < 100000; ++k) {
+    const std::size_t f = (std::min)(faces.size() - 1, std::size_t(std::upper_bound(cdf.begin(), cdf.end(), rnd.get_double(0., acc)) - cdf.begin()));
+    const double r1 = std::sqrt(rnd.get_double(0., 1.)), r2 = rnd.get_double(0., 1.);
+    const Point q = CGAL::ORIGIN + (1. - r1) * vec(mesh.vertex(faces[f][0])) + r1 * (1. - r2) * vec(mesh.vertex(faces[f][1])) +
+                    r1 * r2 * vec(mesh.vertex(faces[f][2]));
+    if (mesh.distance_to_sharp_edges(v3(q)) > 8. * rho) pr.face.push_back(q);
+  }
+  return pr;
+}
+
+struct Fandisk_measure
+{
+  double rms_band = 0., rms_all = 0., normal_mean = 0., normal_p90 = 0., gap = 0., face_gap = 0.;
+  std::size_t band = 0, all = 0;
+  Point gap_at = CGAL::ORIGIN;  // the probe of the largest hole along the edges
+};
+
+// `pts`: the cloud (the samples, in the order of the sample, without appended nodes)
+Fandisk_measure measure_fandisk(const rv3_tool::Reference_mesh& mesh, const rv3_tool::Blurred_sample& s,
+                                const std::vector<PN>& pts, const Fandisk_probes& probes, double corner_gap)
+{
+  Fandisk_measure m;
+  double sb = 0., sa = 0.;
+  std::vector<double> ang;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    if (!(mesh.distance_to_sharp_edges(s.sharp_points[i]) < s.blur_radius)) continue;
+    Vec3 fn;
+    const double d = mesh.distance(v3(pts[i].first), &fn);
+    sa += d * d;
+    ++m.all;
+    if (mesh.distance_to_corners(s.sharp_points[i]) > corner_gap) {
+      sb += d * d;
+      ++m.band;
+      ang.push_back(angle_deg(pts[i].second, vec(fn)));
+    }
+  }
+  m.rms_band = std::sqrt(sb / double(m.band));
+  m.rms_all = std::sqrt(sa / double(m.all));
+  const test::Error_stats e = test::error_stats(ang);
+  m.normal_mean = e.mean;
+  m.normal_p90 = e.p90;
+  typedef CGAL::Search_traits_3<Sc> Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Knn;
+  std::vector<Point> p;
+  for (const PN& q : pts) p.push_back(q.first);
+  Knn::Tree tree(p.begin(), p.end());
+  auto hole = [&](const Point& q) { Knn search(tree, q, 1); return std::sqrt(search.begin()->second); };
+  for (const Point& q : probes.edge) {
+    const double h = hole(q);
+    if (h > m.gap) { m.gap = h; m.gap_at = q; }
+  }
+  for (const Point& q : probes.face) m.face_gap = (std::max)(m.face_gap, hole(q));
+  return m;
+}
+
+bool test_fandisk(std::size_t n_points, double blur)
+{
+  const std::string file = std::string(RV3_CGAL_DATA_DIR) + "/fandisk.off";
+  if (!std::ifstream(file)) {
+    std::cerr << "  " << file << " is missing: run scripts/fetch_cgal_data.sh (scripts/install_dependencies.sh and CI "
+              << "run it) or set RIDGE_VALLEY_3_CGAL_DATA_DIR" << std::endl;
+    return false;
+  }
+  CGAL::Real_timer timer;
+  timer.start();
+  std::unique_ptr<rv3_tool::Reference_mesh> mesh_ptr;
+  rv3_tool::Blurred_sample s;
+  try {
+    mesh_ptr.reset(new rv3_tool::Reference_mesh(file, 30.));
+    s = rv3_tool::sample_blurred_mesh(*mesh_ptr, n_points, blur, 1);
+  } catch (const std::exception& e) {
+    std::cerr << "  " << e.what() << std::endl;
+    return false;
+  }
+  const rv3_tool::Reference_mesh& mesh = *mesh_ptr;
+  const double rho = s.spacing, corner_gap = s.blur_radius + 5. * rho;
+  const Fandisk_probes probes = fandisk_probes(mesh, rho, corner_gap);
+  std::vector<PN> pts;
+  for (std::size_t i = 0; i < s.points.size(); ++i) pts.push_back(PN(pt(s.points[i]), vec(s.normals[i])));
+  const double t_sample = timer.time();
+
+  std::vector<RV::Feature_point<Sc> > features;
+  CGAL::detect_ridge_valley_points<CGAL::Parallel_if_available_tag>(
+    pts, std::back_inserter(features), RV_np::point_map(Pmap()).normal_map(Nmap()).average_spacing(rho).neighbor_radius(3. * rho));
+  std::vector<RV::Feature_line<Sc> > lines;
+  CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines), RV_np::average_spacing(rho));
+  const double t_detect = timer.time() - t_sample;
+
+  // the lines against the true sharp edges: coverage of the edges away from corners (a true edge point
+  // within 2 rho of a node), and nodes farther than 3 rho from every true sharp edge (false features)
+  std::size_t ridges = 0, node_count = 0, false_nodes = 0, covered = 0, edge_points = 0;
+  std::vector<Point> node_pos;
+  for (const auto& line : lines) {
+    ridges += line.type == RV::Feature_type::RIDGE ? 1 : 0;
+    for (const auto& nd : line.nodes) {
+      node_pos.push_back(nd.position);
+      ++node_count;
+      if (mesh.distance_to_sharp_edges(v3(nd.position)) > 3. * rho) ++false_nodes;
+    }
+  }
+  std::size_t convex_edges = 0;
+  {
+    typedef CGAL::Search_traits_3<Sc> Traits;
+    typedef CGAL::Orthogonal_k_neighbor_search<Traits> Knn;
+    Knn::Tree tree(node_pos.begin(), node_pos.end());
+    for (const rv3_tool::Sharp_edge& e : mesh.sharp_edges()) {
+      convex_edges += e.convex ? 1 : 0;
+      const Vector u = vec(e.pb) - vec(e.pa);
+      const double L = std::sqrt(u.squared_length());
+      for (double t = 0.5 * rho; t < L; t += rho) {
+        const Point q = pt(e.pa) + (t / L) * u;
+        if (mesh.distance_to_corners(v3(q)) <= corner_gap) continue;
+        ++edge_points;
+        if (!node_pos.empty()) {
+          Knn search(tree, q, 1);
+          if (std::sqrt(search.begin()->second) < 2. * rho) ++covered;
+        }
+      }
+    }
+  }
+  std::cout << "  fandisk (" << mesh.number_of_faces() << " faces): " << s.points.size() << " points, rho " << rho
+            << ", blur radius " << blur << " rho; true sharp edges: " << mesh.sharp_edges().size() << " (" << convex_edges
+            << " convex), " << mesh.number_of_sharp_chains() << " chains, " << mesh.corners().size() << " corners, length "
+            << mesh.sharp_edge_length() << std::endl;
+  std::cout << "    detected " << features.size() << " feature points, " << lines.size() << " lines (" << ridges << " ridges, "
+            << lines.size() - ridges << " valleys), " << node_count << " nodes; true edges away from corners covered (node within 2 rho) "
+            << 100. * double(covered) / double(edge_points) << " %; nodes farther than 3 rho from a true edge "
+            << 100. * double(false_nodes) / double(node_count) << " %; sampling " << t_sample << " s, detection and lines "
+            << t_detect << " s" << std::endl;
+
+  const Fandisk_measure m0 = measure_fandisk(mesh, s, pts, probes, corner_gap);
+  const std::size_t cloud = pts.size();
+  for (const auto& line : lines)
+    for (const auto& nd : line.nodes) pts.push_back(PN(nd.position, nd.normal));
+  const std::vector<PN> augmented = pts;
+  bool ok = true;
+  for (RV::Enhancement_mode mode : {RV::Enhancement_mode::SHARPEN, RV::Enhancement_mode::CAD}) {
+    const bool cad = mode == RV::Enhancement_mode::CAD;
+    const double target = cad ? 0.7 : 0.5;
+    std::vector<PN> out = augmented;
+    CGAL::Real_timer t;
+    t.start();
+    const auto res = CGAL::enhance_features<CGAL::Parallel_if_available_tag>(
+      out, lines, RV_np::point_map(Pmap()).normal_map(Nmap()).enhancement_mode(mode).average_spacing(rho));
+    t.stop();
+    CHECK_MSG(res.success(), res.message);
+    const std::vector<PN> result(out.begin(), out.begin() + std::ptrdiff_t(cloud));
+    const Fandisk_measure m1 = measure_fandisk(mesh, s, result, probes, corner_gap);
+    // the nodes (P' = P u Pf) of the true edges (within 3 rho of one, away from corners) to the true
+    // edges (reported)
+    double node0 = 0., node1 = 0.;
+    std::size_t nn = 0;
+    for (std::size_t i = cloud; i < out.size(); ++i) {
+      if (mesh.distance_to_corners(v3(augmented[i].first)) <= corner_gap) continue;
+      const double d0 = mesh.distance_to_sharp_edges(v3(augmented[i].first)), d1 = mesh.distance_to_sharp_edges(v3(out[i].first));
+      if (!(d0 < 3. * rho)) continue;
+      node0 += d0 * d0; node1 += d1 * d1; ++nn;
+    }
+    node0 = std::sqrt(node0 / double(nn)); node1 = std::sqrt(node1 / double(nn));
+    const double red = 1. - m1.rms_band / m0.rms_band, red_all = 1. - m1.rms_all / m0.rms_all;
+    std::cout << "  fandisk " << (cad ? "CAD" : "SHARPEN") << ": RMS to the mesh in the blurred band (" << m0.band << " points) "
+              << m0.rms_band / rho << " -> " << m1.rms_band / rho << " rho (" << 100. * red << " % less, goal " << 100. * target
+              << " %), incl. corners (" << m0.all << ") " << m0.rms_all / rho << " -> " << m1.rms_all / rho << " rho ("
+              << 100. * red_all << " % less); normals to the nearest face normal mean " << m0.normal_mean << " -> "
+              << m1.normal_mean << " deg, p90 " << m0.normal_p90 << " -> " << m1.normal_p90 << "; largest hole along the edges "
+              << m0.gap / rho << " -> " << m1.gap / rho << " rho (faces " << m0.face_gap / rho << " -> " << m1.face_gap / rho
+              << "); nodes of the true edges (" << nn << ") to them RMS "
+              << node0 / rho << " -> " << node1 / rho << " rho; " << res.enhanced_points << " enhanced, " << t.time() << " s" << std::endl;
+    if (const char* dir = std::getenv("RV3_DUMP_DIR")) {  // x0 y0 z0 (unblurred) x y z nx ny nz (input) x y z nx ny nz (result) band, distances to the mesh / rho before and after
+      std::ofstream f(std::string(dir) + "/enhance_fandisk_" + (cad ? "cad" : "sharpen") + ".txt");
+      f.precision(10);
+      for (std::size_t i = 0; i < cloud; ++i)
+        f << pt(s.sharp_points[i]) << " " << augmented[i].first << " " << augmented[i].second << " " << out[i].first << " "
+          << out[i].second << " " << (mesh.distance_to_sharp_edges(s.sharp_points[i]) < s.blur_radius ? 1 : 0) << " "
+          << mesh.distance(v3(augmented[i].first)) / rho << " " << mesh.distance(v3(out[i].first)) / rho << "\n";
+      std::ofstream g(std::string(dir) + "/enhance_fandisk_lines.txt");
+      for (std::size_t l = 0; l < lines.size(); ++l)
+        for (const auto& nd : lines[l].nodes) g << l << " " << int(lines[l].type == RV::Feature_type::RIDGE) << " " << nd.position << "\n";
+    }
+    bool r = true;
+    if (!(red >= target)) {
+      std::cerr << "  fandisk: the RMS distance fell by " << 100. * red << " %, the goal is " << 100. * target << " %" << std::endl;
+      r = false;
+    }
+    if (!(m1.normal_mean <= 0.5 * m0.normal_mean && m1.normal_p90 < m0.normal_p90)) {
+      std::cerr << "  fandisk: the normals did not turn to the face normals" << std::endl;
+      r = false;
+    }
+    const double hole_limit = (std::min)(1.5 * m0.face_gap, std::sqrt(2.) * (std::max)(m0.gap, m0.face_gap));
+    if (!(m1.gap <= hole_limit)) {
+      std::cerr << "  fandisk: a hole opened along the edges (" << m1.gap / rho << " rho at " << m1.gap_at << ", limit "
+                << hole_limit / rho << " rho)" << std::endl;
+      r = false;
+    }
+    ok = test::report(std::string("fandisk, ") + (cad ? "CAD" : "sharpen"), r) && ok;
+  }
+  return ok;
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -805,6 +1067,8 @@ int main()
     ok = test::report("sharpen", test_box(RV::Enhancement_mode::SHARPEN, fillet, 0.5)) && ok;
     ok = test::report("CAD", test_box(RV::Enhancement_mode::CAD, fillet, 0.7)) && ok;
   }
+  // fandisk: 80000 points (rho about 0.0058 for its 1 x 0.5 x 1 size, see (2b)), blurred over 3 rho
+  ok = test::report("fandisk (sharpen and CAD)", test_fandisk(80000, 3.)) && ok;
   total.stop();
   std::cout << "total " << total.time() << " s" << std::endl;
   std::cout << (ok ? "OK" : "FAILED") << std::endl;

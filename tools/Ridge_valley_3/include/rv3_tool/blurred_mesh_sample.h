@@ -308,18 +308,19 @@ struct Blurred_sample
 };
 
 /*
-  Samples `mesh` with about `n_points` points (exactly, unless the mesh is tiny) and blurs its sharp
-  features over `blur_radius_in_spacings` times the spacing rho:
+  Samples `mesh` with `n_points` points and blurs its sharp features over r_b =
+  `blur_radius_in_spacings` times the spacing rho:
   - sampling: 5 n area-uniform random samples (CGAL::Random(seed)), thinned to n by weighted sample
     elimination (Yuksel, "Sample elimination for generating Poisson disk sample sets", 2015): the
     most crowded sample is removed until n are left, which gives an even (blue-noise) sampling;
-  - blur: 3 passes of p_i <- sum_j w_ij p_j / sum_j w_ij over the samples j within the blur radius
-    r_b / sqrt(3) of sample i in the unblurred sample, w_ij = exp(-d_ij^2 / (2 (r_b / (2 sqrt 3))^2));
+  - blur: 3 passes of p_i <- sum_j w_ij p_j / sum_j w_ij over the samples j within r_b / sqrt(3) of
+    sample i in the unblurred sample, w_ij = exp(-d_ij^2 / (2 (r_b / (2 sqrt 3))^2));
     samples whose face normals make more than 120 degrees with that of i are left out (opposite sides
-    of a thin part must not merge). On a plane the averaging leaves the points on the plane; across a
-    sharp edge it rounds the edge: after three passes the points within about r_b of a sharp edge
-    move (less than 2 % of the largest displacement beyond), and curved faces shrink by about
-    r_b^2 / (8 R) for a curvature radius R;
+    of a thin part must not merge). The three passes make one Gaussian of standard deviation r_b / 2.
+    On a plane the averaging leaves the points on the plane; across a sharp edge it rounds the edge
+    (on fandisk with r_b = 3 rho: 0.43 rho RMS from the mesh within rho / 2 of the edges, 0.02 rho
+    beyond r_b, the level of the curved faces, which shrink by about r_b^2 / (8 R) for a curvature
+    radius R);
   - normals: jet fitting on the 18 nearest blurred points (CGAL::jet_estimate_normals), oriented
     like the face normal of each sample.
   Deterministic for a given seed.
@@ -411,12 +412,6 @@ inline Blurred_sample sample_blurred_mesh(const Reference_mesh& mesh, std::size_
         x = best;
       }
     };
-    auto sift_up = [&](std::size_t x) {
-      while (x > 0 && heavier(heap[x], heap[(x - 1) / 2])) {
-        swap_at(x, (x - 1) / 2);
-        x = (x - 1) / 2;
-      }
-    };
     for (std::size_t x = M / 2 + 1; x-- > 0;) sift_down(x);
     std::vector<bool> removed(M, false);
     while (size > n_points) {
@@ -431,7 +426,6 @@ inline Blurred_sample sample_blurred_mesh(const Reference_mesh& mesh, std::size_
           sift_down(pos[jw.first]);
         }
     }
-    (void)sift_up;
     for (std::size_t i = 0; i < M; ++i)
       if (!removed[i]) keep.push_back(i);
   }
