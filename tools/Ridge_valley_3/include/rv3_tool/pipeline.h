@@ -172,7 +172,9 @@ public:
   void lines(Results& r)
   {
     Progress_bar bar("feature lines", o_.quiet);
-    const double rho_lines = features_spacing(r);
+    // "rho" in the line flags is the cloud's spacing printed above; unset lengths keep the package's
+    // defaults (which follow the spacing of the scales that found the points)
+    const double rho_lines = r.rho;
     CGAL::extract_ridge_valley_lines(
       r.features, std::back_inserter(r.lines),
       RV::parameters::maximum_link_length(o_.max_link.resolve(rho_lines))
@@ -231,7 +233,8 @@ public:
     timing("enhancement", bar.finish());
     json_.begin("enhancement");
     json_.value("mode", o_.mode);
-    json_.value("amplitude", amplitude == 0. ? std::string("auto") : std::to_string(amplitude));
+    if (amplitude == 0.) json_.value("amplitude", "auto");
+    else json_.value("amplitude", amplitude);
     json_.value("mean_amplitude", CGAL::to_double(result.mean_amplitude));
     json_.value("position_weight", o_.position_weight);
     json_.value("adaptive_regions", o_.adaptive);
@@ -295,16 +298,6 @@ private:
       Search search(tree, s.point(i), 1, 0., true, Search::Distance(s.point_map()));
       s.normal(i) = s.normal(search.begin()->first);
     }
-  }
-
-  /// the spacing the lines' lengths refer to: the median spacing of the scales that found the points
-  static double features_spacing(const Results& r)
-  {
-    if (r.features.empty()) return r.rho;
-    std::vector<double> s;
-    for (const auto& f : r.features) s.push_back(CGAL::to_double(f.spacing));
-    std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end());
-    return s[s.size() / 2];
   }
 
   void timing(const std::string& step, double seconds) { timings_.emplace_back(step, seconds); }
