@@ -115,8 +115,11 @@ template <typename GT> struct Feature_line_traits<Feature_line<GT> > { typedef G
    - `CAD` (restoration of CAD parts): the mean planes are fitted to the points \f$ 3\rho \f$ to \f$ 5\rho \f$
      from the line only (the blurred band is ignored); every point of the enhance region is expected
      on its side's plane with the plane's normal, the nodes on the intersection line.
-   Side planes are fitted to points affiliated to the same line, not beyond an open end of it; a node
-   without a plane on one side borrows the one of the nearest node of its line that has one.
+   Side planes are fitted to points affiliated to the same line, not beyond an open end of it, and
+   leave out points whose normal faces away from the node's (the back of a thin part); a node without
+   a plane on one side borrows the one of the nearest node of its line that has one, within its
+   maintain radius \f$ R_m \f$ (farther along the line the plane describes another part of the surface),
+   and otherwise its points on that side are expected at their input positions with their input normals.
 
    <b>Parameterization (section 5).</b> Every node has a frame (x: tangent, z: normal); the line is
    unrolled by its arc length so that the affiliated points of the nodes form a height field. With

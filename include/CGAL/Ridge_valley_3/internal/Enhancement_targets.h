@@ -69,7 +69,8 @@ struct Enh_target
   bool normal_rows = true;
 };
 
-/// side mean planes of every node, from the points of its line in a slice across it
+/// side mean planes of every node, from the points of its line in a slice across it; points whose
+/// normal faces away from the node's (the back of a thin part within the band) belong to neither side
 inline void enh_side_planes(const std::vector<Enh_node>& nodes, const Enh_items& items, const Neighbor_query& query,
                             const Enh_settings& s, std::vector<Enh_node_planes>& planes)
 {
@@ -89,6 +90,7 @@ inline void enh_side_planes(const std::vector<Enh_node>& nodes, const Enh_items&
       const Enh_item& it = items.info[i];
       if (it.is_node || it.cap || it.node == enh_none || nodes[it.node].line != nd.line) continue;
       if (it.distance < lo || it.distance > hi) continue;
+      if (!(items.nrm[i] * nd.n > 0.)) continue;
       const Dvector d = items.pts[i] - nd.p;
       if (std::abs(d * nd.t) > s.slice) continue;
       const int k = d * nd.b >= 0. ? 1 : 0;
@@ -104,16 +106,19 @@ inline void enh_side_planes(const std::vector<Enh_node>& nodes, const Enh_items&
       planes[a].side[k].valid = true;
     }
   }
-  // a node without a plane on one side borrows it from the nearest node of its line that has one
+  // a node without a plane on one side borrows it from the nearest node of its line that has one,
+  // within its maintain radius (farther along the line, the plane describes another part of the surface)
   for (int k = 0; k < 2; ++k) {
     std::vector<Enh_plane> copy(nodes.size());
     for (std::size_t a = 0; a < nodes.size(); ++a) copy[a] = planes[a].side[k];
     for (std::size_t a = 0; a < nodes.size(); ++a) {
       if (copy[a].valid) continue;
+      const double reach2 = nodes[a].maintain_radius * nodes[a].maintain_radius;
       std::size_t steps[2] = {nodes[a].prev, nodes[a].next};
       for (int guard = 0; guard < 64 && !planes[a].side[k].valid; ++guard)
         for (int d = 0; d < 2; ++d) {
           if (steps[d] == enh_none || steps[d] == a) continue;
+          if (CGAL::squared_distance(nodes[steps[d]].p, nodes[a].p) > reach2) { steps[d] = enh_none; continue; }
           if (copy[steps[d]].valid && !planes[a].side[k].valid) planes[a].side[k] = copy[steps[d]];
           steps[d] = d == 0 ? nodes[steps[d]].prev : nodes[steps[d]].next;
         }
