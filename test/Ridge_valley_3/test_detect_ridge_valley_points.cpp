@@ -654,6 +654,42 @@ bool test_offset_and_scale()
   return true;
 }
 
+// Issue 6: coincident points count once (Neighbor_query). 80000 copies of one point of the sine
+// surface (a scanner's repeated return; CGAL's kd-tree overflowed the stack on them before) leave the
+// feature points of the other points as they were (same source, type, position within 1e-6 rho: the
+// kd-tree over distinct positions orders the neighbour sums differently), and the copies, of a point
+// far from the lines, are no feature points. Given and estimated normals.
+bool test_coincident_points()
+{
+  for (const bool with_normals : {true, false}) {
+    const std::vector<Sample> samples = sine_surface(0.08, 0.1, 5);
+    const double rho = spacing_of(samples);
+    std::size_t copied = 0;  // the sample nearest to (pi, pi/2): on the inflection line, 1.57 from both lines
+    for (std::size_t i = 0; i < samples.size(); ++i)
+      if (std::hypot(samples[i].p[0] - PI, samples[i].p[1] - PI / 2) < std::hypot(samples[copied].p[0] - PI, samples[copied].p[1] - PI / 2))
+        copied = i;
+    std::vector<Sample> with_copies = samples;
+    with_copies.insert(with_copies.end(), 80000, samples[copied]);
+    const Run a = run<Sc>(samples, with_normals);
+    const Run b = run<Sc>(with_copies, with_normals);
+    std::size_t matched = 0, on_copies = 0;
+    for (const Fp& g : b.features)
+      if (g.source >= samples.size()) ++on_copies;
+    for (const Fp& f : a.features)
+      for (const Fp& g : b.features) {
+        double d2 = 0.;
+        for (int c = 0; c < 3; ++c) d2 += (f.p[c] - g.p[c]) * (f.p[c] - g.p[c]);
+        if (g.source == f.source && g.type == f.type && d2 <= 1e-12 * rho * rho) { ++matched; break; }
+      }
+    std::cout << "  80000 copies of one point (" << (with_normals ? "given" : "estimated") << " normals): "
+              << a.features.size() << " / " << b.features.size() << " feature points, " << matched
+              << " matched, " << on_copies << " on the copies" << std::endl;
+    CHECK(!a.features.empty());
+    CHECK(matched == a.features.size() && b.features.size() == a.features.size() && on_copies == 0);
+  }
+  return true;
+}
+
 bool test_kernels_and_concurrency()
 {
   // a small cloud (step 0.1: 3.7k points) for Epeck; every kernel goes through the same double
@@ -942,6 +978,7 @@ int main()
   ok = test_kernels_and_concurrency() && ok;
   ok = test_offset_and_scale() && ok;
   ok = test_input_order() && ok;
+  ok = test_coincident_points() && ok;
   ok = test_attributes() && ok;
   ok = test_parameters_and_bad_input() && ok;
   std::cout << (ok ? "OK" : "FAILED") << std::endl;

@@ -439,6 +439,34 @@ bool test_bad_input()
   return true;
 }
 
+// Coincident points count once: every point of a sphere given three times, or one point given
+// 100000 times (a scanner's repeated return, which overflowed CGAL's kd-tree), changes no result,
+// copies included (same position and normal, same neighbourhood). Bound 1e-9 relative: the kd-tree
+// over distinct positions sums the neighbours in another order.
+bool test_coincident_points()
+{
+  const std::vector<test::Sample> s = test::sphere(4000, 2.);
+  const std::vector<Result> ref = run<Sc>(s, true);
+  std::vector<test::Sample> thrice;
+  for (const test::Sample& x : s) thrice.insert(thrice.end(), 3, x);
+  std::vector<test::Sample> repeated = s;
+  repeated.insert(repeated.end(), 100000, s[17]);
+  const std::vector<Result> r3 = run<Sc>(thrice, true), rr = run<Sc>(repeated, true);
+  double worst = 0.;
+  for (std::size_t i = 0; i < thrice.size(); ++i) {
+    CHECK(r3[i].status == ref[i / 3].status);
+    worst = (std::max)(worst, std::abs(r3[i].mean - ref[i / 3].mean) / std::abs(ref[i / 3].mean));
+  }
+  for (std::size_t i = 0; i < repeated.size(); ++i) {
+    const std::size_t j = i < s.size() ? i : 17;
+    CHECK(rr[i].status == ref[j].status);
+    worst = (std::max)(worst, std::abs(rr[i].mean - ref[j].mean) / std::abs(ref[j].mean));
+  }
+  std::cout << "  every point 3 times, one point 100000 times: max relative change of H " << worst << std::endl;
+  CHECK(ref[17].status == RV::Fit_status::SUCCESS && worst < 1e-9);
+  return true;
+}
+
 // A small file shipped with the tests: 600 points of a sphere of radius 1.5 with normals.
 bool test_data_file()
 {
@@ -502,6 +530,7 @@ int main()
   ok = test::report("unoriented normals", test_unoriented_normals()) && ok;
   ok = test::report("callback", test_callback()) && ok;
   ok = test::report("bad input", test_bad_input()) && ok;
+  ok = test::report("coincident points", test_coincident_points()) && ok;
   ok = test::report("data file", test_data_file()) && ok;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

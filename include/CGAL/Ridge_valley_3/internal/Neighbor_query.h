@@ -30,6 +30,13 @@ typedef Dk::Vector_3 Dvector;
   One kd-tree over the (recentred, double) points of a call, built once and shared read-only by
   every step and thread. Keys are indices into the point vector, so results map straight back to
   the user's range.
+
+  Points at exactly the same position count once: every query returns one point per distinct
+  position (the first of them in input order). A repeated point is no new evidence of the surface,
+  so merged scans with overlaps give the results of the merged surface; and CGAL's kd-tree cannot
+  split a set of identical points (it peels them off one per level, which overflows the stack at
+  some 10^4 copies of a scanner's (0,0,0), whatever the splitter), nor could the fits afford
+  neighbourhoods of 10^5 copies.
 */
 class Neighbor_query
 {
@@ -43,38 +50,78 @@ class Neighbor_query
   typedef CGAL::Fuzzy_sphere<Traits> Sphere;
 
   const std::vector<Dpoint>& m_points;
+  // only when some points coincide: the distinct positions (the tree's keys index them) and the
+  // point that stands for each
+  std::vector<Dpoint> m_distinct;
+  std::vector<std::size_t> m_first_of;
+  const bool m_grouped;
   Index_to_point_map m_map;
   Tree m_tree;
+
+  /// fills m_distinct and m_first_of when two points coincide; returns whether it did
+  bool group_coincident_points()
+  {
+    std::vector<std::size_t> order(m_points.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [this](std::size_t a, std::size_t b) {
+      return m_points[a] < m_points[b] || (m_points[a] == m_points[b] && a < b);
+    });
+    bool any = false;
+    for (std::size_t j = 1; j < order.size() && !any; ++j) any = m_points[order[j]] == m_points[order[j - 1]];
+    if (!any) return false;
+    for (std::size_t j = 0; j < order.size(); ++j)
+      if (j == 0 || m_points[order[j]] != m_points[order[j - 1]]) {
+        m_first_of.push_back(order[j]);
+        m_distinct.push_back(m_points[order[j]]);
+      }
+    return true;
+  }
+
+  const std::vector<Dpoint>& keyed_points() const { return m_grouped ? m_distinct : m_points; }
+
+  /// tree keys to point indices
+  void to_points(std::vector<std::size_t>& out) const
+  {
+    if (m_grouped)
+      for (std::size_t& key : out) key = m_first_of[key];
+  }
 
 public:
   explicit Neighbor_query(const std::vector<Dpoint>& points)
     : m_points(points)
-    , m_map(CGAL::make_property_map(points))
+    , m_grouped(group_coincident_points())
+    , m_map(CGAL::make_property_map(keyed_points()))
     , m_tree(boost::counting_iterator<std::size_t>(0),
-             boost::counting_iterator<std::size_t>(points.size()),
+             boost::counting_iterator<std::size_t>(keyed_points().size()),
              Splitter(), Traits(m_map))
   {
     m_tree.build(); // build now: concurrent queries on a lazily built tree would race
   }
 
+  /// the distinct positions among the points (the points themselves when none coincide)
+  const std::vector<Dpoint>& distinct_points() const { return keyed_points(); }
+
   const std::vector<Dpoint>& points() const { return m_points; }
   std::size_t size() const { return m_points.size(); }
   const Dpoint& point(std::size_t i) const { return m_points[i]; }
 
-  /// indices of the `k` nearest neighbours of `q` (the query point itself included when it is a data point)
+  /// indices of the `k` nearest neighbours of `q`, one per distinct position (the query point itself
+  /// included when it is a data point, or the point standing for its position)
   void k_nearest(const Dpoint& q, std::size_t k, std::vector<std::size_t>& out) const
   {
     out.clear();
     Knn search(m_tree, q, static_cast<unsigned int>(k), 0, true, Distance(m_map));
     for (typename Knn::iterator it = search.begin(); it != search.end(); ++it)
       out.push_back(it->first);
+    to_points(out);
   }
 
-  /// indices of the points within `radius` of `q`
+  /// indices of the points within `radius` of `q`, one per distinct position
   void in_radius(const Dpoint& q, double radius, std::vector<std::size_t>& out) const
   {
     out.clear();
     m_tree.search(std::back_inserter(out), Sphere(q, radius, 0., m_tree.traits()));
+    to_points(out);
   }
 
   /*
@@ -88,7 +135,7 @@ public:
     in_radius(q, radius, out);
     if (out.size() >= min_count)
       return radius;
-    k_nearest(q, (std::min)(min_count, m_points.size()), out);
+    k_nearest(q, (std::min)(min_count, keyed_points().size()), out);
     double r2 = 0.;
     for (std::size_t i : out)
       r2 = (std::max)(r2, CGAL::squared_distance(q, m_points[i]));

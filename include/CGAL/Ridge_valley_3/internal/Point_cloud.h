@@ -94,28 +94,30 @@ void copy_normals(const PointRange& range, NormalMap normal_map, Point_cloud& cl
 }
 
 /// Builds the shared kd-tree and the average spacing rho: the mean distance to the 6 nearest other
-/// points (CGAL::compute_average_spacing() divides the same sum by k + 1).
+/// points (CGAL::compute_average_spacing() divides the same sum by k + 1), over the distinct
+/// positions: 10^5 copies of a scanner's (0,0,0) would otherwise drive rho, and every radius, to zero.
 template <typename ConcurrencyTag>
 void build_search_structure(Point_cloud& cloud, double user_spacing)
 {
   cloud.query.reset(new Neighbor_query(cloud.points));
   if (user_spacing > 0.) { cloud.spacing = user_spacing; return; }
-  const std::size_t k = (std::min<std::size_t>)(6, cloud.size() - 1);
-  std::vector<double> mean_distance(cloud.size(), 0.);
+  const std::vector<Dpoint>& distinct = cloud.query->distinct_points();
+  const std::size_t k = (std::min<std::size_t>)(6, distinct.size() - 1);
+  std::vector<double> mean_distance(distinct.size(), 0.);
   if (k > 0) {
     CGAL::for_each<ConcurrencyTag>(
-      CGAL::make_counting_range<std::size_t>(0, cloud.size()), [&](std::size_t i) -> bool {
+      CGAL::make_counting_range<std::size_t>(0, distinct.size()), [&](std::size_t i) -> bool {
         thread_local std::vector<std::size_t> nn;  // reused: no allocation per point
-        cloud.query->k_nearest(cloud.points[i], k + 1, nn);
+        cloud.query->k_nearest(distinct[i], k + 1, nn);
         double sum = 0.;
-        for (std::size_t j : nn) sum += std::sqrt(CGAL::squared_distance(cloud.points[i], cloud.points[j]));
+        for (std::size_t j : nn) sum += std::sqrt(CGAL::squared_distance(distinct[i], cloud.points[j]));
         mean_distance[i] = sum / double(k);  // the query point itself adds 0
         return true;
       });
   }
   double total = 0.;
   for (double d : mean_distance) total += d;
-  cloud.spacing = total / double(cloud.size());
+  cloud.spacing = total / double(distinct.size());
 }
 
 /// `false` when the points are too few, coincide or are collinear: no surface (and no jet) through them
