@@ -60,6 +60,9 @@ struct Augment_converter
   - `"feature_type"` (`int`): `+1` for a ridge, `-1` for a valley (the sign of the mean curvature
     with outward normals), `0` for the others.
 
+  `CGAL::IO::write_PLY()` writes `"feature_type"` but leaves `bool` properties such as
+  `"is_feature"` out: in a file, the inserted points are those with a non-zero `"feature_type"`.
+
   The points already in `point_set` keep their indices, positions, normals and every other property
   unchanged (bit for bit); inserted points get default values for the other properties. A point
   set with removed (garbage) points reuses their indices, as `CGAL::Point_set_3::insert()` does.
