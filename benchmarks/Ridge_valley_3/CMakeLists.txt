@@ -24,3 +24,14 @@ add_executable(bench_enhance_features bench_enhance_features.cpp)
 target_link_libraries(bench_enhance_features PRIVATE ridge_valley_3_programs)
 target_include_directories(bench_enhance_features PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(bench_enhance_features PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)
+
+# Enhancement quality: the three modes against bilateral_smooth_point_set() and
+# edge_aware_upsample_point_set() on the rounded box and blurred fandisk (Quality/run_enhancement_quality.sh)
+add_executable(bench_enhancement_quality Quality/bench_enhancement_quality.cpp)
+target_link_libraries(bench_enhancement_quality PRIVATE ridge_valley_3_programs)
+target_include_directories(bench_enhancement_quality PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/tools/Ridge_valley_3/include)
+set(RIDGE_VALLEY_3_CGAL_DATA_DIR "${PROJECT_SOURCE_DIR}/data/cgal" CACHE PATH
+    "Directory of the meshes of CGAL's data set used by the tests (fandisk.off; see scripts/fetch_cgal_data.sh)")
+target_compile_definitions(bench_enhancement_quality PRIVATE RV3_CGAL_DATA_DIR="${RIDGE_VALLEY_3_CGAL_DATA_DIR}")
+target_compile_options(bench_enhancement_quality PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)

@@ -403,7 +403,7 @@ enhance_features(PointRange& points, const FeatureLineRange& lines,
   const RVI::Neighbor_query node_query(node_points);
   RVI::Enh_items items;
   RVI::enh_build_items(cloud.points, cloud.normals, nodes, node_query, 1e-9 * (1. + extent), items);
-  const RVI::Neighbor_query query(items.pts);
+  const RVI::Neighbor_query query(items.pts, RVI::Coincident_points::ONCE);  // the cloud's repeated points count once
   double rho = user_spacing;
   if (!(rho > 0.)) {
     double sum = 0.;
@@ -413,7 +413,7 @@ enhance_features(PointRange& points, const FeatureLineRange& lines,
       query.k_nearest(items.pts[i], (std::min<std::size_t>)(items.pts.size(), 7 + 6), nn);
       std::size_t found = 0;
       for (std::size_t j : nn) {
-        if (j == i || j >= N || found == 6) continue;
+        if (j >= N || items.pts[j] == items.pts[i] || found == 6) continue;  // itself, or a copy of it
         sum += std::sqrt(CGAL::squared_distance(items.pts[i], items.pts[j]));
         ++found;
         ++count;

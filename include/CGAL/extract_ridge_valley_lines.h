@@ -86,7 +86,8 @@ struct Feature_point_traits<Feature_point<GeomTraits> >
    polylines (end of section 3 of Nie et al.: iterative refinement and minimum spanning tree), and
    writes them in `lines`.
 
-   The steps, ridges and valleys being treated apart (they are never joined):
+   The steps, ridges and valleys being treated apart (they are never joined), exact repeats of a
+   feature point (same position and type) counting once:
    1. refinement (thinning): three times, each feature point moves onto the principal line of the
       feature points of its type within \f$ 2\rho \f$ (Gaussian-weighted PCA), where that neighbourhood is
       clearly linear (largest eigenvalue above 80 % of the trace, so not at junctions); detections from
@@ -201,6 +202,11 @@ OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIt
     };
     return key(a) < key(b);
   });
+  // exact repeats (same position and type) count once, as repeated points do in the detection: they
+  // would only weigh the refinement, and 10^4 copies would make its neighbourhoods quadratic
+  in.erase(std::unique(in.begin(), in.end(), [](const RVI::Line_input_point& a, const RVI::Line_input_point& b) {
+             return a.p == b.p && a.type == b.type;
+           }), in.end());
   // recentre, as the detection does, for precision far from the origin
   RVI::Dvector offset = CGAL::NULL_VECTOR;
   if (!in.empty()) {

@@ -972,6 +972,60 @@ bool test_api()
 // ------------------------------------------------------------------------------------------------
 // (1c) dense lines: two parallel Gaussian ridges 0.4 apart (about 7 rho), adaptive regions
 
+// Issue 6: geo-referenced offsets and unit changes. The ridge (points, line, amplitude, spacing)
+// moved by t = (1e6, -2e6, 5e5) and scaled by s in {1e-3, 1, 1e3} must be enhanced to the same
+// result, moved and scaled, in CONFORMAL and SHARPEN mode. Coordinates near 1e6 are rounded to about
+// 1e6 * 1.1e-16 on input; relative to the spacing (rho * s) that is the precision any method can reach,
+// and the bound allows 100 times it (the least-squares solve amplifies input perturbations by the
+// system's condition, measured below 10 here). Without offset the results agree to rounding (1e-9 rho).
+bool test_offset_and_scale()
+{
+  const Ridge_case rc = gaussian_ridge(0.05, 3, true);
+  const double rho = rc.rho;
+  for (const RV::Enhancement_mode mode : {RV::Enhancement_mode::CONFORMAL, RV::Enhancement_mode::SHARPEN}) {
+    const double delta = mode == RV::Enhancement_mode::CONFORMAL ? 3. * rho : 0.;
+    std::vector<PN> ref = rc.pts;
+    CHECK(CGAL::enhance_features(ref, rc.lines, RV_np::point_map(Pmap()).normal_map(Nmap()).enhancement_mode(mode)
+                                                  .enhancement_amplitude(delta).average_spacing(rho)).success());
+    for (const double scale : {1e-3, 1., 1e3})
+      for (const double offset : {0., 1e6}) {
+        const Vector t = offset * Vector(1., -2., 0.5);
+        std::vector<PN> pts = rc.pts;
+        for (PN& p : pts) p.first = CGAL::ORIGIN + scale * (p.first - CGAL::ORIGIN) + t;
+        std::vector<RV::Feature_line<Sc> > lines = rc.lines;
+        for (auto& line : lines)
+          for (auto& nd : line.nodes) {
+            nd.position = CGAL::ORIGIN + scale * (nd.position - CGAL::ORIGIN) + t;
+            nd.arc_length *= scale;
+          }
+        const auto res = CGAL::enhance_features(pts, lines, RV_np::point_map(Pmap()).normal_map(Nmap()).enhancement_mode(mode)
+                                                              .enhancement_amplitude(delta * scale).average_spacing(rho * scale));
+        CHECK_MSG(res.success(), res.message);
+        double worst = 0.;
+        std::vector<double> angles;
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+          const Point back = CGAL::ORIGIN + (pts[i].first - t - CGAL::ORIGIN) / scale;
+          worst = (std::max)(worst, std::sqrt(CGAL::squared_distance(back, ref[i].first)) / rho);
+          angles.push_back(angle_deg(pts[i].second, ref[i].second));
+        }
+        std::sort(angles.begin(), angles.end());
+        const double input_rounding = offset * 1.1e-16 / (rho * scale);
+        const double bound = offset > 0. ? 100. * input_rounding : 1e-9;
+        const double p995 = angles[std::size_t(0.995 * double(angles.size() - 1))];
+        std::cout << "  " << (mode == RV::Enhancement_mode::CONFORMAL ? "CONFORMAL" : "SHARPEN") << ", scale " << scale
+                  << " offset " << offset << ": largest change " << worst << " rho (bound " << bound << "), normals p99.5 "
+                  << p995 << " deg, max " << angles.back() << " deg" << std::endl;
+        CHECK(worst <= bound);
+        // A normal perturbed like the positions turns by about their relative change (rad; 100x allowed
+        // as for the positions). The achieved normals also depend on which k nearest neighbours a point
+        // has: the line nodes are equidistant by construction, and rounding decides such exact ties
+        // differently, one neighbour swapped (measured: 2 of the 3054 normals turn by up to 2.2 deg).
+        CHECK(p995 <= 57.3 * 100. * bound && angles.back() <= 5.);
+      }
+  }
+  return true;
+}
+
 bool test_adaptive()
 {
   const double h = 0.05, sep = 0.2, S = 0.08, AMP = 0.1;
@@ -1050,6 +1104,7 @@ int main()
   ok = test::report("free 3D vs z-only", test_free_vs_z()) && ok;
   ok = test::report("adaptive regions", test_adaptive()) && ok;
   ok = test::report("kernels, solver, callback, bad input", test_api()) && ok;
+  ok = test::report("offset and scale", test_offset_and_scale()) && ok;
   {
     // the fold measure of the noise-free line is the reference: noise adds folds, the rotation
     // optimisation must remove at least three quarters of that excess

@@ -99,7 +99,7 @@ void copy_normals(const PointRange& range, NormalMap normal_map, Point_cloud& cl
 template <typename ConcurrencyTag>
 void build_search_structure(Point_cloud& cloud, double user_spacing)
 {
-  cloud.query.reset(new Neighbor_query(cloud.points));
+  cloud.query.reset(new Neighbor_query(cloud.points, Coincident_points::ONCE));
   if (user_spacing > 0.) { cloud.spacing = user_spacing; return; }
   const std::vector<Dpoint>& distinct = cloud.query->distinct_points();
   const std::size_t k = (std::min<std::size_t>)(6, distinct.size() - 1);
