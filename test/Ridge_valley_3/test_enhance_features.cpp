@@ -280,7 +280,7 @@ Box_measure measure_box(const Tagged& box, const std::vector<PN>& pts, const dou
 }
 
 // `noise` > 0: Gaussian noise of that many rho on the positions, normals estimated (jet fitting,
-// 18 neighbours, oriented by a minimum spanning tree) instead of exact, detection radius 6 rho
+// 18 neighbours, oriented by a minimum spanning tree) instead of exact; default parameters otherwise
 bool test_box(RV::Enhancement_mode mode, double fillet, double rms_target, double noise = 0.)
 {
   const double A[3] = {0.6, 0.45, 0.35}, s = 0.03;
@@ -305,8 +305,7 @@ bool test_box(RV::Enhancement_mode mode, double fillet, double rms_target, doubl
   }
   std::vector<RV::Feature_point<Sc> > features;
   CGAL::detect_ridge_valley_points<CGAL::Parallel_if_available_tag>(
-    pts, std::back_inserter(features), RV_np::point_map(Pmap()).normal_map(Nmap()).average_spacing(rho)
-                                         .neighbor_radius((noise > 0. ? 6. : 3.) * rho));
+    pts, std::back_inserter(features), RV_np::point_map(Pmap()).normal_map(Nmap()).average_spacing(rho));
   std::vector<RV::Feature_line<Sc> > lines;
   CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines), RV_np::average_spacing(rho));
   const Box_measure m0 = measure_box(box, pts, A, R, rho);
@@ -352,7 +351,7 @@ bool test_box(RV::Enhancement_mode mode, double fillet, double rms_target, doubl
   node0 = std::sqrt(node0 / double(nn)); node1 = std::sqrt(node1 / double(nn));
   std::cout << "    nodes (P' = P u Pf) to the true edges, RMS away from corners: " << node0 / rho << " -> " << node1 / rho
             << " rho" << std::endl;
-  if (noise == 0.) CHECK(node1 < 0.25 * node0);
+  CHECK(node1 < 0.25 * node0);
   std::cout << "  " << (mode == RV::Enhancement_mode::CAD ? "CAD" : "SHARPEN") << ", fillet " << fillet << " rho, noise "
             << noise << " rho, "
             << lines.size() << " lines: RMS to the sharp box near edges " << m0.rms_edges / rho << " -> "
@@ -362,16 +361,18 @@ bool test_box(RV::Enhancement_mode mode, double fillet, double rms_target, doubl
             << " deg (p90 " << m1.normal_p90 << "); largest hole along edges " << m0.gap / rho << " -> " << m1.gap / rho
             << " rho (faces " << m1.face_gap / rho << "); amplitude " << res.mean_amplitude / rho << " rho; "
             << res.enhanced_points << " enhanced, " << res.unknowns << " unknowns, " << timer.time() << " s" << std::endl;
-  // measured only with noise: the lines extracted there are doubled (two parallel rows per edge,
-  // 48 lines instead of 12) and zig-zag, which the side split of SHARPEN does not survive
-  if (noise > 0.) return true;
+  // the same goals with noise (default detection radius 3 rho: 12 lines; a radius of 6 rho, which an
+  // earlier version used here, doubled them into 49 parallel, zig-zag pieces and SHARPEN made the edges worse)
   CHECK(red >= rms_target);
   // the normals near the edges turn to the face normals (from about 30 degrees on the fillets: the
   // fillet normals sweep 0 to 90 degrees); no hole opens: the largest empty ball on the true faces
-  // along the edges shrinks (the rounded input leaves the sharp edge itself empty) and stays within
-  // 1.5 times that of the middle of a face (the sampling itself)
-  CHECK(m1.normal_p90 <= 5.);
-  CHECK(m1.gap <= m0.gap && m1.gap <= 1.5 * m1.face_gap);
+  // along the edges shrinks (the rounded input leaves the sharp edge itself empty) and, without noise,
+  // stays within 1.5 times that of the middle of a face (the sampling itself). With noise the jet
+  // normals of the faces themselves are off by a few degrees and the side planes are fitted to noisy
+  // points: the mean error must fall at least threefold instead (measured 4.3x SHARPEN, 5.2x CAD).
+  if (noise == 0.) CHECK(m1.normal_p90 <= 5. && m1.gap <= 1.5 * m1.face_gap);
+  else CHECK(m1.normal_mean <= m0.normal_mean / 3.);
+  CHECK(m1.gap <= m0.gap);
   // points outside the regions never move: the faces far from the edges are unchanged
   for (std::size_t i = 0; i < cloud; ++i)
     if (box.tag[i] == 0) {
@@ -380,7 +381,7 @@ bool test_box(RV::Enhancement_mode mode, double fillet, double rms_target, doubl
       double to_edge = std::numeric_limits<double>::infinity();  // distance to the nearest fillet border
       for (int c = 0; c < 3; ++c)
         if (std::abs(std::abs(x[c]) - B[c]) > 1e-12) to_edge = (std::min)(to_edge, A[c] - std::abs(x[c]));
-      if (to_edge > 10. * rho) CHECK(pts[i] == box.pts[i]);
+      if (to_edge > 10. * rho) CHECK(pts[i] == before[i]);
     }
   return true;
 }
