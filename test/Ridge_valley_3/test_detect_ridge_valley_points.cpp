@@ -823,6 +823,7 @@ struct Counting_map
   typedef boost::writable_property_map_tag category;
   std::size_t* count;
   friend void put(const Counting_map& m, const key_type&, double) { ++*m.count; }
+  friend void put(const Counting_map& m, const std::pair<Sc::Point_3, Sc::Vector_3>&, double) { ++*m.count; }
 };
 
 // Output maps keyed by the elements of a std::vector, written by position (the function passes
@@ -963,6 +964,101 @@ bool test_parameters_and_bad_input()
   return true;
 }
 
+// Issue 6, the bad-input table of the manual (section "Bad Input") for the detection, each row
+// against the documented behaviour: zero, NaN or infinite normals and coordinates throw and write
+// nothing; non-unit normals are normalised (same result as unit ones); outliers far above the surface
+// neither become feature points nor move the ones of the surface off the lines; a cloud twice as
+// dense on one half still gives both lines (within the local spacing, with the right type).
+bool test_bad_input_table()
+{
+  typedef Sc::Point_3 Point;
+  typedef Sc::Vector_3 Vector;
+  const std::vector<Sample> samples = sine_surface(0.08, 0.1, 5);
+  const double rho = spacing_of(samples);
+  const std::vector<True_line> lines = sine_surface_lines();
+  auto to_pairs = [](const std::vector<Sample>& in) {
+    std::vector<PN> out;
+    for (const Sample& x : in) out.push_back(PN(Point(x.p[0], x.p[1], x.p[2]), Vector(x.n[0], x.n[1], x.n[2])));
+    return out;
+  };
+  auto np = RV_np::point_map(CGAL::First_of_pair_property_map<PN>()).normal_map(CGAL::Second_of_pair_property_map<PN>());
+  // throws std::invalid_argument, and neither the output iterator nor the EPD map is written
+  auto throws_untouched = [&](const std::vector<PN>& pn) {
+    std::vector<RV::Feature_point<Sc> > out;
+    std::size_t writes = 0;
+    try {
+      CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(pn, std::back_inserter(out), np.epd_map(Counting_map{&writes}));
+    } catch (const std::invalid_argument&) {
+      return out.empty() && writes == 0;
+    }
+    return false;
+  };
+  const std::vector<PN> good = to_pairs(samples);
+  for (const Vector bad : {Vector(0., 0., 0.), Vector(std::nan(""), 0., 1.), Vector(0., std::numeric_limits<double>::infinity(), 1.)}) {
+    std::vector<PN> pn = good;
+    pn[pn.size() / 2].second = bad;
+    CHECK(throws_untouched(pn));
+  }
+  for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+    std::vector<PN> pn = good;
+    pn[7].first = Point(pn[7].first.x(), bad, pn[7].first.z());
+    CHECK(throws_untouched(pn));
+  }
+  // non-unit normals: normalised
+  {
+    std::vector<PN> scaled = good;
+    for (std::size_t i = 0; i < scaled.size(); ++i) scaled[i].second = (i % 2 ? 3.7 : 0.01) * scaled[i].second;
+    std::vector<RV::Feature_point<Sc> > a, b;
+    CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(good, std::back_inserter(a), np);
+    CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(scaled, std::back_inserter(b), np);
+    CHECK(!a.empty() && a.size() == b.size());
+    for (std::size_t k = 0; k < a.size(); ++k)
+      CHECK(a[k].source_index == b[k].source_index && CGAL::squared_distance(a[k].position, b[k].position) <= 1e-20 * rho * rho);
+  }
+  // outliers: 60 points 1 to 3 above the surface (r = 3 rho is 0.25 here: no outlier is in a
+  // neighbourhood of the surface, but each one shifts rho, by about 1 % in all)
+  {
+    std::vector<Sample> with_outliers = samples;
+    CGAL::Random rnd(8);
+    for (int k = 0; k < 60; ++k) {
+      Sample o = samples[std::size_t(rnd.get_int(0, int(samples.size())))];
+      o.p[2] += rnd.get_double(1., 3.);
+      with_outliers.push_back(o);
+    }
+    const Run ref = run<Sc>(samples, true), r = run<Sc>(with_outliers, true);
+    std::size_t on_outliers = 0;
+    for (const Fp& f : r.features) on_outliers += f.source >= samples.size();
+    const double worst = max_distance(r.features, lines);
+    std::cout << "  60 outliers: " << r.features.size() << " feature points (without: " << ref.features.size() << "), "
+              << on_outliers << " on outliers, max distance to the lines " << worst / rho << " rho" << std::endl;
+    CHECK(on_outliers == 0 && worst < rho);
+    CHECK(double(r.features.size()) >= 0.9 * double(ref.features.size()));
+  }
+  // dense and sparse: the half x < pi (the ridge) sampled twice as finely as the valley's half
+  {
+    std::vector<Sample> mixed;
+    for (const Sample& x : sine_surface(0.04, 0.1, 6)) if (x.p[0] < PI) mixed.push_back(x);
+    for (const Sample& x : samples) if (x.p[0] >= PI) mixed.push_back(x);
+    const Run r = run<Sc>(mixed, true);
+    const double rho_dense = spacing_of(sine_surface(0.04, 0.1, 6)), rho_sparse = rho;
+    double worst[2] = {0., 0.};
+    std::size_t count[2] = {0, 0};
+    for (const Fp& f : r.features) {
+      const int k = f.type == RV::Feature_type::RIDGE ? 0 : 1;
+      worst[k] = (std::max)(worst[k], lines[k].distance(f.p));
+      ++count[k];
+    }
+    const double cov_r = coverage(lines[0], positions_of_type(r.features, RV::Feature_type::RIDGE), rho_dense, 3. * rho_dense, rho_dense / 4.);
+    const double cov_v = coverage(lines[1], positions_of_type(r.features, RV::Feature_type::VALLEY), rho_sparse, 3. * rho_sparse, rho_sparse / 4.);
+    std::cout << "  dense ridge half (rho " << rho_dense << "), sparse valley half (rho " << rho_sparse << "): " << count[0]
+              << " ridge points, worst " << worst[0] / rho_dense << " local rho, coverage " << cov_r << "; " << count[1]
+              << " valley points, worst " << worst[1] / rho_sparse << " local rho, coverage " << cov_v << std::endl;
+    CHECK(count[0] > 0 && count[1] > 0 && worst[0] < rho_dense && worst[1] < rho_sparse);
+    CHECK(cov_r >= 0.95 && cov_v >= 0.95);  // as on the uniform surface (test_sine_surface)
+  }
+  return true;
+}
+
 // ------------------------------------------------------------------------------------------------
 
 int main()
@@ -979,6 +1075,7 @@ int main()
   ok = test_offset_and_scale() && ok;
   ok = test_input_order() && ok;
   ok = test_coincident_points() && ok;
+  ok = test::report("bad input table", test_bad_input_table()) && ok;
   ok = test_attributes() && ok;
   ok = test_parameters_and_bad_input() && ok;
   std::cout << (ok ? "OK" : "FAILED") << std::endl;

@@ -32,6 +32,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -956,6 +957,13 @@ bool test_api()
     p[5].second = Vector(0., 0., 0.);
     const std::vector<PN> copy = p;
     CHECK(CGAL::enhance_features(p, rc.lines, np).status == BAD && p == copy);
+    std::vector<PN> q = rc.pts;
+    q[5].first = Point(std::nan(""), 0., 0.);
+    const std::vector<PN> q_copy = q;
+    const auto res = CGAL::enhance_features(q, rc.lines, np);
+    CHECK(res.status == BAD && q.size() == q_copy.size());
+    for (std::size_t i = 0; i < q.size(); ++i)  // NaN != NaN: compare the bits
+      CHECK(std::memcmp(&q[i], &q_copy[i], sizeof(PN)) == 0);
   }
   // lambda = 1 is allowed: only the positions count, the nodes reach delta exactly
   {

@@ -412,6 +412,18 @@ bool test_callback()
 }
 
 // Bad input: clear exceptions, degenerate input: well-defined statuses.
+// A writable curvature map that counts its writes.
+template <typename Key>
+struct Counting_curvature_map
+{
+  typedef Key key_type;
+  typedef RV::Mls_curvature<Sc> value_type;
+  typedef value_type reference;
+  typedef boost::writable_property_map_tag category;
+  std::size_t* count;
+  friend void put(const Counting_curvature_map& m, const Key&, const value_type&) { ++*m.count; }
+};
+
 bool test_bad_input()
 {
   typedef Sc::Point_3 P;
@@ -423,6 +435,20 @@ bool test_bad_input()
   thrown = false;
   try { CGAL::estimate_mls_curvature<CGAL::Sequential_tag>(nan_points, Discard()); } catch (const std::invalid_argument&) { thrown = true; }
   CHECK(thrown);
+  // a zero normal: std::invalid_argument, nothing written
+  {
+    typedef std::pair<P, Sc::Vector_3> Pn;
+    std::vector<Pn> pn = {Pn(P(0, 0, 0), Sc::Vector_3(0, 0, 1)), Pn(P(1, 0, 0), Sc::Vector_3(0, 0, 0)),
+                          Pn(P(0, 1, 0), Sc::Vector_3(0, 0, 1))};
+    std::size_t written = 0;
+    thrown = false;
+    try {
+      CGAL::estimate_mls_curvature<CGAL::Sequential_tag>(
+        pn, Counting_curvature_map<Pn>{&written},
+        RV_np::point_map(CGAL::First_of_pair_property_map<Pn>()).normal_map(CGAL::Second_of_pair_property_map<Pn>()));
+    } catch (const std::invalid_argument&) { thrown = true; }
+    CHECK(thrown && written == 0);
+  }
   std::vector<P> square = {P(0, 0, 0), P(1, 0, 0), P(0, 1, 0), P(1, 1, 0)};
   thrown = false;
   try { CGAL::estimate_mls_curvature<CGAL::Sequential_tag>(square, Discard(), RV_np::neighbor_radius(-1.)); } catch (const std::invalid_argument&) { thrown = true; }
@@ -436,6 +462,11 @@ bool test_bad_input()
   st.clear();
   CGAL::estimate_mls_curvature<CGAL::Sequential_tag>(same, Discard(), RV_np::fit_status_map(boost::make_assoc_property_map(st)));
   CHECK(st[same[0]] != RV::Fit_status::SUCCESS);
+  std::vector<P> collinear;
+  for (int i = 0; i < 40; ++i) collinear.push_back(P(0.1 * i, 0.2 * i, 0.3 * i));
+  st.clear();
+  CGAL::estimate_mls_curvature<CGAL::Sequential_tag>(collinear, Discard(), RV_np::fit_status_map(boost::make_assoc_property_map(st)));
+  for (const P& p : collinear) CHECK(st[p] != RV::Fit_status::SUCCESS);
   return true;
 }
 

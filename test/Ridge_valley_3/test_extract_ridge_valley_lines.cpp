@@ -230,6 +230,16 @@ bool test_synthetic()
     try { CGAL::extract_ridge_valley_lines(f, std::back_inserter(out), RV_np::maximum_link_length(-1.)); }
     catch (const std::invalid_argument&) { thrown = true; }
     CHECK(thrown);
+    // a NaN or infinite feature position: std::invalid_argument, nothing written
+    for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+      std::vector<RV::Feature_point<Sc> > g = f;
+      g[g.size() / 2].position = Sc::Point_3(bad, 0., 0.);
+      std::vector<RV::Feature_line<Sc> > none_written;
+      thrown = false;
+      try { CGAL::extract_ridge_valley_lines(g, std::back_inserter(none_written)); }
+      catch (const std::invalid_argument&) { thrown = true; }
+      CHECK(thrown && none_written.empty());
+    }
     std::cout << "  degenerate and bad input: OK" << std::endl;
   }
   return true;

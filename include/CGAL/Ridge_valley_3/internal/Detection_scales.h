@@ -94,10 +94,12 @@ inline void subsample_on_grid(const Point_cloud& finer, const std::vector<std::s
   level.source.clear();
   level.cloud.points.clear();
   level.cloud.normals.clear();
+  level.cloud.normal_unknown.clear();
   for (std::size_t i : kept) {
     level.source.push_back(finer_source ? (*finer_source)[i] : i);
     level.cloud.points.push_back(finer.points[i]);
     level.cloud.normals.push_back(finer.normals[i]);
+    if (!finer.normal_unknown.empty()) level.cloud.normal_unknown.push_back(finer.normal_unknown[i]);
   }
   level.cloud.offset = finer.offset;
   level.cloud.normals_estimated = finer.normals_estimated;

@@ -63,6 +63,7 @@ inline Point_curvature mls_curvature_at(const Point_cloud& cloud, std::size_t i,
     nb.add(q, n);
   }
   if (nb.size() < 3) { out.status = Fit_status::TOO_FEW_NEIGHBORS; return out; }
+  if (!cloud.normal_unknown.empty() && cloud.normal_unknown[i]) { out.status = Fit_status::DEGENERATE; return out; }
   double extent = 0.;
   for (double c : nb.q) extent = (std::max)(extent, std::abs(c));
   if (!(extent > 1e-9)) { out.status = Fit_status::DEGENERATE; return out; }  // all points coincide

@@ -38,6 +38,9 @@ struct Point_cloud
   Dvector offset = CGAL::NULL_VECTOR;  // world = local + offset
   double spacing = 0.;
   bool normals_estimated = false;
+  // estimated normals only: 1 where no surface spans the point's neighbourhood (collinear or
+  // coincident neighbours), whose normal is then a placeholder and no fit may use it as its own
+  std::vector<char> normal_unknown;
   std::unique_ptr<Neighbor_query> query;
 
   std::size_t size() const { return points.size(); }
@@ -149,6 +152,7 @@ void estimate_normals(Point_cloud& cloud, double normal_radius)
   typedef CGAL::Monge_via_jet_fitting<Dk, Dk, CGAL::Eigen_svd> Monge;
   const std::size_t n = cloud.size();
   cloud.normals.assign(n, Dvector(0., 0., 1.));
+  cloud.normal_unknown.assign(n, 1);
   if (n < 6) { cloud.normals_estimated = true; return; }
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
     thread_local std::vector<std::size_t> idx;  // reused: no allocation per point
@@ -162,7 +166,7 @@ void estimate_normals(Point_cloud& cloud, double normal_radius)
     Monge monge;
     const Dvector nrm = monge(local.begin(), local.end(), 2, 2).normal_direction();
     const double l = std::sqrt(nrm.squared_length());
-    if (l > 0. && std::isfinite(l)) cloud.normals[i] = nrm / l;
+    if (l > 0. && std::isfinite(l)) { cloud.normals[i] = nrm / l; cloud.normal_unknown[i] = 0; }
     return true;
   });
   orient_normals_by_mst(cloud, 18);
