@@ -91,11 +91,24 @@ if [ -e "$work/o1" ] && [ -n "$(ls -A "$work/o1")" ]; then
   echo "FAIL: a failed read wrote outputs: $(ls -A "$work/o1")"; failures=$((failures + 1))
 fi
 
-# --- degenerate but readable clouds: a defined outcome, never a crash
+# --- degenerate but readable clouds: a defined outcome, never a crash. Without normals, three points or
+# a line of points span no surface: no normal can be estimated, an input error (the package marks such
+# fits DEGENERATE instead of computing curvature from a placeholder normal)
 printf '0 0 0\n1 0 0\n0 1 0\n' > "$work/three.xyz"
-expect 0 '' detect "$work/three.xyz" -o "$work/o3" --quiet
+expect 3 'span no surface' detect "$work/three.xyz" -o "$work/o3" --quiet
 for i in $(seq 0 99); do echo "$i 0 0"; done > "$work/collinear.xyz"
-expect 0 '' lines "$work/collinear.xyz" -o "$work/o4" --quiet
+expect 3 'span no surface' lines "$work/collinear.xyz" -o "$work/o4" --quiet
+printf '0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n' > "$work/three_normals.xyz"
+expect 0 '' detect "$work/three_normals.xyz" -o "$work/o3n" --quiet
+# 80000 copies of one point beside a surface (a scanner's missing returns): they count once, so the
+# sine surface keeps its features (CGAL's average spacing and kd-tree overflowed the stack on them)
+{ cat "$sine"; for i in $(seq 1 80000); do echo "0 0 0"; done; } > "$work/with_zeros.xyz"
+expect 0 '' detect "$work/with_zeros.xyz" -o "$work/o5" --quiet
+expect 0 '' detect "$sine" -o "$work/o6" --quiet
+if ! cmp -s <(grep -o '"feature_points": [0-9]*' "$work/o5/with_zeros_summary.json") \
+            <(grep -o '"feature_points": [0-9]*' "$work/o6/sine_surface_summary.json"); then
+  echo "FAIL: 80000 copies of one point changed the number of feature points"; failures=$((failures + 1))
+fi
 
 # --- outputs that cannot be written (exit 4), nothing partial
 expect 4 'cannot create the output directory' all "$sine" -o /proc/rv3_not_writable --quiet

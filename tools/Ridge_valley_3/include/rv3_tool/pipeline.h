@@ -11,10 +11,6 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
-#include <CGAL/compute_average_spacing.h>
-#include <CGAL/Orthogonal_k_neighbor_search.h>
-#include <CGAL/Search_traits_3.h>
-#include <CGAL/Search_traits_adapter.h>
 #include <CGAL/estimate_mls_curvature.h>
 #include <CGAL/detect_ridge_valley_points.h>
 #include <CGAL/extract_ridge_valley_lines.h>
@@ -84,8 +80,7 @@ public:
     if (r.rho == 0.) {
       if (o_.spacing.set) throw Usage_error("option --spacing: give an absolute length (rho is what it defines)");
       Progress_bar bar("average spacing", o_.quiet);
-      // CGAL divides the sum of the 6 nearest distances by 7 (it counts the point itself)
-      r.rho = r.input.size() > 1 ? CGAL::compute_average_spacing<Concurrency_tag>(r.input, 6, r.input.parameters()) * 7. / 6. : 1.;
+      r.rho = r.input.size() > 1 ? package_spacing(r.input) : 1.;
       timing("spacing", bar.finish());
     }
     if (!(r.rho > 0.) || !std::isfinite(r.rho))
@@ -283,20 +278,36 @@ private:
           << ", spanning-tree orientation; the points keep the MLS normals)\n";
   }
 
+  /// the package's rho, through its own search structure: points at one position count once there,
+  /// where CGAL::compute_average_spacing()'s kd-tree overflows the stack on 10^4 copies of a point
+  static double package_spacing(const Point_set& s)
+  {
+    namespace RVI = CGAL::Ridge_valley_3::internal;
+    RVI::Point_cloud cloud;
+    RVI::copy_points(s, s.point_map(), cloud, "ridge_valley_3");
+    RVI::build_search_structure<Concurrency_tag>(cloud, 0.);
+    return cloud.spacing;
+  }
+
   /// points whose MLS fit was degenerate (no normal) take the normal of the nearest point that has one
+  /// (the package's kd-tree, safe on coincident points)
   static void copy_nearest_normals(Point_set& s)
   {
-    typedef CGAL::Search_traits_3<Kernel> Base;
-    typedef CGAL::Search_traits_adapter<Point_set::Index, Point_set::Point_map, Base> Traits;
-    typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
+    namespace RVI = CGAL::Ridge_valley_3::internal;
     std::vector<Point_set::Index> with;
-    for (Point_set::Index i : s) if (s.normal(i).squared_length() > 0.) with.push_back(i);
+    std::vector<RVI::Dpoint> at;
+    for (Point_set::Index i : s)
+      if (s.normal(i).squared_length() > 0.) {
+        with.push_back(i);
+        at.push_back(RVI::to_double_point(s.point(i)));
+      }
     if (with.empty()) throw Input_error("the points span no surface: no normal could be estimated (give normals or more points)");
-    Search::Tree tree(with.begin(), with.end(), Search::Tree::Splitter(), Traits(s.point_map()));
+    const RVI::Neighbor_query query(at);
+    std::vector<std::size_t> nn;
     for (Point_set::Index i : s) {
       if (s.normal(i).squared_length() > 0.) continue;
-      Search search(tree, s.point(i), 1, 0., true, Search::Distance(s.point_map()));
-      s.normal(i) = s.normal(search.begin()->first);
+      query.k_nearest(RVI::to_double_point(s.point(i)), 1, nn);
+      s.normal(i) = s.normal(with[nn.front()]);
     }
   }
 
