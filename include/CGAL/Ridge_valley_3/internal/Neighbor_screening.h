@@ -24,7 +24,7 @@ struct Screening_buffers
 
 /*
   Neighbour screening of section 6.1 (Fig. 4) for the point `i` whose neighbourhood is `neighbors`
-  (global indices, `i` among them). `signed_curvature[j]` is the mean curvature of j expressed
+  (global indices; `i` need not be among them). `signed_curvature[j]` is the mean curvature of j expressed
   with respect to i's normal orientation (the caller flips unoriented neighbours).
     1. convexity: neighbours whose curvature sign differs from i's are dropped (a zero
        curvature counts as its own sign, so it only keeps zeros);
@@ -41,8 +41,9 @@ void screen_neighbors(const Point_cloud& cloud, std::size_t i, const SignedCurva
   const int si = sign(ci);
 
   buf.candidates.clear();
+  buf.candidates.push_back(i);  // also when a coincident point stands for i in `neighbors` (Coincident_points::ONCE)
   for (std::size_t j : neighbors)
-    if (j == i || sign(signed_curvature(j)) == si) buf.candidates.push_back(j);
+    if (j != i && sign(signed_curvature(j)) == si) buf.candidates.push_back(j);
   std::sort(buf.candidates.begin(), buf.candidates.end());
   buf.candidates.erase(std::unique(buf.candidates.begin(), buf.candidates.end()), buf.candidates.end());
 
