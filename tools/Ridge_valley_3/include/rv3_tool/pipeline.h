@@ -72,7 +72,8 @@ public:
     say() << "read " << r.input.size() << " points from " << o_.input
           << (r.input.has_normal_map() ? " (with normals)" : " (no normals)") << "\n";
 
-    // all points at one place: no surface (and CGAL 5.5's kd-tree recurses once per point on it)
+    // all points at one place: no surface, said plainly (the package itself copes: it would report
+    // degenerate fits and a spacing of 0)
     const CGAL::Bbox_3 box = CGAL::bbox_3(r.input.points().begin(), r.input.points().end());
     if (r.input.size() > 1 && box.xmin() == box.xmax() && box.ymin() == box.ymax() && box.zmin() == box.zmax())
       throw Input_error("all points of '" + o_.input + "' coincide: no surface");
