@@ -583,26 +583,31 @@ bool test_noise()
   for (Sample& smp : noisy)
     for (int c = 0; c < 3; ++c) smp.p[c] += 0.2 * rho * gaussian(rnd);
   const std::vector<True_line> lines = sine_surface_lines();
-  const double factors[2] = {3., 9.};
+  // k = 0: the defaults (the detection estimates the noise, smooths and widens its finest scale);
+  // k = 1: a wide fit set by hand (r = 9 rho, h = 3 rho, normals within 6 rho), as the paper does
+  const double factors[2] = {0., 9.};
   double prec[2], cov[2];
   for (int k = 0; k < 2; ++k) {
-    const double r = factors[k] * rho;
-    const Run run_result =
-      run<Sc>(noisy, false, RV_np::normal_radius(6. * rho).neighbor_radius(r).average_spacing(rho));
-    dump(k == 0 ? "noise_r3" : "noise_r9", noisy, run_result);
+    const double r = (k == 0 ? 7. : factors[k]) * rho;  // border band of the coverage: the widest radius used
+    const Run run_result = k == 0 ? run<Sc>(noisy, false, RV_np::average_spacing(rho))
+                                  : run<Sc>(noisy, false, RV_np::normal_radius(6. * rho).neighbor_radius(r).average_spacing(rho));
+    dump(k == 0 ? "noise_default" : "noise_r9", noisy, run_result);
     const std::vector<Fp>& f = run_result.features;
     prec[k] = precision(f, lines, rho);
     cov[k] = (std::min)(coverage(lines[0], positions_of_type(f, RV::Feature_type::RIDGE), rho, r, rho / 4.),
                         coverage(lines[1], positions_of_type(f, RV::Feature_type::VALLEY), rho, r, rho / 4.));
     double mean = 0.;
     max_distance(f, lines, &mean);
-    std::cout << "  noise 0.2 rho, normal radius 6 rho, r = " << factors[k] << " rho: " << f.size()
+    std::cout << "  noise 0.2 rho, " << (k == 0 ? "default parameters" : "normal radius 6 rho, r = 9 rho") << ": " << f.size()
               << " feature points, precision " << prec[k] << " (within rho of the right line), coverage " << cov[k]
               << ", mean distance " << mean / rho << " rho" << std::endl;
   }
-  // At the default r = 3 rho (Gaussian width h = rho) the MLS curvature of a 0.2 rho noise is
-  // larger than the ridge's own curvature; the significance rules then keep (almost) nothing, which
-  // is the right answer at that scale. A wider fit (r = 9 rho, h = 3 rho) resolves the lines.
+  // Both must find the lines with few strays: 0.9 is the precision goal under noise (its F1
+  // goal, 0.92, is that of the quality benchmark's four surfaces and three seeds: 0.88-1.00 there).
+  // Without the noise handling the defaults reached F1 0.68 on the benchmark's sine (the MLS
+  // curvature of a 0.2 rho noise at h = rho exceeds the ridge's own curvature).
+  CHECK(prec[0] >= 0.9);
+  CHECK(cov[0] >= 0.9);
   CHECK(prec[1] >= 0.9);
   CHECK(cov[1] >= 0.9);
   return true;

@@ -310,6 +310,15 @@ bool test_box(RV::Enhancement_mode mode, double fillet, double rms_target, doubl
   std::vector<RV::Feature_line<Sc> > lines;
   CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines), RV_np::average_spacing(rho));
   const Box_measure m0 = measure_box(box, pts, A, R, rho);
+  if (const char* dir = std::getenv("RV3_DUMP_DIR")) {  // for pictures: the lines' nodes, x y z line type
+    std::ofstream f(std::string(dir) + "/enhance_box_lines_" + std::to_string(int(fillet)) + "_" +
+                    std::to_string(int(100. * noise)) + ".txt");
+    for (std::size_t l = 0; l < lines.size(); ++l)
+      for (const auto& nd : lines[l].nodes) f << nd.position << " " << l << " " << int(lines[l].type) << "\n";
+    std::ofstream g(std::string(dir) + "/enhance_box_features_" + std::to_string(int(fillet)) + "_" +
+                    std::to_string(int(100. * noise)) + ".txt");
+    for (const auto& fp : features) g << fp.position << " " << fp.spacing / rho << " " << int(fp.type) << " " << fp.strength << "\n";
+  }
   // P' = P u Pf: the nodes are appended (after the tagged samples) and must end on the true edges
   const std::size_t cloud = pts.size();
   for (const auto& line : lines)
@@ -1104,17 +1113,20 @@ bool test_adaptive()
   return true;
 }
 
-int main()
+int main(int argc, char** argv)
 {
+  // an argument runs only the cases whose name contains it (e.g. "noisy"), for diagnosis
+  const std::string only = argc > 1 ? argv[1] : "";
+  auto want = [&](const std::string& name) { return only.empty() || name.find(only) != std::string::npos; };
   bool ok = true;
   CGAL::Real_timer total;
   total.start();
-  ok = test::report("conformal", test_conformal()) && ok;
-  ok = test::report("free 3D vs z-only", test_free_vs_z()) && ok;
-  ok = test::report("adaptive regions", test_adaptive()) && ok;
-  ok = test::report("kernels, solver, callback, bad input", test_api()) && ok;
-  ok = test::report("offset and scale", test_offset_and_scale()) && ok;
-  {
+  if (want("conformal")) ok = test::report("conformal", test_conformal()) && ok;
+  if (want("free 3D vs z-only")) ok = test::report("free 3D vs z-only", test_free_vs_z()) && ok;
+  if (want("adaptive regions")) ok = test::report("adaptive regions", test_adaptive()) && ok;
+  if (want("kernels, solver, callback, bad input")) ok = test::report("kernels, solver, callback, bad input", test_api()) && ok;
+  if (want("offset and scale")) ok = test::report("offset and scale", test_offset_and_scale()) && ok;
+  if (want("rotation optimisation")) {
     // the fold measure of the noise-free line is the reference: noise adds folds, the rotation
     // optimisation must remove at least three quarters of that excess
     double clean[2] = {0., 0.}, noisy[2] = {0., 0.};
@@ -1125,14 +1137,14 @@ int main()
     r = r && excess_without > 0. && excess_with <= 0.25 * excess_without;
     ok = test::report("rotation optimisation", r) && ok;
   }
-  ok = test::report("sharpen, noisy", test_box(RV::Enhancement_mode::SHARPEN, 3., 0.5, 0.1)) && ok;
-  ok = test::report("CAD, noisy", test_box(RV::Enhancement_mode::CAD, 3., 0.7, 0.1)) && ok;
+  if (want("sharpen, noisy")) ok = test::report("sharpen, noisy", test_box(RV::Enhancement_mode::SHARPEN, 3., 0.5, 0.1)) && ok;
+  if (want("CAD, noisy")) ok = test::report("CAD, noisy", test_box(RV::Enhancement_mode::CAD, 3., 0.7, 0.1)) && ok;
   for (double fillet : {2., 3.}) {
-    ok = test::report("sharpen", test_box(RV::Enhancement_mode::SHARPEN, fillet, 0.5)) && ok;
-    ok = test::report("CAD", test_box(RV::Enhancement_mode::CAD, fillet, 0.7)) && ok;
+    if (want("sharpen")) ok = test::report("sharpen", test_box(RV::Enhancement_mode::SHARPEN, fillet, 0.5)) && ok;
+    if (want("CAD")) ok = test::report("CAD", test_box(RV::Enhancement_mode::CAD, fillet, 0.7)) && ok;
   }
   // fandisk: 80000 points (rho about 0.0058 for its 1 x 0.5 x 1 size, see (2b)), blurred over 3 rho
-  ok = test::report("fandisk (sharpen and CAD)", test_fandisk(80000, 3.)) && ok;
+  if (want("fandisk (sharpen and CAD)")) ok = test::report("fandisk (sharpen and CAD)", test_fandisk(80000, 3.)) && ok;
   total.stop();
   std::cout << "total " << total.time() << " s" << std::endl;
   std::cout << (ok ? "OK" : "FAILED") << std::endl;

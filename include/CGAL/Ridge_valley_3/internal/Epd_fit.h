@@ -41,6 +41,8 @@ struct Epd_settings
   double min_curvature_t = 3.;     // |b0| >= 3 standard errors (curvature-fit residuals)
   double min_bending_t = 10.;      // |a0| >= 10 standard errors (height-fit residuals)
   double min_curvature = 0.01;     // |f(x_max)| r >= 0.01: a curvature radius above 100 r is flat
+  double noise = 0.;               // estimated noise of the input positions (unit of the coordinates), 0: clean
+  double min_noise_bending_t = 3.; // |a0| >= 3 standard errors of a0 under that noise (when noise > 0)
 };
 
 /// Outcome of the EPD test at one point, in the recentred frame of the cloud.
@@ -53,7 +55,7 @@ struct Epd_point
   int type = 0;          // +1 ridge (positive peak), -1 valley (negative trough)
   std::size_t used = 0;  // number of screened neighbours
   // diagnostics of the acceptance rules
-  double contrast = 0., curvature_t = 0., bending_t = 0., offset = 0.;
+  double contrast = 0., curvature_t = 0., bending_t = 0., offset = 0., noise_bending_t = 0.;
   Dpoint position = CGAL::ORIGIN;
   Dvector normal = CGAL::NULL_VECTOR, tangent = CGAL::NULL_VECTOR;
   Dvector side_normals[2] = {CGAL::NULL_VECTOR, CGAL::NULL_VECTOR};  // twofold normal (section 3)
@@ -167,6 +169,10 @@ inline Epd_point epd_at(const Point_cloud& cloud, const std::vector<Point_curvat
   const double inf = std::numeric_limits<double>::infinity();
   out.curvature_t = se_b0 > 0. ? std::abs(b(0)) / se_b0 : (b(0) != 0. ? inf : 0.);
   out.bending_t = se_a0 > 0. ? std::abs(a(0)) / se_a0 : (a(0) != 0. ? inf : 0.);
+  // after the smoothing of a noisy cloud the residuals are correlated and understate the noise:
+  // the bending must also stand out against the estimated noise of the raw positions
+  const double se_noise = s.noise * inv_rho * std::sqrt(v00);
+  out.noise_bending_t = se_noise > 0. ? std::abs(a(0)) / se_noise : inf;
 
   // curvature profile across the feature: f(x) = b0 x^2 + b3 x + b5 (x in units of rho)
   const double scale = s.radius * inv_rho;  // r in units of rho
@@ -181,7 +187,8 @@ inline Epd_point epd_at(const Point_cloud& cloud, const std::vector<Point_curvat
   // b0 ~ 0: the profile is too flat at the scale r, or its bending is lost in the noise
   out.status = Epd_point::NOT_SIGNIFICANT;
   if (!(out.contrast >= s.min_contrast) || !(out.curvature_t >= s.min_curvature_t) ||
-      !(out.bending_t >= s.min_bending_t) || !(std::abs(fm) * s.radius >= s.min_curvature))
+      !(out.bending_t >= s.min_bending_t) || !(out.noise_bending_t >= s.min_noise_bending_t) ||
+      !(std::abs(fm) * s.radius >= s.min_curvature))
     return out;
   // the extremum must be bracketed by data across the feature, not extrapolated
   std::size_t below = 0, above = 0;

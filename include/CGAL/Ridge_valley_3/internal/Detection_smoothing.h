@@ -1,0 +1,258 @@
+// Copyright (c) 2026 The Ridge_valley_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_RIDGE_VALLEY_3_INTERNAL_DETECTION_SMOOTHING_H
+#define CGAL_RIDGE_VALLEY_3_INTERNAL_DETECTION_SMOOTHING_H
+
+#include <CGAL/Ridge_valley_3/internal/Detection_scales.h>
+#include <CGAL/Ridge_valley_3/internal/Point_cloud.h>
+
+#include <CGAL/for_each.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+namespace CGAL {
+namespace Ridge_valley_3 {
+namespace internal {
+
+/*
+  Noise-adaptive detection (issue "detection quality under noise"). Under Gaussian noise of 0.2 rho
+  along the normals, the MLS curvature at h = rho has the wrong sign at 35-46 % of the points and
+  the EPD fits reject almost every point (F1 0.02-0.68 on the quality benchmark). When the
+  estimated noise exceeds `min_noise` (0.05 rho; clean jittered samples estimate 0.0000-0.005 rho),
+  the detection therefore
+    1. smooths the positions first (the paper smooths first, its Fig. 13(b)): `passes` times, every
+       point moves along its normal onto the Gaussian-weighted height quadric of its neighbours;
+    2. widens the finest scale with the noise: h = (1 + 0.6 t) rho, MLS radius 3 h, EPD radius
+       (3 + 4 t) rho, t = noise_scale_factor() in [0, 1] (t = 1 from 0.12 rho of noise: r = 7 rho,
+       h = 1.6 rho; beyond 7 rho the 2 rho fillets of the benchmark's box break);
+    3. asks the bending a0 of the EPD height fit to be significant against the estimated noise of
+       the raw positions (Epd_settings::min_noise_bending_t): after smoothing the residuals are
+       correlated and no longer tell noise bumps from features.
+  Measured on the quality benchmark (README "Detection quality"): noisy F1 0.68 / 0.02 / 0.36 / 0.58
+  -> 0.94 / 0.98 / 0.94 / 0.94 (sine, two_ridges, curved_ridge, box), clean unchanged.
+*/
+struct Smoothing_settings
+{
+  double estimate_radius = 2.;  // radius of the noise-estimate fits, in rho
+  double radius = 3.;           // radius of the smoothing fits, in rho
+  double width = 1.5;           // Gaussian width of the smoothing weights, in rho
+  unsigned int passes = 3;      // smoothing passes when the cloud is noisy
+  double min_noise = 0.05;      // estimated noise (in rho) above which the cloud is noisy
+  double full_noise = 0.12;     // estimated noise (in rho) from which the finest scale is widest
+};
+
+/// growth of the finest scale with the estimated `noise` (in rho): 0 up to `min_noise`, 1 from `full_noise`
+inline double noise_scale_factor(double noise, const Smoothing_settings& s)
+{
+  const double t = (noise - s.min_noise) / (s.full_noise - s.min_noise);
+  return t < 0. ? 0. : (t > 1. ? 1. : t);
+}
+
+/// unit vectors completing unit `n` to an orthonormal frame
+inline void frame_of(const Dvector& n, Dvector& ex, Dvector& ey)
+{
+  const Dvector helper = std::abs(n.x()) < 0.6 ? Dvector(1., 0., 0.) : Dvector(0., 1., 0.);
+  ex = CGAL::cross_product(helper, n);
+  ex = ex / std::sqrt(ex.squared_length());
+  ey = CGAL::cross_product(n, ex);
+}
+
+/*
+  Least-squares height quadric z = a0 x^2 + a1 y^2 + a2 xy + a3 x + a4 y + a5 in the frame
+  (p, ex, ey, n) of the neighbours `idx`, coordinates divided by rho, weights exp(-d^2 / w^2)
+  (w in rho; w <= 0: unweighted). Writes the coefficients and, if `rss` is given, the unweighted
+  residual sum of squares. Returns false for too few points or an ill-conditioned system.
+*/
+inline bool fit_height_quadric(const std::vector<Dpoint>& points, const Dpoint& p, const Dvector& n,
+                               const std::vector<std::size_t>& idx, double rho, double w,
+                               Eigen::Matrix<double, 6, 1>& a, double* rss)
+{
+  if (idx.size() < 8) return false;
+  Dvector ex, ey;
+  frame_of(n, ex, ey);
+  const double inv_rho = 1. / rho;
+  const double inv_w2 = w > 0. ? 1. / (w * w) : 0.;
+  Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> atb = Eigen::Matrix<double, 6, 1>::Zero();
+  for (std::size_t j : idx) {
+    const Dvector d = (points[j] - p) * inv_rho;
+    const double x = d * ex, y = d * ey, z = d * n;
+    const double wt = w > 0. ? std::exp(-(x * x + y * y) * inv_w2) : 1.;
+    Eigen::Matrix<double, 6, 1> v;
+    v << x * x, y * y, x * y, x, y, 1.;
+    ata.noalias() += wt * v * v.transpose();
+    atb.noalias() += (wt * z) * v;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6> > eig(ata);
+  if (eig.info() != Eigen::Success) return false;
+  const Eigen::Matrix<double, 6, 1>& ev = eig.eigenvalues();
+  if (!(ev(0) > 1e-10 * ev(5))) return false;
+  a = eig.eigenvectors() * (ev.cwiseInverse().asDiagonal() * (eig.eigenvectors().transpose() * atb));
+  if (!a.allFinite()) return false;
+  if (rss) {
+    double s = 0.;
+    for (std::size_t j : idx) {
+      const Dvector d = (points[j] - p) * inv_rho;
+      const double x = d * ex, y = d * ey, z = d * n;
+      const double r = a(0) * x * x + a(1) * y * y + a(2) * x * y + a(3) * x + a(4) * y + a(5) - z;
+      s += r * r;
+    }
+    *rss = s;
+  }
+  return true;
+}
+
+/*
+  Noise of the positions along the normals, in units of rho: the median over (a regular
+  subsample of) the points of the residual standard deviation of an unweighted height quadric
+  fitted within `estimate_radius`. The median ignores the few points whose neighbourhood spans a
+  feature that a quadric does not model.
+*/
+template <typename ConcurrencyTag>
+double estimate_noise(const Point_cloud& cloud, const Smoothing_settings& s)
+{
+  const double rho = cloud.spacing > 0. ? cloud.spacing : 1.;
+  const std::size_t n = cloud.size();
+  const std::size_t stride = (std::max<std::size_t>)(1, n / 4000);  // a median of about 4000 fits
+  const std::size_t m = (n + stride - 1) / stride;
+  std::vector<double> sigma(m, -1.);
+  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, m), [&](std::size_t k) -> bool {
+    thread_local std::vector<std::size_t> idx;
+    const std::size_t i = k * stride;
+    cloud.query->neighborhood(cloud.points[i], s.estimate_radius * rho, 12, idx);
+    Eigen::Matrix<double, 6, 1> a;
+    double rss = 0.;
+    if (fit_height_quadric(cloud.points, cloud.points[i], cloud.normals[i], idx, rho, 0., a, &rss))
+      sigma[k] = std::sqrt(rss / double(idx.size() - 6));
+    return true;
+  });
+  sigma.erase(std::remove(sigma.begin(), sigma.end(), -1.), sigma.end());
+  if (sigma.empty()) return 0.;
+  std::nth_element(sigma.begin(), sigma.begin() + std::ptrdiff_t(sigma.size() / 2), sigma.end());
+  return sigma[sigma.size() / 2];
+}
+
+/*
+  One smoothing pass: every point moves along its normal onto the Gaussian-weighted height quadric
+  of its neighbours within `radius`; estimated normals are replaced by the quadric's normal (on
+  the side of the old one). Rebuilds the kd-tree (the spacing rho is kept).
+*/
+template <typename ConcurrencyTag>
+void smooth_positions(Point_cloud& cloud, const Smoothing_settings& s)
+{
+  const double rho = cloud.spacing > 0. ? cloud.spacing : 1.;
+  const std::size_t n = cloud.size();
+  std::vector<Dpoint> points(cloud.points);
+  std::vector<Dvector> normals(cloud.normals);
+  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
+    thread_local std::vector<std::size_t> idx;
+    const Dpoint& p = cloud.points[i];
+    const Dvector& nz = cloud.normals[i];
+    cloud.query->neighborhood(p, s.radius * rho, 12, idx);
+    Eigen::Matrix<double, 6, 1> a;
+    if (!fit_height_quadric(cloud.points, p, nz, idx, rho, s.width, a, nullptr)) return true;
+    if (!(std::abs(a(5)) < s.radius)) return true;  // a wild fit: keep the point
+    points[i] = p + (a(5) * rho) * nz;
+    if (cloud.normals_estimated) {
+      Dvector ex, ey;
+      frame_of(nz, ex, ey);
+      Dvector m = nz - a(3) * ex - a(4) * ey;
+      const double l = std::sqrt(m.squared_length());
+      if (l > 0. && std::isfinite(l)) normals[i] = m / l;
+    }
+    return true;
+  });
+  std::copy(points.begin(), points.end(), cloud.points.begin());
+  std::copy(normals.begin(), normals.end(), cloud.normals.begin());
+  cloud.query.reset(new Neighbor_query(cloud.points, Coincident_points::ONCE));
+}
+
+/// the positions of a noisy cloud before smoothing, kept for the final lift of its feature points
+struct Raw_positions
+{
+  std::vector<Dpoint> points;
+  std::unique_ptr<Neighbor_query> query;
+};
+
+/// Smooths `cloud` if its estimated noise exceeds `min_noise`, keeping its positions before in `raw`;
+/// returns the estimated noise in rho.
+template <typename ConcurrencyTag>
+double smooth_if_noisy(Point_cloud& cloud, const Smoothing_settings& s, Raw_positions& raw)
+{
+  if (cloud.size() < 12) return 0.;
+  const double noise = estimate_noise<ConcurrencyTag>(cloud, s);
+  if (noise > s.min_noise) {
+    raw.points = cloud.points;
+    raw.query.reset(new Neighbor_query(raw.points, Coincident_points::ONCE));
+    for (unsigned int k = 0; k < s.passes; ++k) smooth_positions<ConcurrencyTag>(cloud, s);
+  }
+  return noise;
+}
+
+/*
+  The feature points of a noisy cloud, put back on its line and on its surface. Measured on a box
+  with 3 rho fillets and 0.1 rho of noise: the points of one edge scatter about 0.25 rho across it,
+  and sit 0.4 rho inside the surface (the smoothing and the 6 rho height fits of the noisy scale
+  both cut the fillet), which split each edge into several overlapping lines. Hence, for each point:
+  1. `passes` times, it moves by the mean offset *across its tangent* of the feature points of its
+     type within `across_radius` times its scale's spacing whose tangent is within 30 degrees of
+     its own: the band collapses to its middle, while the line keeps its length and the lines
+     meeting at a corner do not mix;
+  2. it is lifted along its normal onto the height quadric of the raw positions within
+     `lift_radius` rho (the default radius of a clean cloud, whose height fits keep fillets).
+*/
+struct Settling_settings
+{
+  double across_radius = 1.5;  // in the spacing of the feature point's scale
+  unsigned int passes = 2;
+  double lift_radius = 3.;     // in rho
+  double lift_width = 1.5;     // Gaussian width of the lift's weights, in rho
+};
+
+inline void settle_noisy_features(const Raw_positions& raw, double rho, std::vector<Scaled_feature>& features,
+                                  const Settling_settings& s = Settling_settings())
+{
+  const double min_cos = std::cos(CGAL_PI / 6.);
+  std::vector<Dpoint> positions(features.size());
+  std::vector<std::size_t> idx;
+  for (unsigned int pass = 0; pass < s.passes; ++pass) {
+    for (std::size_t i = 0; i < features.size(); ++i) positions[i] = features[i].epd.position;
+    const Neighbor_query near(positions);
+    for (std::size_t i = 0; i < features.size(); ++i) {
+      Epd_point& e = features[i].epd;
+      const Dvector& t = e.tangent;
+      near.in_radius(positions[i], s.across_radius * features[i].spacing, idx);
+      Dvector sum = CGAL::NULL_VECTOR;
+      std::size_t count = 0;
+      for (std::size_t j : idx) {
+        const Epd_point& f = features[j].epd;
+        if (f.type != e.type || std::abs(f.tangent * t) < min_cos) continue;
+        const Dvector d = positions[j] - positions[i];
+        sum = sum + (d - (d * t) * t);
+        ++count;
+      }
+      if (count > 0) e.position = positions[i] + sum / double(count);
+    }
+  }
+  for (Scaled_feature& f : features) {
+    Epd_point& e = f.epd;
+    raw.query->neighborhood(e.position, s.lift_radius * rho, 12, idx);
+    Eigen::Matrix<double, 6, 1> a;
+    if (fit_height_quadric(raw.points, e.position, e.normal, idx, rho, s.lift_width, a, nullptr) &&
+        std::abs(a(5)) < s.lift_radius)
+      e.position = e.position + (a(5) * rho) * e.normal;
+  }
+}
+
+} // namespace internal
+} // namespace Ridge_valley_3
+} // namespace CGAL
+
+#endif // CGAL_RIDGE_VALLEY_3_INTERNAL_DETECTION_SMOOTHING_H
