@@ -155,7 +155,7 @@ FT no_epd_value()
    - the positions are smoothed before the curvature step (the paper smooths first, its Fig. 13(b)):
      three times, every point moves along its normal onto the height quadric fitted to its
      neighbours within \f$ 3\rho \f$ with Gaussian weights of width \f$ 1.5\rho \f$; estimated normals
-     are replaced by the quadric's; the positions, normals and curvatures of the output and of
+     are replaced by the quadric's; the normals and curvatures of the output and of
      `curvature_map` are those of the smoothed cloud;
    - unless `neighbor_radius` or `gaussian_width` is given, the finest scale grows with the noise
      \f$ \sigma \f$: \f$ h = (1 + 0.6\,t)\rho \f$, MLS radius \f$ 3h \f$, EPD radius
@@ -164,11 +164,17 @@ FT no_epd_value()
      scales are multiplied from these);
    - significance also asks the bending \f$ |a_0| \f$ to be at least 3 standard errors of
      \f$ a_0 \f$ computed with the estimated noise \f$ \sigma \f$ (after smoothing the residuals are
-     correlated and understate it).
+     correlated and understate it);
+   - the feature points are put back on their line and on the surface: each moves by the mean offset,
+     across its tangent, of the feature points of its type within 1.5 spacings whose tangent is
+     within 30 degrees of its own (twice), then along its normal onto the height quadric of the
+     unsmoothed positions within \f$ 3\rho \f$ (wide fits and smoothing both cut into convex
+     features).
    On the package's quality benchmark (Gaussian noise of \f$ 0.2\rho \f$ on four analytic surfaces)
-   this raises F1 from 0.02-0.68 to 0.94-0.98; a noisy cloud costs about 2-4 times a clean one of
-   the same size (the neighbourhoods of the EPD fits hold about 5 times more points), a clean one a
-   few percent more than without the noise estimate.
+   this raises F1 from 0.02-0.68 to 0.93-1.00 (0.88-1.00 over three noise seeds); a noisy cloud costs
+   about 2-4 times a clean one of the same size (the neighbourhoods of the EPD fits hold about 5 times
+   more points), a clean one a few percent more than without the noise estimate. A `neighbor_radius`
+   given on noisy input switches the widening off (see the manual, "Noisy and Irregular Data").
 
    Curvature signs, hence ridge versus valley, refer to the normals: with consistently oriented
    outward normals, ridges are convex and valleys concave. Each neighbour's curvature is expressed

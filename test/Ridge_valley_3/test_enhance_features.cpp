@@ -371,15 +371,16 @@ bool test_box(RV::Enhancement_mode mode, double fillet, double rms_target, doubl
             << " deg (p90 " << m1.normal_p90 << "); largest hole along edges " << m0.gap / rho << " -> " << m1.gap / rho
             << " rho (faces " << m1.face_gap / rho << "); amplitude " << res.mean_amplitude / rho << " rho; "
             << res.enhanced_points << " enhanced, " << res.unknowns << " unknowns, " << timer.time() << " s" << std::endl;
-  // the same goals with noise (default detection radius 3 rho: 12 lines; a radius of 6 rho, which an
-  // earlier version used here, doubled them into 49 parallel, zig-zag pieces and SHARPEN made the edges worse)
+  // the same goals with noise (the detection widens its radius to about 6 rho on this noise and settles
+  // the feature points on the crests: 12 lines; before the settling the widened radius split the edges
+  // into 60 overlapping lines and the nodes stayed 1.3 rho from the edges in SHARPEN mode)
   CHECK(red >= rms_target);
   // the normals near the edges turn to the face normals (from about 30 degrees on the fillets: the
   // fillet normals sweep 0 to 90 degrees); no hole opens: the largest empty ball on the true faces
   // along the edges shrinks (the rounded input leaves the sharp edge itself empty) and, without noise,
   // stays within 1.5 times that of the middle of a face (the sampling itself). With noise the jet
   // normals of the faces themselves are off by a few degrees and the side planes are fitted to noisy
-  // points: the mean error must fall at least threefold instead (measured 4.3x SHARPEN, 5.2x CAD).
+  // points: the mean error must fall at least threefold instead (measured 9.2x SHARPEN, 22x CAD).
   if (noise == 0.) CHECK(m1.normal_p90 <= 5. && m1.gap <= 1.5 * m1.face_gap);
   else CHECK(m1.normal_mean <= m0.normal_mean / 3.);
   CHECK(m1.gap <= m0.gap);

@@ -154,6 +154,28 @@ for line in open(sys.argv[2]):
     check(min(abs(mean_x - math.pi / 2), abs(mean_x - 3 * math.pi / 2)) < 0.1, "line at x = pi/2 or 3pi/2, got %.3f" % mean_x)
 sys.exit(0 if ok else 1)
 EOF
+# a noisy scan without options: the detection widens its radius by itself (the program passes no
+# radius unless --radius is given), and still finds the one ridge and one valley. Noise: Gaussian,
+# 0.2 rho on every coordinate (rho = 0.0774 for this file), fixed seed.
+python3 - "$sine" "$work/noisy.xyz" <<'EOF'
+import random, sys
+random.seed(5)
+with open(sys.argv[2], "w") as f:
+    for l in open(sys.argv[1]):
+        if l.strip(): f.write(" ".join("%.6f" % (float(c) + 0.2 * 0.0774 * random.gauss(0, 1)) for c in l.split()) + "\n")
+EOF
+expect 0 '' lines "$work/noisy.xyz" -o "$work/noisy" --quiet
+python3 - "$work/noisy/noisy_summary.json" "$work/noisy/noisy_lines.polylines.txt" <<'EOF' || failures=$((failures + 1))
+import json, math, sys
+s = json.load(open(sys.argv[1]))
+ok = s["parameters"]["radius_adapts_to_noise"] is True and s["lines"]["ridge_lines"] == 1 and s["lines"]["valley_lines"] == 1
+for line in open(sys.argv[2]):
+    v = list(map(float, line.split())); xs = v[1::3]; mean_x = sum(xs) / len(xs)
+    ok = ok and min(abs(mean_x - math.pi / 2), abs(mean_x - 3 * math.pi / 2)) < 0.1
+if not ok: print("FAIL: noisy sine without options:", s["lines"], s["parameters"])
+sys.exit(0 if ok else 1)
+EOF
+
 # PLY properties of the input survive: a PLY with an extra property keeps it in the outputs
 python3 - "$sine" "$work/extra.ply" <<'EOF'
 import sys

@@ -97,7 +97,8 @@ public:
     return RV::parameters::combine(
       RV::parameters::combine(r.input.parameters(),
                               RV::parameters::average_spacing(r.rho)
-                                .neighbor_radius(radius_)
+                                // 0 unless --radius: the package's default, which detection widens on noisy input
+                                .neighbor_radius(o_.radius.resolve(r.rho))
                                 .gaussian_width(o_.gaussian_width.resolve(r.rho))
                                 .normal_radius(o_.normal_radius.resolve(r.rho))),
       extra);
@@ -133,7 +134,9 @@ public:
     json_.value("epd_threshold", tau);
     json_.value("number_of_scales", o_.scales);
     json_.value("neighbor_screening", o_.screening);
+    json_.value("radius_adapts_to_noise", !o_.radius.set && !o_.gaussian_width.set);
     json_.end();
+    if (!o_.radius.set && !o_.gaussian_width.set) say() << " (up to 7 rho on noisy input)";
     say() << ", tau = " << tau << ", scales = " << (o_.scales == 0 ? std::string("auto") : std::to_string(o_.scales))
           << ", screening " << (o_.screening ? "on" : "off") << "\n";
 
