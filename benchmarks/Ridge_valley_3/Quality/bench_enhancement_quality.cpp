@@ -29,8 +29,8 @@
 //                             [--box-n N] [--fandisk-n N] [--upsample-n N] [--fandisk FILE] [--threads T] [--seed S]
 //                             [--conformal-amplitude A] [--noisy-detection-radius R]
 // --conformal-amplitude: CONFORMAL's enhancement_amplitude in rho (default 1); --noisy-detection-radius:
-// the detection's neighbor_radius in rho on the noisy inputs (default 3, the package's default, used on the
-// clean inputs too; the enhancement test uses 6, the paper's value for noisy data).
+// the detection's neighbor_radius in rho on the noisy inputs (default: not given, so the package chooses:
+// 3 rho on clean input, widened with the estimated noise; 6 is the paper's value for noisy data).
 // --upsample-n N runs edge_aware_upsample_point_set on a separate, smaller instance of the same input (N
 // points; its own rho) when the input is larger than N.
 //
@@ -380,8 +380,8 @@ void run_package(const Input& in, const std::vector<std::string>& methods, doubl
   const bool any = wanted(methods, "conformal") || wanted(methods, "sharpen") || wanted(methods, "cad");
   if (!any) return;
   const double rho = in.rho;
-  // detection radius: the package's default 3 rho, or --noisy-detection-radius on the noisy inputs
-  const double radius = (in.noise > 0. ? noisy_radius : 3.) * rho;
+  // detection radius: the package's default (0: not given), or --noisy-detection-radius on the noisy inputs
+  const double radius = (in.noise > 0. ? noisy_radius : 0.) * rho;
   Point_set ps;
   ps.add_normal_map();
   for (const PN& p : in.points) ps.insert(p.first, p.second);
@@ -524,7 +524,7 @@ int main(int argc, char** argv)
   unsigned int seed = 23;
   int threads = 0;
   double conformal_amplitude = 1.;  // rho
-  double noisy_radius = 3.;         // rho: the package's default, as on the clean inputs
+  double noisy_radius = 0.;         // rho; 0: the package's default, as on the clean inputs
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool more = i + 1 < argc;

@@ -30,13 +30,18 @@ namespace internal {
     1. smooths the positions first (the paper smooths first, its Fig. 13(b)): `passes` times, every
        point moves along its normal onto the Gaussian-weighted height quadric of its neighbours;
     2. widens the finest scale with the noise: h = (1 + 0.6 t) rho, MLS radius 3 h, EPD radius
-       (3 + 4 t) rho, t = noise_scale_factor() in [0, 1] (t = 1 from 0.12 rho of noise: r = 7 rho,
-       h = 1.6 rho; beyond 7 rho the 2 rho fillets of the benchmark's box break);
+       (3 + 4 t) rho, t = noise_scale_factor() in [0, 1] (t = 1 from 0.15 rho of noise: r = 7 rho,
+       h = 1.6 rho; beyond 7 rho the 2 rho fillets of the benchmark's box break). The growth is a
+       compromise measured at 0.1 rho of noise (t = 0.5, r = 5 rho): full from 0.12 rho the sine's
+       broad ridge scores F1 0.97 but the narrow steps of fandisk mix and its SHARPEN restoration falls
+       from -56 % (no noise handling) to -48 %; full from 0.18 rho fandisk gains (-58 %) and the sine
+       falls to 0.73 (0.83 without noise handling); from 0.15 rho: 0.84-0.86 and -55 %;
     3. asks the bending a0 of the EPD height fit to be significant against the estimated noise of
        the raw positions (Epd_settings::min_noise_bending_t): after smoothing the residuals are
        correlated and no longer tell noise bumps from features.
-  Measured on the quality benchmark (README "Detection quality"): noisy F1 0.68 / 0.02 / 0.36 / 0.58
-  -> 0.94 / 0.98 / 0.94 / 0.94 (sine, two_ridges, curved_ridge, box), clean unchanged.
+  Measured on the quality benchmark (README "Detection quality"), with the settling of the feature
+  points below: F1 at 0.2 rho 0.68 / 0.02 / 0.36 / 0.55 -> 0.96 / 0.98 / 0.93 / 1.00 (sine,
+  two_ridges, curved_ridge, box), clean unchanged.
 */
 struct Smoothing_settings
 {
@@ -45,7 +50,7 @@ struct Smoothing_settings
   double width = 1.5;           // Gaussian width of the smoothing weights, in rho
   unsigned int passes = 3;      // smoothing passes when the cloud is noisy
   double min_noise = 0.05;      // estimated noise (in rho) above which the cloud is noisy
-  double full_noise = 0.12;     // estimated noise (in rho) from which the finest scale is widest
+  double full_noise = 0.15;     // estimated noise (in rho) from which the finest scale is widest
 };
 
 /// growth of the finest scale with the estimated `noise` (in rho): 0 up to `min_noise`, 1 from `full_noise`
