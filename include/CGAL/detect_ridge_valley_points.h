@@ -369,6 +369,7 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
       in.mls.width = rho * (1. + 0.6 * t);
       in.mls.radius = 3. * in.mls.width;
       epd_radius = rho * (3. + 4. * t);
+      in.cloud.query->build_grid(epd_radius);  // the queries' radius (the grid serves radii >= half a cell)
     }
   }
   const RVI::Point_cloud& cloud = in.cloud;

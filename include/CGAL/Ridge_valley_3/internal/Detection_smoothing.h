@@ -177,6 +177,7 @@ void smooth_positions(Point_cloud& cloud, const Smoothing_settings& s)
   std::copy(points.begin(), points.end(), cloud.points.begin());
   std::copy(normals.begin(), normals.end(), cloud.normals.begin());
   cloud.query.reset(new Neighbor_query(cloud.points, Coincident_points::ONCE));
+  cloud.query->build_grid(s.radius * rho);
 }
 
 /// the positions of a noisy cloud before smoothing, kept for the final lift of its feature points

@@ -86,6 +86,8 @@ void prepare_input(const PointRange& points, const NamedParameters& np, const ch
   in.mls.radius = user_radius > 0. ? user_radius : 3. * rho;
   in.mls.width = user_width > 0. ? user_width : in.mls.radius / 3.;
   in.normal_radius = user_normal_radius > 0. ? user_normal_radius : in.mls.radius;
+  // the grid of the radius queries is built for 3 rho; a radius given far from it gets its own
+  if (user_radius > 0. && std::abs(user_radius - 3. * rho) > 0.5 * rho) in.cloud.query->build_grid(user_radius);
 
   bool has_normals = false;
   if constexpr (NP_helper::has_normal_map()) {

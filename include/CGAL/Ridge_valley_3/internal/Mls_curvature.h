@@ -53,19 +53,26 @@ inline Point_curvature mls_curvature_at(const Point_cloud& cloud, std::size_t i,
   const double span = cloud.query->neighborhood(p, s.radius, s.min_neighbors, idx);
   // a neighbourhood widened for sparse data widens the Gaussian with it
   const double h = (std::max)(s.width, span * s.width / s.radius);
-  nb.clear();
-  for (std::size_t j : idx) {
-    const Dvector d = (cloud.points[j] - p) / h;
+  // filled in place (no push_back), the extent on the way
+  const std::size_t m = idx.size();
+  nb.q.resize(3 * m);
+  nb.n.resize(3 * m);
+  double extent = 0.;
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t j = idx[k];
+    const Dpoint& pj = cloud.points[j];
     const Dvector& nj = cloud.normals[j];
     const double sign = (nj * np) < 0. ? -1. : 1.;  // tolerate unoriented neighbours
-    const double q[3] = {d.x(), d.y(), d.z()};
-    const double n[3] = {sign * nj.x(), sign * nj.y(), sign * nj.z()};
-    nb.add(q, n);
+    double* q = &nb.q[3 * k];
+    double* n = &nb.n[3 * k];
+    for (int c = 0; c < 3; ++c) {
+      q[c] = (pj[c] - p[c]) / h;
+      n[c] = sign * nj[c];
+      extent = (std::max)(extent, std::abs(q[c]));
+    }
   }
   if (nb.size() < 3) { out.status = Fit_status::TOO_FEW_NEIGHBORS; return out; }
   if (!cloud.normal_unknown.empty() && cloud.normal_unknown[i]) { out.status = Fit_status::DEGENERATE; return out; }
-  double extent = 0.;
-  for (double c : nb.q) extent = (std::max)(extent, std::abs(c));
   if (!(extent > 1e-9)) { out.status = Fit_status::DEGENERATE; return out; }  // all points coincide
   const double origin[3] = {0., 0., 0.};
   const double reference[3] = {np.x(), np.y(), np.z()};

@@ -19,12 +19,12 @@ struct Local_neighborhood
 {
   std::vector<double> q;  // 3 per point
   std::vector<double> n;  // 3 per point
+  std::vector<double> weight, moment_weight;  // scratch of evaluate_mls_function(): theta_i, 3 weights per point
   std::size_t size() const { return q.size() / 3; }
   void clear() { q.clear(); n.clear(); }
   void add(const double* position, const double* normal)
   {
-    q.insert(q.end(), position, position + 3);
-    n.insert(n.end(), normal, normal + 3);
+    for (int c = 0; c < 3; ++c) { q.push_back(position[c]); n.push_back(normal[c]); }
   }
 };
 
@@ -45,6 +45,39 @@ inline Jet gaussian_weight(const double* r)
 }
 
 /*
+  Weighted moments sum_i u_i, sum_i u_i r_i, sum_i u_i r_i r_i^T (Jet's Hessian order) of the
+  r_i = x - q_i, for the weights u_i = u[3 i + t]. One weight at a time: the 10 sums stay in
+  registers (all 30 of three weights at once spill to memory and were twice as slow).
+*/
+inline void weighted_moments(const std::vector<double>& q, const double* x, const std::vector<double>& u,
+                             int t, double& m0, double* m1, double* m2)
+{
+  // scalar sums written out: GCC -O2 does not unroll small loops over local arrays, which then
+  // live in memory
+  double s0 = 0., sx = 0., sy = 0., sz = 0., sxx = 0., syy = 0., szz = 0., sxy = 0., sxz = 0., syz = 0.;
+  const std::size_t count = q.size() / 3;
+  const double* qi = q.data();
+  const double* ui = u.data() + t;
+  for (std::size_t i = 0; i < count; ++i, qi += 3, ui += 3) {
+    const double rx = x[0] - qi[0], ry = x[1] - qi[1], rz = x[2] - qi[2];
+    const double w = *ui;
+    s0 += w;
+    sx += w * rx;
+    sy += w * ry;
+    sz += w * rz;
+    sxx += w * (rx * rx);
+    syy += w * (ry * ry);
+    szz += w * (rz * rz);
+    sxy += w * (rx * ry);
+    sxz += w * (rx * rz);
+    syz += w * (ry * rz);
+  }
+  m0 = s0;
+  m1[0] = sx; m1[1] = sy; m1[2] = sz;
+  m2[0] = sxx; m2[1] = syy; m2[2] = szz; m2[3] = sxy; m2[4] = sxz; m2[5] = syz;
+}
+
+/*
   The implicit MLS function of equation (1) (Amenta-Kil extremal surface, as used by Yang & Qian):
     n(x) = sum_i theta_i(x) n_i / |sum_i theta_i(x) n_i|
     e(y, n) = sum_i ((y - q_i).n)^2 theta(|y - q_i|)
@@ -52,14 +85,29 @@ inline Jet gaussian_weight(const double* r)
   evaluated with its exact gradient and Hessian at `x` (local units). Returns false when the
   weighted normals cancel out (no defined normal field).
 */
-inline bool evaluate_mls_function(const Local_neighborhood& nb, const double* x, Jet& g)
+inline bool evaluate_mls_function(Local_neighborhood& nb, const double* x, Jet& g)
 {
+  // The jets theta_i = exp(-|r|^2) (r = x - q_i) have d = -2 theta r and h = theta (4 r r^T - 2 I):
+  // both sums are written with theta_i factored out, which needs one exp per point and no jet
+  // products in the loops (the jet algebra of gaussian_weight(), compose() and operator*()
+  // expanded by hand; same value up to rounding).
   const std::size_t count = nb.size();
-  Jet m[3];
+  nb.weight.resize(count);
+  nb.moment_weight.resize(3 * count);
+  // m_c = sum_i theta_i n_ic: S0 = sum theta n, S1 = sum theta n r^T, S2 = sum theta n (r r^T)
   for (std::size_t i = 0; i < count; ++i) {
     const double r[3] = {x[0] - nb.q[3 * i], x[1] - nb.q[3 * i + 1], x[2] - nb.q[3 * i + 2]};
-    const Jet theta = gaussian_weight(r);
-    for (int c = 0; c < 3; ++c) m[c].add_scaled(theta, nb.n[3 * i + c]);
+    const double w = std::exp(-(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]));
+    nb.weight[i] = w;
+    for (int c = 0; c < 3; ++c) nb.moment_weight[3 * i + c] = w * nb.n[3 * i + c];
+  }
+  double S0[3], S1[3][3], S2[3][6];
+  for (int c = 0; c < 3; ++c) weighted_moments(nb.q, x, nb.moment_weight, c, S0[c], S1[c], S2[c]);
+  Jet m[3];
+  for (int c = 0; c < 3; ++c) {
+    m[c].v = S0[c];
+    for (int b = 0; b < 3; ++b) m[c].d[b] = -2. * S1[c][b];
+    for (int k = 0; k < 6; ++k) m[c].h[k] = 4. * S2[c][k] - (k < 3 ? 2. * S0[c] : 0.);
   }
   const Jet mm = m[0] * m[0] + m[1] * m[1] + m[2] * m[2];
   if (!(mm.v > 1e-24)) return false;
@@ -70,17 +118,64 @@ inline bool evaluate_mls_function(const Local_neighborhood& nb, const double* x,
   // d2(r.n)/dx_a dx_b = dn_a/dx_b + dn_b/dx_a + sum_c r_c d2n_c/dx_a dx_b: first two terms once
   const double jsym[6] = {2. * n[0].d[0], 2. * n[1].d[1], 2. * n[2].d[2],
                           n[0].d[1] + n[1].d[0], n[0].d[2] + n[2].d[0], n[1].d[2] + n[2].d[1]};
-  g = Jet();
+  /*
+    g = sum_i theta_i phi(a_i), phi(a) = 2a - 2a^3, as the jet product theta_i * phi(a_i):
+      v = sum theta phi
+      d = sum theta (phi' a_d - 2 phi r)
+      h = sum theta (phi (4 r r^T - 2 I) + phi' a_h + phi'' a_d a_d^T - 2 phi' (r a_d^T + a_d r^T))
+    with a_d = N + J r (N_b = n_b, J_bc = dn_c/dx_b) and a_h = jsym + sum_c r_c H_c (H_c = d2n_c)
+    linear in r, every sum is a combination of the moments sum u, sum u r, sum u r r^T for the
+    weights u = theta phi, theta phi', theta phi'': the loop accumulates 30 moments per point (a
+    third of the flops of the term-by-term expansion); the combination follows it.
+  */
   for (std::size_t i = 0; i < count; ++i) {
     const double r[3] = {x[0] - nb.q[3 * i], x[1] - nb.q[3 * i + 1], x[2] - nb.q[3 * i + 2]};
-    Jet a;
-    a.v = r[0] * n[0].v + r[1] * n[1].v + r[2] * n[2].v;
-    for (int b = 0; b < 3; ++b)
-      a.d[b] = n[b].v + r[0] * n[0].d[b] + r[1] * n[1].d[b] + r[2] * n[2].d[b];
-    for (int k = 0; k < 6; ++k)
-      a.h[k] = jsym[k] + r[0] * n[0].h[k] + r[1] * n[1].h[k] + r[2] * n[2].h[k];
-    const Jet phi = compose(a, 2. * a.v - 2. * a.v * a.v * a.v, 2. - 6. * a.v * a.v, -12. * a.v);
-    g += gaussian_weight(r) * phi;
+    const double av = r[0] * n[0].v + r[1] * n[1].v + r[2] * n[2].v;
+    const double w = nb.weight[i];
+    double* u = &nb.moment_weight[3 * i];
+    u[0] = w * (2. * av - 2. * av * av * av);
+    u[1] = w * (2. - 6. * av * av);
+    u[2] = w * (-12. * av);
+  }
+  double M0[3], M1[3][3], M2[3][6];  // [u][...], r r^T in Jet's Hessian order
+  for (int t = 0; t < 3; ++t) weighted_moments(nb.q, x, nb.moment_weight, t, M0[t], M1[t], M2[t]);
+  static const int sym[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};
+  static const int ia[6] = {0, 1, 2, 0, 0, 1}, ib[6] = {0, 1, 2, 1, 2, 2};
+  double N[3], J[3][3];
+  for (int b = 0; b < 3; ++b) {
+    N[b] = n[b].v;
+    for (int c = 0; c < 3; ++c) J[b][c] = n[c].d[b];
+  }
+  double JM1[3], JM2[3];                // J (sum phi' theta r), J (sum phi'' theta r)
+  double MJ[3][3], JMJ[3][3];           // (sum phi' theta r r^T) J^T, J (sum phi'' theta r r^T) J^T
+  for (int p = 0; p < 3; ++p) {
+    JM1[p] = JM2[p] = 0.;
+    for (int c = 0; c < 3; ++c) { JM1[p] += J[p][c] * M1[1][c]; JM2[p] += J[p][c] * M1[2][c]; }
+  }
+  double M2J[3][3];                     // (sum phi'' theta r r^T) J^T
+  for (int p = 0; p < 3; ++p)
+    for (int q = 0; q < 3; ++q) {
+      MJ[p][q] = M2J[p][q] = 0.;
+      for (int c = 0; c < 3; ++c) {
+        MJ[p][q] += M2[1][sym[p][c]] * J[q][c];
+        M2J[p][q] += M2[2][sym[p][c]] * J[q][c];
+      }
+    }
+  for (int p = 0; p < 3; ++p)
+    for (int q = 0; q < 3; ++q) {
+      JMJ[p][q] = 0.;
+      for (int c = 0; c < 3; ++c) JMJ[p][q] += J[p][c] * M2J[c][q];
+    }
+  g = Jet();
+  g.v = M0[0];
+  for (int b = 0; b < 3; ++b) g.d[b] = N[b] * M0[1] + JM1[b] - 2. * M1[0][b];
+  for (int k = 0; k < 6; ++k) {
+    const int p = ia[k], q = ib[k];
+    double ah = jsym[k] * M0[1];
+    for (int c = 0; c < 3; ++c) ah += n[c].h[k] * M1[1][c];
+    const double adad = N[p] * N[q] * M0[2] + N[p] * JM2[q] + JM2[p] * N[q] + JMJ[p][q];
+    const double rad = M1[1][p] * N[q] + MJ[p][q] + M1[1][q] * N[p] + MJ[q][p];
+    g.h[k] = 4. * M2[0][k] - (k < 3 ? 2. * M0[0] : 0.) + ah + adad - 2. * rad;
   }
   return true;
 }

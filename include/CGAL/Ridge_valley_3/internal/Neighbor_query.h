@@ -15,7 +15,9 @@
 #include <boost/iterator/counting_iterator.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -65,6 +67,84 @@ class Neighbor_query
   const bool m_grouped;
   Index_to_point_map m_map;
   Tree m_tree;
+
+  /*
+    Optional uniform grid for the fixed-radius queries (build_grid()): on surface samples, visiting
+    the cells around q is about twice as fast as descending the kd-tree. Cells of side m_cell are
+    grouped in columns along z; a column (kx, ky) is found by hashing, its cells are sorted by kz,
+    and the keyed points are stored in cell order (coordinates copied, 3 per point), so the points
+    of the consecutive cells of one column are one contiguous run.
+  */
+  double m_cell = 0.;                           // 0: no grid
+  double m_lo[3] = {0., 0., 0.};                // grid origin
+  std::int64_t m_dim[3] = {0, 0, 0};            // cells per axis
+  std::vector<std::uint64_t> m_slot_column;     // hash table: kx * m_dim[1] + ky + 1 (0: empty)
+  std::vector<std::uint32_t> m_slot_index;      // column number of the slot
+  std::vector<std::uint32_t> m_column_first;    // cells of column c: [m_column_first[c], m_column_first[c + 1])
+  std::vector<std::int64_t> m_cell_kz;          // kz of each cell
+  std::vector<std::size_t> m_cell_first;        // points of cell j: [m_cell_first[j], m_cell_first[j + 1])
+  std::vector<double> m_grid_xyz;               // coordinates in cell order, 3 per point
+  std::vector<std::size_t> m_grid_key;          // tree key (index into keyed_points()) in cell order
+
+  static std::uint64_t hash_slot(std::uint64_t column, std::size_t mask)
+  {
+    return std::size_t((column * 0x9E3779B97F4A7C15ull) >> 20) & mask;
+  }
+
+  std::int64_t cell_of(double x, int axis) const
+  {
+    return std::int64_t(std::floor((x - m_lo[axis]) / m_cell));
+  }
+
+  /// the keys of the points strictly within `radius` of `q`, from the grid (appended to `keys`)
+  void grid_search(const Dpoint& q, double radius, std::vector<std::size_t>& keys) const
+  {
+    std::int64_t k0[3], k1[3];
+    for (int a = 0; a < 3; ++a) {
+      k0[a] = (std::max<std::int64_t>)(0, cell_of(q[a] - radius, a));
+      k1[a] = (std::min<std::int64_t>)(m_dim[a] - 1, cell_of(q[a] + radius, a));
+      if (k0[a] > k1[a]) return;
+    }
+    const double r2 = radius * radius;
+    const double qx = q.x(), qy = q.y(), qz = q.z();
+    const std::size_t mask = m_slot_column.size() - 1;
+    for (std::int64_t kx = k0[0]; kx <= k1[0]; ++kx)
+      for (std::int64_t ky = k0[1]; ky <= k1[1]; ++ky) {
+        const std::uint64_t column = std::uint64_t(kx * m_dim[1] + ky) + 1;
+        std::size_t slot = hash_slot(column, mask);
+        while (m_slot_column[slot] != 0 && m_slot_column[slot] != column) slot = (slot + 1) & mask;
+        if (m_slot_column[slot] == 0) continue;
+        const std::uint32_t c = m_slot_index[slot];
+        const auto begin = m_cell_kz.begin() + m_column_first[c], end = m_cell_kz.begin() + m_column_first[c + 1];
+        const auto first = std::lower_bound(begin, end, k0[2]);
+        const auto last = std::upper_bound(first, end, k1[2]);
+        if (first == last) continue;
+        const std::size_t p0 = m_cell_first[std::size_t(first - m_cell_kz.begin())];
+        const std::size_t p1 = m_cell_first[std::size_t(last - m_cell_kz.begin())];
+        // branch-free: every key is written, and kept when its point is inside (about half are)
+        std::size_t count = keys.size();
+        keys.resize(count + (p1 - p0));
+        std::size_t* out = keys.data();
+        const double* xyz = m_grid_xyz.data();
+        const std::size_t* key = m_grid_key.data();
+        for (std::size_t p = p0; p < p1; ++p) {
+          // as CGAL::Fuzzy_sphere: strictly inside, squares summed in x, y, z order
+          const double dx = qx - xyz[3 * p], dy = qy - xyz[3 * p + 1], dz = qz - xyz[3 * p + 2];
+          out[count] = key[p];
+          count += (dx * dx + dy * dy + dz * dz < r2) ? 1 : 0;
+        }
+        keys.resize(count);
+      }
+  }
+
+  /// tree keys of the points within `radius` of `q`, in `keys` (cleared first)
+  void search_in_radius(const Dpoint& q, double radius, std::vector<std::size_t>& keys) const
+  {
+    keys.clear();
+    // cells much larger than the radius would test many far points: the kd-tree then
+    if (m_cell > 0. && radius >= 0.5 * m_cell) grid_search(q, radius, keys);
+    else m_tree.search(std::back_inserter(keys), Sphere(q, radius, 0., m_tree.traits()));
+  }
 
   /// fills the groups when two points coincide; returns whether it did
   bool group_coincident_points()
@@ -140,7 +220,7 @@ public:
   void k_nearest(const Dpoint& q, std::size_t k, std::vector<std::size_t>& out) const
   {
     if (!m_grouped) { search_k_nearest(q, k, out); return; }
-    std::vector<std::size_t> keys;  // k positions hold at least k points, in order of distance
+    thread_local std::vector<std::size_t> keys;  // k positions hold at least k points, in order of distance; reused: no allocation per query
     search_k_nearest(q, k, keys);
     to_points(keys, out, k);
   }
@@ -148,11 +228,70 @@ public:
   /// indices of the points within `radius` of `q` (with Coincident_points::ONCE, one per position)
   void in_radius(const Dpoint& q, double radius, std::vector<std::size_t>& out) const
   {
-    out.clear();
-    if (!m_grouped) { m_tree.search(std::back_inserter(out), Sphere(q, radius, 0., m_tree.traits())); return; }
-    std::vector<std::size_t> keys;
-    m_tree.search(std::back_inserter(keys), Sphere(q, radius, 0., m_tree.traits()));
+    if (!m_grouped) { search_in_radius(q, radius, out); return; }
+    thread_local std::vector<std::size_t> keys;  // reused: no allocation per query
+    search_in_radius(q, radius, keys);
     to_points(keys, out);
+  }
+
+  /*
+    Builds the grid of cell side `cell` that serves in_radius() for radii of at least cell / 2 (the
+    kd-tree serves the others and the nearest-neighbour queries). Best with the radius of the
+    queries as the cell. Not built (the kd-tree serves all) for a non-positive or non-finite cell,
+    or when the grid would have too many cells per axis (far outliers). Not thread-safe: call
+    before any query.
+  */
+  void build_grid(double cell)
+  {
+    m_cell = 0.;
+    const std::vector<Dpoint>& pts = keyed_points();
+    if (!(cell > 0.) || !std::isfinite(cell) || pts.empty() || pts.size() >= (std::size_t(1) << 32)) return;
+    double hi[3];
+    for (int a = 0; a < 3; ++a) { m_lo[a] = pts[0][a]; hi[a] = pts[0][a]; }
+    for (const Dpoint& p : pts)
+      for (int a = 0; a < 3; ++a) { m_lo[a] = (std::min)(m_lo[a], p[a]); hi[a] = (std::max)(hi[a], p[a]); }
+    for (int a = 0; a < 3; ++a) {
+      const double extent = (hi[a] - m_lo[a]) / cell;
+      if (!(extent < 1e9)) return;
+      m_dim[a] = std::int64_t(extent) + 1;
+    }
+    m_cell = cell;
+    // points sorted by (column, kz, index)
+    struct Item { std::uint64_t column; std::int64_t kz; std::size_t key; };
+    std::vector<Item> items(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const std::int64_t kx = (std::min)(m_dim[0] - 1, cell_of(pts[i].x(), 0));
+      const std::int64_t ky = (std::min)(m_dim[1] - 1, cell_of(pts[i].y(), 1));
+      const std::int64_t kz = (std::min)(m_dim[2] - 1, cell_of(pts[i].z(), 2));
+      items[i] = Item{std::uint64_t(kx * m_dim[1] + ky) + 1, kz, i};
+    }
+    std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
+      return a.column < b.column || (a.column == b.column && (a.kz < b.kz || (a.kz == b.kz && a.key < b.key)));
+    });
+    m_grid_xyz.resize(3 * items.size());
+    m_grid_key.resize(items.size());
+    m_column_first.clear(); m_cell_kz.clear(); m_cell_first.clear();
+    std::vector<std::uint64_t> columns;
+    for (std::size_t p = 0; p < items.size(); ++p) {
+      const Item& it = items[p];
+      for (int a = 0; a < 3; ++a) m_grid_xyz[3 * p + std::size_t(a)] = pts[it.key][a];
+      m_grid_key[p] = it.key;
+      const bool new_column = p == 0 || it.column != items[p - 1].column;
+      if (new_column) { columns.push_back(it.column); m_column_first.push_back(std::uint32_t(m_cell_kz.size())); }
+      if (new_column || it.kz != items[p - 1].kz) { m_cell_kz.push_back(it.kz); m_cell_first.push_back(p); }
+    }
+    m_column_first.push_back(std::uint32_t(m_cell_kz.size()));
+    m_cell_first.push_back(items.size());
+    std::size_t slots = 16;
+    while (slots < 2 * columns.size()) slots *= 2;
+    m_slot_column.assign(slots, 0);
+    m_slot_index.assign(slots, 0);
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      std::size_t slot = hash_slot(columns[c], slots - 1);
+      while (m_slot_column[slot] != 0) slot = (slot + 1) & (slots - 1);
+      m_slot_column[slot] = columns[c];
+      m_slot_index[slot] = std::uint32_t(c);
+    }
   }
 
   /*

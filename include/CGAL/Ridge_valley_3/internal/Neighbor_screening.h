@@ -20,6 +20,8 @@ struct Screening_buffers
   std::vector<std::size_t> candidates;  // sorted global indices that passed the sign test
   std::vector<char> reached;            // parallel to `candidates`
   std::vector<std::size_t> queue;       // positions in `candidates`
+  std::vector<std::size_t> unreached;   // positions in `candidates` not reached yet
+  std::vector<double> xyz;              // coordinates of the candidates, 3 per candidate
 };
 
 /*
@@ -47,23 +49,44 @@ void screen_neighbors(const Point_cloud& cloud, std::size_t i, const SignedCurva
   std::sort(buf.candidates.begin(), buf.candidates.end());
   buf.candidates.erase(std::unique(buf.candidates.begin(), buf.candidates.end()), buf.candidates.end());
 
-  buf.reached.assign(buf.candidates.size(), 0);
-  buf.queue.clear();
+  const std::size_t m = buf.candidates.size();
+  buf.xyz.resize(3 * m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const Dpoint& q = cloud.points[buf.candidates[k]];
+    for (int c = 0; c < 3; ++c) buf.xyz[3 * k + std::size_t(c)] = q[c];
+  }
   const std::size_t start =
     std::size_t(std::lower_bound(buf.candidates.begin(), buf.candidates.end(), i) - buf.candidates.begin());
-  buf.reached[start] = 1;
-  buf.queue.push_back(start);
   // links between candidates only: every candidate lies within r of i, so comparing the pairs of
-  // the (few dozen) candidates is cheaper than one kd-tree query per reached point
+  // the (few dozen) candidates is cheaper than one kd-tree query per reached point. The reached set
+  // is the connected component of i whatever the visiting order, so a reached candidate leaves the
+  // `unreached` list (swap with the last) and later scans are shorter. Raw pointers and local
+  // counters: stores through a char flag array would make the compiler reload every buffer.
+  buf.queue.resize(m);
+  buf.unreached.resize(m);
+  std::size_t* queue = buf.queue.data();
+  std::size_t* unreached = buf.unreached.data();
+  const double* xyz = buf.xyz.data();
+  std::size_t queued = 0, left = 0;
+  queue[queued++] = start;
+  for (std::size_t k = 0; k < m; ++k)
+    if (k != start) unreached[left++] = k;
   const double link2 = link_length * link_length;
-  for (std::size_t head = 0; head < buf.queue.size(); ++head) {
-    const Dpoint& g = cloud.points[buf.candidates[buf.queue[head]]];
-    for (std::size_t k = 0; k < buf.candidates.size(); ++k)
-      if (!buf.reached[k] && CGAL::squared_distance(g, cloud.points[buf.candidates[k]]) < link2) {
-        buf.reached[k] = 1;
-        buf.queue.push_back(k);
+  for (std::size_t head = 0; head < queued && left > 0; ++head) {
+    const double gx = xyz[3 * queue[head]], gy = xyz[3 * queue[head] + 1], gz = xyz[3 * queue[head] + 2];
+    for (std::size_t u = 0; u < left;) {
+      const double* o = xyz + 3 * unreached[u];
+      const double dx = gx - o[0], dy = gy - o[1], dz = gz - o[2];
+      if (dx * dx + dy * dy + dz * dz < link2) {
+        queue[queued++] = unreached[u];
+        unreached[u] = unreached[--left];
+      } else {
+        ++u;
       }
+    }
   }
+  buf.reached.assign(m, 0);
+  for (std::size_t k = 0; k < queued; ++k) buf.reached[queue[k]] = 1;
   neighbors.clear();
   for (std::size_t k = 0; k < buf.candidates.size(); ++k)
     if (buf.reached[k]) neighbors.push_back(buf.candidates[k]);

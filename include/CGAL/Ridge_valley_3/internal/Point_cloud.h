@@ -16,6 +16,7 @@
 #include <CGAL/number_utils.h>
 
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -64,6 +65,9 @@ template <typename PointRange, typename PointMap>
 void copy_points(const PointRange& range, PointMap point_map, Point_cloud& cloud, const char* caller)
 {
   cloud.points.clear();
+  using std::begin;
+  using std::end;
+  cloud.points.reserve(std::size_t(std::distance(begin(range), end(range))));
   for (const auto& item : range)
     cloud.points.push_back(to_double_point(get(point_map, item)));
   if (cloud.points.empty())
@@ -87,6 +91,7 @@ template <typename PointRange, typename NormalMap>
 void copy_normals(const PointRange& range, NormalMap normal_map, Point_cloud& cloud, const char* caller)
 {
   cloud.normals.clear();
+  cloud.normals.reserve(cloud.points.size());
   for (const auto& item : range) {
     const Dvector n = to_double_vector(get(normal_map, item));
     const double l = std::sqrt(n.squared_length());
@@ -103,7 +108,8 @@ template <typename ConcurrencyTag>
 void build_search_structure(Point_cloud& cloud, double user_spacing)
 {
   cloud.query.reset(new Neighbor_query(cloud.points, Coincident_points::ONCE));
-  if (user_spacing > 0.) { cloud.spacing = user_spacing; return; }
+  // grid cells of the default neighbourhood radius 3 rho (the radius of the fits)
+  if (user_spacing > 0.) { cloud.spacing = user_spacing; cloud.query->build_grid(3. * cloud.spacing); return; }
   const std::vector<Dpoint>& distinct = cloud.query->distinct_points();
   const std::size_t k = (std::min<std::size_t>)(6, distinct.size() - 1);
   std::vector<double> mean_distance(distinct.size(), 0.);
@@ -121,6 +127,7 @@ void build_search_structure(Point_cloud& cloud, double user_spacing)
   double total = 0.;
   for (double d : mean_distance) total += d;
   cloud.spacing = total / double(distinct.size());
+  cloud.query->build_grid(3. * cloud.spacing);
 }
 
 /// `false` when the points are too few, coincide or are collinear: no surface (and no jet) through them
