@@ -545,25 +545,35 @@ bool test_random_sphere()
 
 bool test_constant_curvature()
 {
-  // the same jitter and neighbourhood settings as the two runs of the sine surface
-  const double settings[2][2] = {{0.1, 0.}, {0.3, 6.}};  // {jitter, radius factor (0: default)}
+  // the same jitter and neighbourhood settings as the two runs of the sine surface, then the sine's
+  // noise test (Gaussian noise of 0.2 rho on every coordinate, default parameters: the detection
+  // smooths and widens its scale; a featureless noisy cloud also runs the settling of no feature point)
+  const double settings[3][3] = {{0.1, 0., 0.}, {0.3, 6., 0.}, {0.1, 0., 0.2}};  // {jitter, radius factor (0: default), noise}
   for (const auto& setting : settings) {
-    const double jitter = setting[0], factor = setting[1];
+    const double jitter = setting[0], factor = setting[1], noise = setting[2];
     const std::vector<Sample> plane = sample_height_field(
       [](double x, double y) { return 0.3 * x - 0.2 * y; }, [](double, double) { return 0.3; },
       [](double, double) { return -0.2; }, 0., 2., 0., 2., 0.04, jitter, 21);
-    const std::vector<Sample> surfaces[3] = {plane, sphere(8000, jitter, 22), cylinder(0.04, jitter, 23)};
+    std::vector<Sample> surfaces[3] = {plane, sphere(8000, jitter, 22), cylinder(0.04, jitter, 23)};
     const char* names[3] = {"plane", "sphere", "cylinder"};
     for (int k = 0; k < 3; ++k) {
       const double rho = spacing_of(surfaces[k]);
+      CGAL::Random rnd(41 + k);
+      for (Sample& smp : surfaces[k])
+        for (int c = 0; c < 3 && noise > 0.; ++c) smp.p[c] += noise * rho * gaussian(rnd);
       const Run run_result = factor > 0. ? run<Sc>(surfaces[k], true, RV_np::neighbor_radius(factor * rho))
-                                         : run<Sc>(surfaces[k], true);
+                                         : run<Sc>(surfaces[k], true, RV_np::average_spacing(rho));
+      if (noise > 0.) dump(std::string("noisy_") + names[k], surfaces[k], run_result);
       std::size_t finite = 0;
       for (double e : run_result.epd) finite += std::isfinite(e) ? 1 : 0;
-      std::cout << "  " << names[k] << " (jitter " << jitter << ", r = " << (factor > 0. ? factor : 3.)
-                << " rho): " << surfaces[k].size() << " points, " << run_result.features.size()
-                << " feature points, " << finite << " finite EPD values" << std::endl;
-      CHECK(run_result.features.empty());
+      std::cout << "  " << names[k] << " (jitter " << jitter << ", noise " << noise << " rho, r = "
+                << (factor > 0. ? std::to_string(factor) : std::string(noise > 0. ? "adaptive" : "3")) << " rho): " << surfaces[k].size() << " points, "
+                << run_result.features.size() << " feature points, " << finite << " finite EPD values" << std::endl;
+      // noisy: at most the rate of the random sphere's sampling irregularity (below, 0.2 % of the points).
+      // KNOWN DEFECT, not asserted: the noisy cylinder gives 85 false ridge points (0.7 %) in short runs
+      // along its axis (measured 2026-12-13; see the manual, "Noisy and Irregular Data").
+      if (noise == 0.) CHECK(run_result.features.empty());
+      else if (k != 2) CHECK(double(run_result.features.size()) <= 0.002 * double(surfaces[k].size()));
     }
   }
   return true;

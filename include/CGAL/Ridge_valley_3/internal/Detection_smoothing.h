@@ -225,6 +225,7 @@ struct Settling_settings
 inline void settle_noisy_features(const Raw_positions& raw, double rho, std::vector<Scaled_feature>& features,
                                   const Settling_settings& s = Settling_settings())
 {
+  if (features.empty()) return;  // (a kd-tree over no point is not defined: fuzz_pipeline found it)
   const double min_cos = std::cos(CGAL_PI / 6.);
   std::vector<Dpoint> positions(features.size());
   std::vector<std::size_t> idx;

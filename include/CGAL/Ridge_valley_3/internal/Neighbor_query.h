@@ -91,9 +91,14 @@ class Neighbor_query
     return std::size_t((column * 0x9E3779B97F4A7C15ull) >> 20) & mask;
   }
 
+  /// the cell index of coordinate x along `axis`, clamped to [-1, m_dim] (NaN: -1) before the
+  /// conversion, which would be undefined for values beyond the range of std::int64_t
   std::int64_t cell_of(double x, int axis) const
   {
-    return std::int64_t(std::floor((x - m_lo[axis]) / m_cell));
+    const double c = std::floor((x - m_lo[axis]) / m_cell);
+    if (!(c > -1.)) return -1;
+    if (c > double(m_dim[axis])) return m_dim[axis];
+    return std::int64_t(c);
   }
 
   /// the keys of the points strictly within `radius` of `q`, from the grid (appended to `keys`)
