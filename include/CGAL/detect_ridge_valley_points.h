@@ -162,7 +162,8 @@ FT no_epd_value()
      \f$ r = (3 + 4\,t)\rho \f$, with \f$ t = \min(1, (\sigma - \sigma_0) / 0.07\rho) \f$ (so
      \f$ r = 7\rho \f$ and \f$ h = 1.6\rho \f$ from \f$ 0.12\rho \f$ of noise on; the coarser
      scales are multiplied from these);
-   - significance also asks the bending \f$ |a_0| \f$ to be at least 3 standard errors of
+   - the contrast rule asks \f$ |c| \f$ to drop by 25 % across \f$ r \f$ (10 % on clean input), and
+     significance also asks the bending \f$ |a_0| \f$ to be at least 3 standard errors of
      \f$ a_0 \f$ computed with the estimated noise \f$ \sigma \f$ (after smoothing the residuals are
      correlated and understate it);
    - the feature points are put back on their line and on the surface: each moves by the mean offset,
@@ -393,7 +394,13 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   settings.threshold = threshold > 0. ? threshold : settings.spacing;
   settings.link_length = 2. * settings.spacing;
   settings.screening = screening;
-  if (noisy) settings.noise = noise * settings.spacing;
+  if (noisy) {
+    settings.noise = noise * settings.spacing;
+    // the smoothed noise leaves curvature bumps of 10-20 % on surfaces of constant curvature: a noisy
+    // cylinder gave 85 false ridge points at the clean 0.1, 27 at 0.25 (all near its open ends), with
+    // the F1 of the quality benchmark's noisy surfaces unchanged to 0.002
+    settings.min_contrast = 0.25;
+  }
 
   progress.start_stage(n, 0.3 * (1. - coarse_share), 0.7 * (1. - coarse_share));
   std::vector<RVI::Epd_point> result(n);

@@ -570,8 +570,9 @@ bool test_constant_curvature()
                 << (factor > 0. ? std::to_string(factor) : std::string(noise > 0. ? "adaptive" : "3")) << " rho): " << surfaces[k].size() << " points, "
                 << run_result.features.size() << " feature points, " << finite << " finite EPD values" << std::endl;
       // noisy: at most the rate of the random sphere's sampling irregularity (below, 0.2 % of the points).
-      // KNOWN DEFECT, not asserted: the noisy cylinder gives 85 false ridge points (0.7 %) in short runs
-      // along its axis (measured 2026-12-13; see the manual, "Noisy and Irregular Data").
+      // KNOWN DEFECT, not asserted: the noisy cylinder gives 27 false ridge points (0.23 %), all 4-7 rho
+      // from its open ends, where the widened fits reach the border (measured 2026-12-13; 85 before the
+      // noisy contrast rule; see the manual, "Noisy and Irregular Data").
       if (noise == 0.) CHECK(run_result.features.empty());
       else if (k != 2) CHECK(double(run_result.features.size()) <= 0.002 * double(surfaces[k].size()));
     }
