@@ -159,8 +159,8 @@ FT no_epd_value()
      `curvature_map` are those of the smoothed cloud;
    - unless `neighbor_radius` or `gaussian_width` is given, the finest scale grows with the noise
      \f$ \sigma \f$: \f$ h = (1 + 0.6\,t)\rho \f$, MLS radius \f$ 3h \f$, EPD radius
-     \f$ r = (3 + 4\,t)\rho \f$, with \f$ t = \min(1, (\sigma - \sigma_0) / 0.07\rho) \f$ (so
-     \f$ r = 7\rho \f$ and \f$ h = 1.6\rho \f$ from \f$ 0.12\rho \f$ of noise on; the coarser
+     \f$ r = (3 + 4\,t)\rho \f$, with \f$ t = \min(1, (\sigma - \sigma_0) / 0.1\rho) \f$ (so
+     \f$ r = 7\rho \f$ and \f$ h = 1.6\rho \f$ from \f$ 0.15\rho \f$ of noise on; the coarser
      scales are multiplied from these);
    - the contrast rule asks \f$ |c| \f$ to drop by 25 % across \f$ r \f$ (10 % on clean input), and
      significance also asks the bending \f$ |a_0| \f$ to be at least 3 standard errors of
