@@ -5,6 +5,7 @@
 #define CGAL_RIDGE_VALLEY_3_INTERNAL_DETECTION_SMOOTHING_H
 
 #include <CGAL/Ridge_valley_3/internal/Detection_scales.h>
+#include <CGAL/Ridge_valley_3/internal/Mls_surface.h>
 #include <CGAL/Ridge_valley_3/internal/Point_cloud.h>
 
 #include <CGAL/for_each.h>
@@ -60,13 +61,14 @@ inline double noise_scale_factor(double noise, const Smoothing_settings& s)
   return t < 0. ? 0. : (t > 1. ? 1. : t);
 }
 
-/// unit vectors completing unit `n` to an orthonormal frame
+/// unit vectors completing unit `n` to an orthonormal frame (the MLS step's tangent_basis())
 inline void frame_of(const Dvector& n, Dvector& ex, Dvector& ey)
 {
-  const Dvector helper = std::abs(n.x()) < 0.6 ? Dvector(1., 0., 0.) : Dvector(0., 1., 0.);
-  ex = CGAL::cross_product(helper, n);
-  ex = ex / std::sqrt(ex.squared_length());
-  ey = CGAL::cross_product(n, ex);
+  const double nn[3] = {n.x(), n.y(), n.z()};
+  double t1[3], t2[3];
+  tangent_basis(nn, t1, t2);
+  ex = Dvector(t1[0], t1[1], t1[2]);
+  ey = Dvector(t2[0], t2[1], t2[2]);
 }
 
 /*
