@@ -311,7 +311,8 @@ FT no_epd_value()
 
    Complexity: one kd-tree construction shared by all steps, then \f$ O(N (\log N + m^2)) \f$ for
    \f$ N \f$ points with \f$ m \f$ neighbours each (the screening compares pairs of neighbours), plus,
-   per coarser scale, a kd-tree over its subsample and \f$ O(N m) \f$ for its MLS curvatures.
+   per coarser scale \f$ k \f$, a kd-tree over its subsample and \f$ O(N m) \f$ for its MLS
+   curvatures up to scale 3, \f$ O(4^{3-k} N m) \f$ beyond (their support is the scale \f$ k - 3 \f$).
 
    \return the output iterator past the last feature point written
 */
@@ -416,9 +417,10 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   std::vector<RVI::Scale_result> scale_results(1);
   scale_results[0].results = std::move(result);
   scale_results[0].settings = settings;
-  std::unique_ptr<RVI::Scale_level> finer;  // the previous coarser scale (null: the full cloud)
+  std::vector<std::unique_ptr<RVI::Scale_level> > levels;  // levels[k - 1]: the subsample of scale k
   for (unsigned int k = 1; k < scales; ++k) {
     std::unique_ptr<RVI::Scale_level> level(new RVI::Scale_level);
+    const RVI::Scale_level* finer = levels.empty() ? nullptr : levels.back().get();
     const RVI::Point_cloud& support = finer ? finer->cloud : cloud;
     RVI::subsample_on_grid(support, finer ? &finer->source : nullptr, std::ldexp(settings.spacing, int(k)), *level);
     if (level->cloud.size() < RVI::min_points_per_scale) break;
@@ -430,12 +432,16 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
     // scale k takes half of what is left (the last one all of it)
     progress.start_stage(2 * level->cloud.size(), 1. - coarse_share * std::ldexp(1., 1 - int(k)),
                          coarse_share * std::ldexp(1., -int(k)) * (k + 1 == scales ? 2. : 1.));
-    if (!RVI::detect_at_scale<ConcurrencyTag>(cloud, *level, RVI::scaled(in.mls, factor), sr.settings,
-                                              sr.results, progress))
+    // the MLS curvatures of scale k come from the points of scale k - mls_support_lag (see Detection_scales.h)
+    const RVI::Scale_level* mls_support =
+      k > RVI::mls_support_lag ? levels[k - RVI::mls_support_lag - 1].get() : nullptr;
+    if (!RVI::detect_at_scale<ConcurrencyTag>(mls_support ? mls_support->cloud : cloud,
+                                              mls_support ? &mls_support->source : nullptr, *level,
+                                              RVI::scaled(in.mls, factor), sr.settings, sr.results, progress))
       return output;
     sr.source = level->source;
     scale_results.push_back(std::move(sr));
-    finer = std::move(level);
+    levels.push_back(std::move(level));
   }
   std::vector<RVI::Scaled_feature> features;
   RVI::merge_scales(cloud.points, scale_results, features);

@@ -31,9 +31,10 @@ namespace internal {
   100k (measured on the paper's sine surface: 270 points at 23k, 1 at 92k, 3 at 365k). Scale k
   repeats the whole test on a subsample of spacing about 2^k rho, with every length (r, h, tau,
   screening link) multiplied by the same factor and the MLS curvature of the subsample's points
-  computed from ALL input points (noise is averaged over 4^k times more points; computing it from
-  the scale k - 1 subsample instead was measured: at 365k points, 13 instead of 261 feature points
-  at the scale that resolves the sine surface). Features come from the finest scale that resolves
+  computed from many more points than the subsample holds (all input points up to scale 3, then
+  the points of scale k - 3: see mls_support_lag; computing it from the scale k - 1 subsample
+  instead was measured: at 365k points, 13 instead of 261 feature points at the scale that
+  resolves the sine surface). Features come from the finest scale that resolves
   them. The subsamples are nested: scale k is a grid subsample of scale k - 1.
 */
 struct Scale_level
@@ -125,20 +126,37 @@ inline Epd_settings scaled(const Epd_settings& s, double factor)
 }
 
 /*
-  EPD test of every point of a coarser scale: MLS curvature of the subsample's points from all
-  points of `full`, then the EPD fits among the subsample's points. `results[i]` belongs to
-  `level.source[i]`. Returns false if the callback interrupted the computation.
+  The MLS curvatures of scale k are computed from the points of scale k - mls_support_lag (all input
+  points for k <= mls_support_lag): the Gaussian of scale k still averages about 64 times more points
+  than the subsample of scale k holds (about 2000 at the default radius), while each coarser scale
+  costs a quarter of the one before instead of a full pass over the input. At 10^6 points the seven
+  coarser scales took more time than the finest one when each read every input point.
+*/
+constexpr unsigned int mls_support_lag = 3;
+
+/*
+  EPD test of every point of a coarser scale: MLS curvature of the subsample's points from the
+  points of `support` (the full cloud when `support_source` is null, else a finer scale whose
+  points have these full-cloud indices, increasing), then the EPD fits among the subsample's
+  points. `results[i]` belongs to `level.source[i]`. Returns false if the callback interrupted the
+  computation.
 */
 template <typename ConcurrencyTag>
-bool detect_at_scale(const Point_cloud& full, const Scale_level& level, const Mls_settings& mls,
-                     const Epd_settings& epd, std::vector<Epd_point>& results, Progress& progress)
+bool detect_at_scale(const Point_cloud& support, const std::vector<std::size_t>* support_source,
+                     const Scale_level& level, const Mls_settings& mls, const Epd_settings& epd,
+                     std::vector<Epd_point>& results, Progress& progress)
 {
   const std::size_t n = level.cloud.size();
   std::vector<Point_curvature> curvatures(n);
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
     thread_local std::vector<std::size_t> idx;
     thread_local Local_neighborhood nb;
-    curvatures[i] = mls_curvature_at(full, level.source[i], mls, idx, nb);
+    // the scales are nested: the point is in the support, found by its full-cloud index
+    const std::size_t j = support_source
+      ? std::size_t(std::lower_bound(support_source->begin(), support_source->end(), level.source[i]) -
+                    support_source->begin())
+      : level.source[i];
+    curvatures[i] = mls_curvature_at(support, j, mls, idx, nb);
     return progress.step();
   });
   if (progress.interrupted()) return false;

@@ -72,6 +72,31 @@ struct Epd_buffers
 inline Dvector to_dvector(const double* v) { return Dvector(v[0], v[1], v[2]); }
 
 /*
+  The inverse of the normal matrix A^T A (symmetric 6 x 6) when its condition number is below
+  `max_condition` (the solution, condition and standard errors of an SVD of A: cond(A)^2 = cond(A^T A)
+  <= 1e12 stays well within double precision). Fast path: a Cholesky factorization and the bound
+  cond <= trace(A^T A) ||(A^T A)^-1||_F, which overestimates by at most 6 sqrt(6) and so decides
+  almost every fit; only when it cannot, an eigen-decomposition gives the exact condition number
+  (the decomposition took 8 % of a detection run when it served every fit).
+*/
+inline bool invert_well_conditioned(const Eigen::Matrix<double, 6, 6>& ata, double max_condition,
+                                    Eigen::Matrix<double, 6, 6>& inverse)
+{
+  const Eigen::LLT<Eigen::Matrix<double, 6, 6> > llt(ata);
+  if (llt.info() == Eigen::Success) {
+    inverse = llt.solve(Eigen::Matrix<double, 6, 6>::Identity());
+    const double bound = ata.trace() * inverse.norm();
+    if (inverse.allFinite() && bound < max_condition) return true;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6> > eig(ata);
+  if (eig.info() != Eigen::Success) return false;
+  const Eigen::Matrix<double, 6, 1>& ev = eig.eigenvalues();  // increasing
+  if (!(ev(0) > 0.) || !(ev(5) < max_condition * ev(0))) return false;
+  inverse = eig.eigenvectors() * ev.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
+  return true;
+}
+
+/*
   EPD test of section 3 at point i, given the MLS curvatures of every point:
   local frame (origin p, z = MLS normal, x = direction of the principal curvature of largest
   magnitude, y = z x x), neighbourhood within r screened as in Fig. 4, least-squares fits of
@@ -130,32 +155,30 @@ inline Epd_point epd_at(const Point_cloud& cloud, const std::vector<Point_curvat
   const double inv_rho = 1. / s.spacing;
   buf.design.resize(Eigen::Index(n), 6);
   buf.rhs.resize(Eigen::Index(n), 2);
+  // the normal equations are accumulated with the rows (upper triangle), not through an n x 6 product
+  Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 2> atb = Eigen::Matrix<double, 6, 2>::Zero();
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t j = buf.neighbors[k];
     const Dvector d = (cloud.points[j] - p) * inv_rho;
     const double x = d * ex, y = d * ey;
+    const double row[6] = {x * x, y * y, x * y, x, y, 1.};
+    const double rhs[2] = {signed_curvature(j), d * ez};
     const Eigen::Index r = Eigen::Index(k);
-    buf.design(r, 0) = x * x;
-    buf.design(r, 1) = y * y;
-    buf.design(r, 2) = x * y;
-    buf.design(r, 3) = x;
-    buf.design(r, 4) = y;
-    buf.design(r, 5) = 1.;
-    buf.rhs(r, 0) = signed_curvature(j);
-    buf.rhs(r, 1) = d * ez;
+    for (int c = 0; c < 6; ++c) {
+      buf.design(r, c) = row[c];
+      for (int e = c; e < 6; ++e) ata(c, e) += row[c] * row[e];
+      atb(c, 0) += row[c] * rhs[0];
+      atb(c, 1) += row[c] * rhs[1];
+    }
+    buf.rhs(r, 0) = rhs[0];
+    buf.rhs(r, 1) = rhs[1];
   }
   if (!buf.design.allFinite() || !buf.rhs.allFinite()) return out;
-  // normal equations with a 6x6 eigen-decomposition: the same solution, condition number and
-  // standard errors as an SVD of the n x 6 design matrix (cond(A)^2 = cond(A^T A) <= 1e12 stays
-  // well within double precision), at a fraction of the cost (JacobiSVD was a fifth of the run)
-  const Eigen::Matrix<double, 6, 6> ata = buf.design.transpose() * buf.design;
-  const Eigen::Matrix<double, 6, 2> atb = buf.design.transpose() * buf.rhs;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6> > eig(ata);
-  if (eig.info() != Eigen::Success) return out;
-  const Eigen::Matrix<double, 6, 1>& ev = eig.eigenvalues();  // increasing
-  if (!(ev(0) > 0.) || !(ev(5) < s.max_condition * s.max_condition * ev(0))) return out;
-  const Eigen::Matrix<double, 6, 6> inverse =
-    eig.eigenvectors() * ev.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
+  for (int c = 0; c < 6; ++c)
+    for (int e = c + 1; e < 6; ++e) ata(e, c) = ata(c, e);
+  Eigen::Matrix<double, 6, 6> inverse;
+  if (!invert_well_conditioned(ata, s.max_condition * s.max_condition, inverse)) return out;
   const Eigen::Matrix<double, 6, 2> coef = inverse * atb;
   if (!coef.allFinite()) return out;
   const Eigen::Matrix<double, 6, 1> b = coef.col(0), a = coef.col(1);
