@@ -178,7 +178,7 @@ void smooth_positions(Point_cloud& cloud, const Smoothing_settings& s)
   });
   std::copy(points.begin(), points.end(), cloud.points.begin());
   std::copy(normals.begin(), normals.end(), cloud.normals.begin());
-  cloud.query.reset(new Neighbor_query(cloud.points, Coincident_points::ONCE));
+  cloud.query.reset(new Neighbor_query(cloud.points, Coincident_points::ONCE, is_parallel<ConcurrencyTag>()));
   cloud.query->build_grid(s.radius * rho);
 }
 
@@ -198,7 +198,7 @@ double smooth_if_noisy(Point_cloud& cloud, const Smoothing_settings& s, Raw_posi
   const double noise = estimate_noise<ConcurrencyTag>(cloud, s);
   if (noise > s.min_noise) {
     raw.points = cloud.points;
-    raw.query.reset(new Neighbor_query(raw.points, Coincident_points::ONCE));
+    raw.query.reset(new Neighbor_query(raw.points, Coincident_points::ONCE, is_parallel<ConcurrencyTag>()));
     for (unsigned int k = 0; k < s.passes; ++k) smooth_positions<ConcurrencyTag>(cloud, s);
   }
   return noise;

@@ -11,19 +11,41 @@
 #include <CGAL/Fuzzy_sphere.h>
 #include <CGAL/Kd_tree.h>
 #include <CGAL/property_map.h>
+#include <CGAL/tags.h>
 
 #include <boost/iterator/counting_iterator.hpp>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_sort.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
 namespace Ridge_valley_3 {
 namespace internal {
+
+/// whether the concurrency tag asks for several threads (also for the building of search structures)
+template <typename ConcurrencyTag>
+constexpr bool is_parallel() { return std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value; }
+
+/// std::sort, or TBB's parallel sort when `parallel` (the same result for a strict total order)
+template <typename Iterator, typename Less>
+void sort_maybe_parallel(bool parallel, Iterator begin, Iterator end, const Less& less)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if (parallel) { tbb::parallel_sort(begin, end, less); return; }
+#else
+  (void)parallel;
+#endif
+  std::sort(begin, end, less);
+}
 
 typedef CGAL::Simple_cartesian<double> Dk;   // all numerics of the package run in double
 typedef Dk::Point_3 Dpoint;
@@ -67,6 +89,7 @@ class Neighbor_query
   const bool m_grouped;
   Index_to_point_map m_map;
   Tree m_tree;
+  const bool m_parallel;  // build with several threads
 
   /*
     Optional uniform grid for the fixed-radius queries (build_grid()): on surface samples, visiting
@@ -201,7 +224,10 @@ class Neighbor_query
   }
 
 public:
-  explicit Neighbor_query(const std::vector<Dpoint>& points, Coincident_points report = Coincident_points::ALL)
+  /// `parallel`: the kd-tree and the grid are built by several threads (same structures: the
+  /// splits and the sorts are deterministic); needs TBB, ignored without it
+  explicit Neighbor_query(const std::vector<Dpoint>& points, Coincident_points report = Coincident_points::ALL,
+                          bool parallel = false)
     : m_points(points)
     , m_report(report)
     , m_grouped(group_coincident_points())
@@ -209,8 +235,13 @@ public:
     , m_tree(boost::counting_iterator<std::size_t>(0),
              boost::counting_iterator<std::size_t>(keyed_points().size()),
              Splitter(), Traits(m_map))
+    , m_parallel(parallel)
   {
-    m_tree.build(); // build now: concurrent queries on a lazily built tree would race
+    // build now: concurrent queries on a lazily built tree would race
+#ifdef CGAL_LINKED_WITH_TBB
+    if (m_parallel) { m_tree.template build<CGAL::Parallel_tag>(); return; }
+#endif
+    m_tree.build();
   }
 
   /// the distinct positions among the points (the points themselves when none coincide)
@@ -270,9 +301,10 @@ public:
       const std::int64_t kz = (std::min)(m_dim[2] - 1, cell_of(pts[i].z(), 2));
       items[i] = Item{std::uint64_t(kx * m_dim[1] + ky) + 1, kz, i};
     }
-    std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
+    auto before = [](const Item& a, const Item& b) {
       return a.column < b.column || (a.column == b.column && (a.kz < b.kz || (a.kz == b.kz && a.key < b.key)));
-    });
+    };
+    sort_maybe_parallel(m_parallel, items.begin(), items.end(), before);
     m_grid_xyz.resize(3 * items.size());
     m_grid_key.resize(items.size());
     m_column_first.clear(); m_cell_kz.clear(); m_cell_first.clear();

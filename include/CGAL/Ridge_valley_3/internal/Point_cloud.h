@@ -104,29 +104,44 @@ void copy_normals(const PointRange& range, NormalMap normal_map, Point_cloud& cl
 /// Builds the shared kd-tree and the average spacing rho: the mean distance to the 6 nearest other
 /// points (CGAL::compute_average_spacing() divides the same sum by k + 1), over the distinct
 /// positions: 10^5 copies of a scanner's (0,0,0) would otherwise drive rho, and every radius, to zero.
+/// From 2 spacing_sample_size distinct positions on, the mean is taken over spacing_sample_size of
+/// them, a systematic sample of the input order (at 10^6 points, all of them took 0.5 s, as long as
+/// the kd-tree; the sample's mean was within 0.1 % of the full one on the benchmark surfaces).
+constexpr std::size_t spacing_sample_size = std::size_t(1) << 17;
+
 template <typename ConcurrencyTag>
 void build_search_structure(Point_cloud& cloud, double user_spacing)
 {
-  cloud.query.reset(new Neighbor_query(cloud.points, Coincident_points::ONCE));
+  cloud.query.reset(new Neighbor_query(cloud.points, Coincident_points::ONCE, is_parallel<ConcurrencyTag>()));
   // grid cells of the default neighbourhood radius 3 rho (the radius of the fits)
   if (user_spacing > 0.) { cloud.spacing = user_spacing; cloud.query->build_grid(3. * cloud.spacing); return; }
   const std::vector<Dpoint>& distinct = cloud.query->distinct_points();
   const std::size_t k = (std::min<std::size_t>)(6, distinct.size() - 1);
-  std::vector<double> mean_distance(distinct.size(), 0.);
+  // the sample: all positions, or 8192 runs of 16 consecutive ones spread evenly over the input
+  // (runs, not single points: consecutive queries stay close in memory, scattered single queries
+  // took as long as all of them; and a periodic input order, such as interleaved scan lines, cannot alias)
+  const bool sampled = distinct.size() >= 2 * spacing_sample_size;
+  const std::size_t m = sampled ? spacing_sample_size : distinct.size();
+  const std::size_t run = 16, runs = spacing_sample_size / run;
+  auto sample = [&](std::size_t s) -> std::size_t {
+    return sampled ? (s / run) * distinct.size() / runs + s % run : s;
+  };
+  std::vector<double> mean_distance(m, 0.);
   if (k > 0) {
     CGAL::for_each<ConcurrencyTag>(
-      CGAL::make_counting_range<std::size_t>(0, distinct.size()), [&](std::size_t i) -> bool {
+      CGAL::make_counting_range<std::size_t>(0, m), [&](std::size_t s) -> bool {
         thread_local std::vector<std::size_t> nn;  // reused: no allocation per point
-        cloud.query->k_nearest(distinct[i], k + 1, nn);
+        const Dpoint& q = distinct[sample(s)];
+        cloud.query->k_nearest(q, k + 1, nn);
         double sum = 0.;
-        for (std::size_t j : nn) sum += std::sqrt(CGAL::squared_distance(distinct[i], cloud.points[j]));
-        mean_distance[i] = sum / double(k);  // the query point itself adds 0
+        for (std::size_t j : nn) sum += std::sqrt(CGAL::squared_distance(q, cloud.points[j]));
+        mean_distance[s] = sum / double(k);  // the query point itself adds 0
         return true;
       });
   }
   double total = 0.;
   for (double d : mean_distance) total += d;
-  cloud.spacing = total / double(distinct.size());
+  cloud.spacing = total / double(m);
   cloud.query->build_grid(3. * cloud.spacing);
 }
 

@@ -45,8 +45,8 @@ public:
   /// records one step; returns false once the callback asked to stop
   bool step()
   {
+    if (!m_callback) return true;  // no shared counter to contend for
     const std::size_t done = ++m_done;
-    if (!m_callback) return true;
     if (m_interrupted) return false;
     if (done % m_stride == 0 || done == m_total) {
       std::unique_lock<std::mutex> lock(m_mutex, std::try_to_lock);
