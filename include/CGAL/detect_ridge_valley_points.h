@@ -360,6 +360,7 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   const double noise = RVI::smooth_if_noisy<ConcurrencyTag>(in.cloud, smoothing, raw);  // in rho
   const bool noisy = noise > smoothing.min_noise;
   double epd_radius = in.mls.radius;
+  const RVI::Mls_settings narrow_mls = in.mls;  // the scale before any widening
   if (noisy) {
     const double user_radius =
       CGAL::to_double(FT(choose_parameter(get_parameter(np, CGAL::internal_np::neighbor_radius), FT(0))));
@@ -445,7 +446,15 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   }
   std::vector<RVI::Scaled_feature> features;
   RVI::merge_scales(cloud.points, scale_results, features);
-  if (noisy) RVI::settle_noisy_features(raw, settings.spacing, features);
+  if (noisy) {
+    if (epd_radius != narrow_mls.radius) {  // widened: the clean scale locates what the widened one found
+      RVI::Epd_settings narrow = settings;
+      narrow.radius = narrow_mls.radius;
+      RVI::refine_noisy_positions<ConcurrencyTag>(cloud, narrow_mls, narrow, settings.threshold,
+                                                  5. * settings.spacing, features);
+    }
+    RVI::settle_noisy_features(raw, settings.spacing, features);
+  }
   const std::vector<RVI::Epd_point>& finest = scale_results[0].results;
 
   // sequential emission in index order: identical output for every concurrency tag

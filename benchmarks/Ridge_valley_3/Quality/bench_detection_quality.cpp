@@ -14,7 +14,8 @@
 //
 //   bench_detection_quality [--surfaces sine,two_ridges,curved_ridge,box] [--noise clean,0.2] [--methods epd,jet,vcm,ridges[,epd_r6,epd_r9]]
 //                           [--seed S] [--threads T] [--epd-custom r,h,nr]
-// (epd_r6, epd_r9 and --epd-custom add NON-default EPD runs, radii in rho, for diagnosis only)
+// (epd_r6, epd_r9 and --epd-custom add NON-default EPD runs, radii in rho, for diagnosis only;
+// RV3_DUMP_DIR=DIR also writes the cloud and the EPD feature points of each run to DIR, for pictures)
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
@@ -32,6 +33,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iterator>
 #include <memory>
 #include <sstream>
@@ -279,6 +281,15 @@ quality::Row run_epd(const quality::Case& c, const quality::Cloud& cl, bool with
                  quality::score(c, det, true), timer.time(),
                  std::to_string(ridges) + " ridge / " + std::to_string(found.size() - ridges) + " valley points"};
   quality::print_row(r);
+  // RV3_DUMP_DIR=DIR: the cloud (kind 0) and the feature points (1 ridge, 2 valley) as x,y,z,kind per line,
+  // in DIR/<surface>_<noise>_<method>.csv, for pictures
+  if (const char* dir = std::getenv("RV3_DUMP_DIR")) {
+    std::ofstream out(std::string(dir) + "/" + c.name + "_" + cl.noise + "_" + method + ".csv");
+    out.precision(10);
+    for (auto it = ps.begin(); it != ps.end(); ++it)
+      out << ps.point(*it).x() << ',' << ps.point(*it).y() << ',' << ps.point(*it).z() << ",0\n";
+    for (const quality::Detection& d : det) out << d.p[0] << ',' << d.p[1] << ',' << d.p[2] << ',' << (d.type == quality::RIDGE ? 1 : 2) << '\n';
+  }
 
   std::size_t peaks = 0, near = 0, near_peak = 0, near_below = 0, interior = 0, flipped = 0;
   double err2 = 0.;

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -202,6 +203,94 @@ double smooth_if_noisy(Point_cloud& cloud, const Smoothing_settings& s, Raw_posi
     for (unsigned int k = 0; k < s.passes; ++k) smooth_positions<ConcurrencyTag>(cloud, s);
   }
   return noise;
+}
+
+/*
+  The feature points of the widened finest scale of a noisy cloud, moved to the extremum that the
+  EPD fit of the clean scale (`narrow`: MLS h = rho within 3 rho, fits within 3 rho) finds from
+  the cloud point nearest to each. The widened scale decides *whether* there is a feature (at 3 rho
+  the noise makes false peaks: precision 0.28 on the noisy sine), the clean scale *where*: the
+  widened fits shift the extremum of an asymmetric profile away from the stronger side (the feet
+  of the quality benchmark's curved ridge: 0.6 rho outward at 0.2 rho of noise, of which 0.3 rho
+  comes from the smoothing alone). Only the position changes, across the line, and only where the
+  narrow fit finds a peak of the same type within `max_shift` across (tau: the paper's bound on the
+  distance from a feature point to its extremum); its significance is not asked, the widened scale
+  answered that question. The noise of the narrow fits is averaged out along the line: each point
+  moves by the mean shift of the points of its line within `mean_radius` (5 rho: about ten points
+  on each side), which keeps a bias, shared along the line, and cancels the scatter (a shift per
+  point, not averaged, lowered the coverage of the noisy sine of test_detect_ridge_valley_points
+  from 0.926 to 0.896; averaged within 3 / 5 rho: 0.904 / 0.909).
+  Measured on the quality benchmark at 0.2 rho (F1, estimated normals, seeds 1 / 2 / 3):
+  curved ridge 0.934 / 0.946 / 0.882 -> 0.949 / 0.974 / 0.938 (seed 3: its feet 0.59 -> 0.39 rho
+  outward, their scatter 0.57 -> 0.47 rho), two ridges 0.977 / 0.977 / 0.975 -> 0.988 / 0.991 /
+  0.980, sine 0.960 / 0.904 / 0.969 -> 0.960 / 0.901 / 0.976, box 1.000 unchanged.
+*/
+template <typename ConcurrencyTag>
+void refine_noisy_positions(const Point_cloud& cloud, const Mls_settings& narrow_mls, const Epd_settings& narrow,
+                            double max_shift, double mean_radius, std::vector<Scaled_feature>& features)
+{
+  const double rho = narrow.spacing;
+  std::vector<std::size_t> centre(features.size()), idx;
+  std::vector<char> needed(cloud.size(), 0);
+  for (std::size_t f = 0; f < features.size(); ++f) {
+    if (features[f].spacing > 1.5 * rho) { centre[f] = cloud.size(); continue; }  // a coarser scale's
+    cloud.query->k_nearest(features[f].epd.position, 1, idx);
+    centre[f] = idx.empty() ? cloud.size() : idx[0];
+    if (centre[f] == cloud.size()) continue;
+    needed[centre[f]] = 1;
+    cloud.query->neighborhood(cloud.points[centre[f]], narrow.radius, narrow.min_points, idx);
+    for (std::size_t j : idx) needed[j] = 1;
+  }
+  std::vector<std::size_t> points;
+  for (std::size_t j = 0; j < cloud.size(); ++j)
+    if (needed[j]) points.push_back(j);
+  std::vector<Point_curvature> curvatures(cloud.size());  // only those of `points` are computed
+  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, points.size()), [&](std::size_t k) -> bool {
+    thread_local std::vector<std::size_t> neighbors;
+    thread_local Local_neighborhood nb;
+    curvatures[points[k]] = mls_curvature_at(cloud, points[k], narrow_mls, neighbors, nb);
+    return true;
+  });
+  Epd_settings locate = narrow;  // every significance test passed: only the extremum is asked for
+  locate.min_contrast = locate.min_curvature_t = locate.min_bending_t = locate.min_curvature = 0.;
+  locate.min_noise_bending_t = 0.;
+  // the shift across the line of each point (along it or along the normal the narrow fit knows no
+  // better, and its noisier directions could bunch the points up along the line)
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> shift(features.size(), none);
+  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, features.size()), [&](std::size_t f) -> bool {
+    if (centre[f] == cloud.size()) return true;
+    thread_local Epd_buffers buffers;
+    const Epd_point e = epd_at(cloud, curvatures, centre[f], locate, buffers);
+    const Epd_point& old = features[f].epd;
+    if (e.status != Epd_point::PEAK || e.type != old.type) return true;
+    const double d = (e.position - old.position) * CGAL::cross_product(old.normal, old.tangent);
+    if (std::abs(d) <= max_shift) shift[f] = d;
+    return true;
+  });
+  // a bias is shared along the line, the noise of the narrow fits is not: each point moves by the
+  // mean shift of the points of its line within `mean_radius` (same type, tangent within 30 degrees)
+  std::vector<Dpoint> positions(features.size());
+  for (std::size_t f = 0; f < features.size(); ++f) positions[f] = features[f].epd.position;
+  if (positions.empty()) return;
+  const Neighbor_query near(positions);
+  const double min_cos = std::cos(CGAL_PI / 6.);
+  for (std::size_t f = 0; f < features.size(); ++f) {
+    if (std::isnan(shift[f])) continue;
+    Epd_point& e = features[f].epd;
+    near.in_radius(positions[f], mean_radius, idx);
+    double sum = 0.;
+    std::size_t count = 0;
+    for (std::size_t g : idx) {
+      const Epd_point& o = features[g].epd;
+      if (std::isnan(shift[g]) || o.type != e.type || std::abs(o.tangent * e.tangent) < min_cos) continue;
+      // the other point's shift, in this point's across direction
+      const double sign = (CGAL::cross_product(o.normal, o.tangent) * CGAL::cross_product(e.normal, e.tangent)) < 0. ? -1. : 1.;
+      sum += sign * shift[g];
+      ++count;
+    }
+    e.position = e.position + (sum / double(count)) * CGAL::cross_product(e.normal, e.tangent);
+  }
 }
 
 /*
