@@ -166,13 +166,16 @@ FT no_epd_value()
      significance also asks the bending \f$ |a_0| \f$ to be at least 3 standard errors of
      \f$ a_0 \f$ computed with the estimated noise \f$ \sigma \f$ (after smoothing the residuals are
      correlated and understate it);
+   - the feature points of the widened scale move across their line to the extremum of the EPD fit
+     at \f$ h = \rho \f$, \f$ r = 3\rho \f$ (the shifts averaged along the line within \f$ 5\rho \f$,
+     none beyond \f$ \tau \f$): wide fits shift asymmetric features such as the feet of a bump;
    - the feature points are put back on their line and on the surface: each moves by the mean offset,
      across its tangent, of the feature points of its type within 1.5 spacings whose tangent is
      within 30 degrees of its own (twice), then along its normal onto the height quadric of the
      unsmoothed positions within \f$ 3\rho \f$ (wide fits and smoothing both cut into convex
      features).
    On the package's quality benchmark (Gaussian noise of \f$ 0.2\rho \f$ on four analytic surfaces)
-   this raises F1 from 0.02-0.68 to 0.93-1.00 (0.88-1.00 over three noise seeds); a noisy cloud costs
+   this raises F1 from 0.02-0.68 to 0.95-1.00 (0.90-1.00 over three noise seeds); a noisy cloud costs
    about 2-4 times a clean one of the same size (the neighbourhoods of the EPD fits hold about 5 times
    more points), a clean one a few percent more than without the noise estimate. A `neighbor_radius`
    given on noisy input switches the widening off (see the manual, "Noisy and Irregular Data").

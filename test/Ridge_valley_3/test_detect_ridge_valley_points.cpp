@@ -614,7 +614,7 @@ bool test_noise()
               << ", mean distance " << mean / rho << " rho" << std::endl;
   }
   // Both must find the lines with few strays: 0.9 is the precision goal under noise (its F1
-  // goal, 0.92, is that of the quality benchmark's four surfaces and three seeds: 0.88-1.00 there).
+  // goal, 0.92, is that of the quality benchmark's four surfaces and three seeds: 0.90-1.00 there).
   // Without the noise handling the defaults reached F1 0.68 on the benchmark's sine (the MLS
   // curvature of a 0.2 rho noise at h = rho exceeds the ridge's own curvature).
   CHECK(prec[0] >= 0.9);
