@@ -205,6 +205,13 @@ double smooth_if_noisy(Point_cloud& cloud, const Smoothing_settings& s, Raw_posi
   return noise;
 }
 
+/// whether two feature points can belong to one line: same type, tangents within 30 degrees
+inline bool on_one_line(const Epd_point& a, const Epd_point& b)
+{
+  static const double min_cos = std::cos(CGAL_PI / 6.);
+  return a.type == b.type && std::abs(a.tangent * b.tangent) >= min_cos;
+}
+
 /*
   The feature points of the widened finest scale of a noisy cloud, moved to the extremum that the
   EPD fit of the clean scale (`narrow`: MLS h = rho within 3 rho, fits within 3 rho) finds from
@@ -270,26 +277,25 @@ void refine_noisy_positions(const Point_cloud& cloud, const Mls_settings& narrow
   });
   // a bias is shared along the line, the noise of the narrow fits is not: each point moves by the
   // mean shift of the points of its line within `mean_radius` (same type, tangent within 30 degrees)
+  if (features.empty()) return;
   std::vector<Dpoint> positions(features.size());
-  for (std::size_t f = 0; f < features.size(); ++f) positions[f] = features[f].epd.position;
-  if (positions.empty()) return;
+  std::vector<Dvector> across(features.size());
+  for (std::size_t f = 0; f < features.size(); ++f) {
+    positions[f] = features[f].epd.position;
+    across[f] = CGAL::cross_product(features[f].epd.normal, features[f].epd.tangent);
+  }
   const Neighbor_query near(positions);
-  const double min_cos = std::cos(CGAL_PI / 6.);
   for (std::size_t f = 0; f < features.size(); ++f) {
     if (std::isnan(shift[f])) continue;
-    Epd_point& e = features[f].epd;
     near.in_radius(positions[f], mean_radius, idx);
     double sum = 0.;
     std::size_t count = 0;
     for (std::size_t g : idx) {
-      const Epd_point& o = features[g].epd;
-      if (std::isnan(shift[g]) || o.type != e.type || std::abs(o.tangent * e.tangent) < min_cos) continue;
-      // the other point's shift, in this point's across direction
-      const double sign = (CGAL::cross_product(o.normal, o.tangent) * CGAL::cross_product(e.normal, e.tangent)) < 0. ? -1. : 1.;
-      sum += sign * shift[g];
+      if (std::isnan(shift[g]) || !on_one_line(features[g].epd, features[f].epd)) continue;
+      sum += (across[g] * across[f] < 0. ? -shift[g] : shift[g]);  // in this point's across direction
       ++count;
     }
-    e.position = e.position + (sum / double(count)) * CGAL::cross_product(e.normal, e.tangent);
+    features[f].epd.position = positions[f] + (sum / double(count)) * across[f];
   }
 }
 
@@ -317,7 +323,6 @@ inline void settle_noisy_features(const Raw_positions& raw, double rho, std::vec
                                   const Settling_settings& s = Settling_settings())
 {
   if (features.empty()) return;  // (a kd-tree over no point is not defined: fuzz_pipeline found it)
-  const double min_cos = std::cos(CGAL_PI / 6.);
   std::vector<Dpoint> positions(features.size());
   std::vector<std::size_t> idx;
   for (unsigned int pass = 0; pass < s.passes; ++pass) {
@@ -330,8 +335,7 @@ inline void settle_noisy_features(const Raw_positions& raw, double rho, std::vec
       Dvector sum = CGAL::NULL_VECTOR;
       std::size_t count = 0;
       for (std::size_t j : idx) {
-        const Epd_point& f = features[j].epd;
-        if (f.type != e.type || std::abs(f.tangent * t) < min_cos) continue;
+        if (!on_one_line(features[j].epd, e)) continue;
         const Dvector d = positions[j] - positions[i];
         sum = sum + (d - (d * t) * t);
         ++count;
