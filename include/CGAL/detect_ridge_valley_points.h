@@ -448,7 +448,7 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
     levels.push_back(std::move(level));
   }
   std::vector<RVI::Scaled_feature> features;
-  RVI::merge_scales(cloud.points, scale_results, features);
+  RVI::merge_scales(cloud.points, scale_results, noisy, features);
   if (noisy) {
     if (epd_radius != narrow_mls.radius) {  // widened: the clean scale locates what the widened one found
       RVI::Epd_settings narrow = settings;

@@ -570,11 +570,10 @@ bool test_constant_curvature()
                 << (factor > 0. ? std::to_string(factor) : std::string(noise > 0. ? "adaptive" : "3")) << " rho): " << surfaces[k].size() << " points, "
                 << run_result.features.size() << " feature points, " << finite << " finite EPD values" << std::endl;
       // noisy: at most the rate of the random sphere's sampling irregularity (below, 0.2 % of the points).
-      // KNOWN DEFECT, not asserted: the noisy cylinder gives 27 false ridge points (0.23 %), all 4-7 rho
-      // from its open ends, where the widened fits reach the border (measured 2026-12-13; 85 before the
-      // noisy contrast rule; see the manual, "Noisy and Irregular Data").
+      // The noisy cylinder gave 27 false ridge points (0.23 %) near its open ends until its finest scale,
+      // which sees noise only, was left out by the scale agreement rule (Detection_scales.h).
       if (noise == 0.) CHECK(run_result.features.empty());
-      else if (k != 2) CHECK(double(run_result.features.size()) <= 0.002 * double(surfaces[k].size()));
+      else CHECK(double(run_result.features.size()) <= 0.002 * double(surfaces[k].size()));
     }
   }
   return true;
@@ -621,6 +620,30 @@ bool test_noise()
   CHECK(cov[0] >= 0.9);
   CHECK(prec[1] >= 0.9);
   CHECK(cov[1] >= 0.9);
+
+  // The same noise on a four times denser sampling (92k points), defaults: the lines are now broad
+  // compared to rho, the finest scale sees noise only and must leave the lines to the coarser ones
+  // (the scale agreement rule of Detection_scales.h; without it: 473 feature points, precision 0.45,
+  // coverage 0.50). The same goals, within the dense rho. At 186k points
+  // (step 0.014) the lines come from scale 1 and lie within 1.5 rho (precision 0.98, coverage 0.92)
+  // but only 0.83 / 0.59 within rho: the clean-scale location serves the finest scale only.
+  const std::vector<Sample> dense_clean = sine_surface(0.02, 0.1, 2);
+  const double dense_rho = spacing_of(dense_clean);
+  std::vector<Sample> dense = dense_clean;
+  for (Sample& smp : dense)
+    for (int c = 0; c < 3; ++c) smp.p[c] += 0.2 * dense_rho * gaussian(rnd);
+  const Run dense_run = run<Sc>(dense, false, RV_np::average_spacing(dense_rho));
+  const std::vector<Fp>& df = dense_run.features;
+  // border band: the r of scale 2 (4 times the widened 7 rho), the coarsest that could find them
+  const double band = 28. * dense_rho;
+  const double dense_prec = precision(df, lines, dense_rho);
+  const double dense_cov =
+    (std::min)(coverage(lines[0], positions_of_type(df, RV::Feature_type::RIDGE), dense_rho, band, dense_rho / 4.),
+               coverage(lines[1], positions_of_type(df, RV::Feature_type::VALLEY), dense_rho, band, dense_rho / 4.));
+  std::cout << "  noise 0.2 rho, " << dense.size() << " points, default parameters: " << df.size()
+            << " feature points, precision " << dense_prec << ", coverage " << dense_cov << std::endl;
+  CHECK(dense_prec >= 0.9);
+  CHECK(dense_cov >= 0.9);
   return true;
 }
 

@@ -191,6 +191,45 @@ struct Scaled_feature
 };
 
 /*
+  The share of the feature points of `fine` that `coarse` confirms: a feature point of the same type
+  within one spacing of `coarse`. On a noisy cloud the curvature noise of a scale falls by about 8
+  per doubling (h^-2 and four times the points under the Gaussian) while a feature's curvature drop
+  across r grows by 4: where the features are broad compared to rho, the finest scales see noise
+  only. Measured on the noisy sine surface (0.2 rho, scales 0, 1, 2, 3): at 20k points 0.83, 0.85;
+  at 100k 0.26, 0.91, 0.85; at 10^6 0.03, 0.00, 0.00, 0.91. A scale that resolves the lines agrees
+  with the next one; one that sees noise does not (0.26 or less). The lowest agreement of a resolving
+  scale seen: 0.57 at the two close ridges of the quality benchmark (scale 1 merges them), hence the
+  bound 0.4 (min_noisy_scale_agreement). Between the two regimes (the sine at 50k points: 0.65) the
+  finest scale is kept and mixes noise peaks with the lines (precision 0.69).
+*/
+inline double scale_agreement(const Scale_result& fine, const Scale_result& coarse)
+{
+  std::vector<Dpoint> confirming;
+  std::vector<int> type;
+  for (std::size_t j = 0; j < coarse.results.size(); ++j)
+    if (coarse.is_feature(j)) {
+      confirming.push_back(coarse.results[j].position);
+      type.push_back(coarse.results[j].type);
+    }
+  std::size_t features = 0, confirmed = 0;
+  std::unique_ptr<Neighbor_query> query;  // none for no confirming point
+  if (!confirming.empty()) query.reset(new Neighbor_query(confirming));
+  std::vector<std::size_t> near;
+  for (std::size_t i = 0; i < fine.results.size(); ++i) {
+    if (!fine.is_feature(i)) continue;
+    ++features;
+    if (!query) continue;
+    query->in_radius(fine.results[i].position, coarse.settings.spacing, near);
+    for (std::size_t j : near)
+      if (type[j] == fine.results[i].type) { ++confirmed; break; }
+  }
+  return features > 0 ? double(confirmed) / double(features) : 1.;
+}
+
+/// the least agreement (scale_agreement()) of a noisy cloud's scale with the next one that keeps it
+constexpr double min_noisy_scale_agreement = 0.4;
+
+/*
   Combines the features of all scales (finest first), sorted by source index:
   - persistence: a mild feature of scale k < K (K the coarsest; mild: its fitted profile drops by
     less than its peak value across r, contrast < 1; a crease, whose curvature vanishes within r,
@@ -204,6 +243,8 @@ struct Scaled_feature
     scale, 19 with the scales: the strong bumps of contrast >= 1 stay) does not survive the doubled
     Gaussian width; a ridge does. Where the coarser fits are all degenerate or on borders (its r
     exceeds the part), the finer scale decides alone.
+  - noisy clouds: the scales finer than the first one that agrees with the next (scale_agreement())
+    are left out.
   - support: a feature of scale k > 0 is dropped if at least 3 kept features of finer scales and
     of the same type lie within its r across their line and within its spacing along it. A finer
     scale that resolves a line gives about two points per sampling interval of its own, hence 8
@@ -211,12 +252,17 @@ struct Scaled_feature
     the coarser scale.
 */
 inline void merge_scales(const std::vector<Dpoint>& points, const std::vector<Scale_result>& scales,
-                         std::vector<Scaled_feature>& features)
+                         bool noisy, std::vector<Scaled_feature>& features)
 {
   constexpr std::size_t min_support = 3;
   features.clear();
   std::vector<std::size_t> near;
-  for (std::size_t k = 0; k < scales.size(); ++k) {
+  // noisy: the scales finer than the first that agrees with the next one see noise only
+  std::size_t first = 0;
+  if (noisy)
+    while (first + 1 < scales.size() && scale_agreement(scales[first], scales[first + 1]) < min_noisy_scale_agreement)
+      ++first;
+  for (std::size_t k = first; k < scales.size(); ++k) {
     const Scale_result& sc = scales[k];
     // peaks predicted by the next coarser scale
     std::vector<Dpoint> predicted;
