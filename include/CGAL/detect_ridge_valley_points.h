@@ -315,7 +315,7 @@ FT no_epd_value()
    Complexity: one kd-tree construction shared by all steps, then \f$ O(N (\log N + m^2)) \f$ for
    \f$ N \f$ points with \f$ m \f$ neighbours each (the screening compares pairs of neighbours), plus,
    per coarser scale \f$ k \f$, a kd-tree over its subsample and \f$ O(N m) \f$ for its MLS
-   curvatures up to scale 3, \f$ O(4^{3-k} N m) \f$ beyond (their support is the scale \f$ k - 3 \f$).
+   curvatures up to scale 2, \f$ O(4^{2-k} N m) \f$ beyond (their support is the scale \f$ k - 2 \f$).
 
    \return the output iterator past the last feature point written
 */

@@ -31,8 +31,8 @@ namespace internal {
   100k (measured on the paper's sine surface: 270 points at 23k, 1 at 92k, 3 at 365k). Scale k
   repeats the whole test on a subsample of spacing about 2^k rho, with every length (r, h, tau,
   screening link) multiplied by the same factor and the MLS curvature of the subsample's points
-  computed from many more points than the subsample holds (all input points up to scale 3, then
-  the points of scale k - 3: see mls_support_lag; computing it from the scale k - 1 subsample
+  computed from many more points than the subsample holds (all input points up to scale 2, then
+  the points of scale k - 2: see mls_support_lag; computing it from the scale k - 1 subsample
   instead was measured: at 365k points, 13 instead of 261 feature points at the scale that
   resolves the sine surface). Features come from the finest scale that resolves
   them. The subsamples are nested: scale k is a grid subsample of scale k - 1.
@@ -127,12 +127,15 @@ inline Epd_settings scaled(const Epd_settings& s, double factor)
 
 /*
   The MLS curvatures of scale k are computed from the points of scale k - mls_support_lag (all input
-  points for k <= mls_support_lag): the Gaussian of scale k still averages about 64 times more points
-  than the subsample of scale k holds (about 2000 at the default radius), while each coarser scale
+  points for k <= mls_support_lag): the Gaussian of scale k still averages about 16 times more points
+  than the subsample of scale k holds (about 500 at the default radius), while each coarser scale
   costs a quarter of the one before instead of a full pass over the input. At 10^6 points the seven
-  coarser scales took more time than the finest one when each read every input point.
+  coarser scales took more time than the finest one when each read every input point. A lag of 2
+  instead of 3 (scale 3 from scale 1): sine surface at 10^6 points, 175 instead of 166 feature points,
+  precision 1.000 instead of 0.994, scale 3 0.72 -> 0.19 s with 2 threads; unchanged at 10^5 and
+  3.65 10^5 points (a lag of 1 lost the lines: 13 instead of 261 points at 3.65 10^5).
 */
-constexpr unsigned int mls_support_lag = 3;
+constexpr unsigned int mls_support_lag = 2;
 
 /*
   EPD test of every point of a coarser scale: MLS curvature of the subsample's points from the
