@@ -13,7 +13,9 @@
 // Markdown summary (best threshold per baseline).
 //
 //   bench_detection_quality [--surfaces sine,two_ridges,curved_ridge,box] [--noise clean,0.2] [--methods epd,jet,vcm,ridges[,epd_r6,epd_r9]]
-//                           [--seed S] [--threads T] [--epd-custom r,h,nr]
+//                           [--seed S] [--threads T] [--epd-custom r,h,nr] [--sine-step S]
+// (--sine-step: grid step of the sine surface, default 0.04 = 23k points; 0.02 = 92k, 0.01 = 370k: the
+// density at which broad lines leave the finest scales to the coarser ones)
 // (epd_r6, epd_r9 and --epd-custom add NON-default EPD runs, radii in rho, for diagnosis only;
 // RV3_DUMP_DIR=DIR also writes the cloud and the EPD feature points of each run to DIR, for pictures)
 
@@ -84,11 +86,11 @@ quality::Line straight(P3 a, P3 b, int type)
 }
 
 // The paper's surface: ridge x = pi/2, valley x = 3 pi/2 (straight lines in 3D).
-quality::Case sine_case(CGAL::Random& rnd)
+quality::Case sine_case(CGAL::Random& rnd, double step)
 {
   quality::Case c;
   c.name = "sine";
-  const bench::Grid_cloud g = bench::paper_sine_surface(0.04, 0.1, rnd);
+  const bench::Grid_cloud g = bench::paper_sine_surface(step, 0.1, rnd);
   c.samples = g.samples; c.nx = g.nx; c.ny = g.ny;
   const double top = 2. * (1. + PI / 10.);
   c.lines = {straight({PI / 2., 0., 2.}, {PI / 2., PI, top}, quality::RIDGE),
@@ -356,6 +358,7 @@ int main(int argc, char** argv)
   unsigned int seed = 1;
   int threads = 0;
   double custom[3] = {0., 0., 0.};  // --epd-custom r,h,nr (in rho): one more NON-default EPD run, for diagnosis
+  double sine_step = 0.04;          // --sine-step: the sine surface's grid step (0.04: 23k points)
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string o = argv[i], v = argv[i + 1];
     if (o == "--surfaces") surfaces = split(v);
@@ -363,6 +366,7 @@ int main(int argc, char** argv)
     else if (o == "--methods") methods = split(v);
     else if (o == "--seed") seed = unsigned(std::atoi(v.c_str()));
     else if (o == "--threads") threads = std::atoi(v.c_str());
+    else if (o == "--sine-step") sine_step = std::atof(v.c_str());
     else if (o == "--epd-custom") {
       const std::vector<std::string> f = split(v);
       for (std::size_t k = 0; k < 3 && k < f.size(); ++k) custom[k] = std::atof(f[k].c_str());
@@ -380,7 +384,7 @@ int main(int argc, char** argv)
   std::vector<quality::Row> all;
   for (const std::string& name : surfaces) {
     CGAL::Random rnd(seed);
-    quality::Case c = name == "sine" ? sine_case(rnd) : name == "two_ridges" ? two_ridges_case(rnd)
+    quality::Case c = name == "sine" ? sine_case(rnd, sine_step) : name == "two_ridges" ? two_ridges_case(rnd)
                     : name == "curved_ridge" ? curved_ridge_case(rnd) : box_case(rnd);
     c.rho = spacing_of(c.samples);
     c.band = c.open ? 3. * c.rho : 0.;
