@@ -169,6 +169,10 @@ FT no_epd_value()
    - the feature points of the widened scale move across their line to the extremum of the EPD fit
      at \f$ h = \rho \f$, \f$ r = 3\rho \f$ (the shifts averaged along the line within \f$ 5\rho \f$,
      none beyond \f$ \tau \f$): wide fits shift asymmetric features such as the feet of a bump;
+   - the scales finer than the first one whose feature points the next scale confirms (at least 40 %
+     with a feature point of the same type within that scale's spacing) are left out: on dense clouds
+     the finest scales see the noise only (noisy sine surface at 10^5-10^6 points: precision 0.05-0.31
+     without this rule, 1.00 with it);
    - the feature points are put back on their line and on the surface: each moves by the mean offset,
      across its tangent, of the feature points of its type within 1.5 spacings whose tangent is
      within 30 degrees of its own (twice), then along its normal onto the height quadric of the

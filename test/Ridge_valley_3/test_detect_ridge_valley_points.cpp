@@ -265,6 +265,15 @@ std::vector<const double*> positions_of_type(const std::vector<Fp>& f, RV::Featu
   return out;
 }
 
+// The lesser coverage of the sine surface's ridge (lines[0]) by its ridge points and of its valley
+// (lines[1]) by its valley points.
+double ridge_valley_coverage(const std::vector<True_line>& lines, const std::vector<Fp>& f, double tol, double band,
+                             double step)
+{
+  return (std::min)(coverage(lines[0], positions_of_type(f, RV::Feature_type::RIDGE), tol, band, step),
+                    coverage(lines[1], positions_of_type(f, RV::Feature_type::VALLEY), tol, band, step));
+}
+
 // Fraction of feature points within `tol` of a true line of their own type.
 double precision(const std::vector<Fp>& f, const std::vector<True_line>& lines, double tol)
 {
@@ -403,8 +412,7 @@ bool test_sine_surface_dense()
   const std::vector<True_line> lines = sine_surface_lines();
   auto score = [&](const std::vector<Fp>& f, double& worst, double& cov) {
     worst = max_distance(f, lines);
-    cov = (std::min)(coverage(lines[0], positions_of_type(f, RV::Feature_type::RIDGE), tol, band, step),
-                     coverage(lines[1], positions_of_type(f, RV::Feature_type::VALLEY), tol, band, step));
+    cov = ridge_valley_coverage(lines, f, tol, band, step);
   };
   const Run multi = run<Sc>(samples, true);
   const Run single = run<Sc>(samples, true, RV_np::number_of_scales(1));
@@ -604,8 +612,7 @@ bool test_noise()
     dump(k == 0 ? "noise_default" : "noise_r9", noisy, run_result);
     const std::vector<Fp>& f = run_result.features;
     prec[k] = precision(f, lines, rho);
-    cov[k] = (std::min)(coverage(lines[0], positions_of_type(f, RV::Feature_type::RIDGE), rho, r, rho / 4.),
-                        coverage(lines[1], positions_of_type(f, RV::Feature_type::VALLEY), rho, r, rho / 4.));
+    cov[k] = ridge_valley_coverage(lines, f, rho, r, rho / 4.);
     double mean = 0.;
     max_distance(f, lines, &mean);
     std::cout << "  noise 0.2 rho, " << (k == 0 ? "default parameters" : "normal radius 6 rho, r = 9 rho") << ": " << f.size()
@@ -637,9 +644,7 @@ bool test_noise()
   // border band: the r of scale 2 (4 times the widened 7 rho), the coarsest that could find them
   const double band = 28. * dense_rho;
   const double dense_prec = precision(df, lines, dense_rho);
-  const double dense_cov =
-    (std::min)(coverage(lines[0], positions_of_type(df, RV::Feature_type::RIDGE), dense_rho, band, dense_rho / 4.),
-               coverage(lines[1], positions_of_type(df, RV::Feature_type::VALLEY), dense_rho, band, dense_rho / 4.));
+  const double dense_cov = ridge_valley_coverage(lines, df, dense_rho, band, dense_rho / 4.);
   std::cout << "  noise 0.2 rho, " << dense.size() << " points, default parameters: " << df.size()
             << " feature points, precision " << dense_prec << ", coverage " << dense_cov << std::endl;
   CHECK(dense_prec >= 0.9);
