@@ -6,6 +6,15 @@
 #
 #   RV3_FUZZ_SECONDS   fuzzing time per target, in seconds (default 60; 0 = replay only)
 #   RV3_FUZZ_TARGETS   the targets to run (default "read_point_cloud pipeline")
+#   RV3_FUZZ_SEED      a fixed libFuzzer seed (default: a random one). With a seed, each target starts
+#                      from the committed corpus alone (not the grown one of earlier runs) and, with
+#                      RV3_FUZZ_RUNS, stops after a fixed number of inputs: nearly the same inputs on
+#                      every run (not exactly: the reader's temporary file name holds the process id,
+#                      and the compared strings steer some mutations; seed 1 added 1894 and 1927
+#                      corpus inputs in two runs). The tests' command (scripts/run_tests.sh) runs so;
+#                      random campaigns (no seed, longer times) are for looking for new bugs.
+#   RV3_FUZZ_RUNS      inputs per target with a seed, e.g. "read_point_cloud=200000 pipeline=3000"
+#                      (RV3_FUZZ_SECONDS still bounds the time)
 #   RV3_FUZZ_CXXFLAGS  extra compiler flags, first (e.g. -I of a patched header to try a fix)
 #
 # Replay one input: build-fuzz/fuzz_<target> FILE (RV3_FUZZ_VERBOSE=1 says what each step did).
@@ -98,11 +107,19 @@ for t in $targets; do
 
   [ "$seconds" -gt 0 ] || continue
   work="$out/corpus/$t"
+  if [ -n "${RV3_FUZZ_SEED:-}" ]; then
+    work="$out/corpus-seed/$t"
+    rm -rf "$work"
+    extra+=(-seed="$RV3_FUZZ_SEED")
+    for r in ${RV3_FUZZ_RUNS:-}; do
+      [ "${r%%=*}" = "$t" ] && extra+=(-runs="${r#*=}")
+    done
+  fi
   artifacts="$out/artifacts/$t/$(date +%Y%m%d-%H%M%S)"
   mkdir -p "$work" "$artifacts"
   cp -n "$fuzz/corpus/$t"/* "$work"/ 2>/dev/null || true
   log="$out/fuzz_$t.log"
-  echo "== fuzzing fuzz_$t for $seconds s (corpus: $work)"
+  echo "== fuzzing fuzz_$t for $seconds s at most (corpus: $work${RV3_FUZZ_SEED:+, seed $RV3_FUZZ_SEED}) ${extra[*]}"
   if "$bin" -max_total_time="$seconds" -max_len="$max_len" -timeout=10 -rss_limit_mb=2048 \
        -artifact_prefix="$artifacts/" -print_final_stats=1 "${extra[@]}" "$work" > "$log" 2>&1; then
     grep -E "^stat::(number_of_executed_units|new_units_added)" "$log" | tr '\n' ' '

@@ -285,6 +285,9 @@ FT no_epd_value()
        \cgalParamExtra{points without a curvature peak (degenerate fit, or an extremum that is a
                        minimum of \f$ |c| \f$) receive \f$ +\infty \f$ if `geom_traits::FT` has an infinity
                        (`double`), otherwise the largest finite `double`}
+       \cgalParamExtra{it is the finest scale's map also on a dense noisy cloud whose finest scale sees
+                       noise only and gives no feature point (see the manual's section on noisy input):
+                       there it shows the noise, and the feature points come from coarser scales}
      \cgalParamNEnd
      \cgalParamNBegin{curvature_map}
        \cgalParamDescription{(package parameter) receives the MLS curvature of every input point, as

@@ -5,6 +5,9 @@
 #ifndef RV3_TOOL_PLY_HEADER_CHECK_H
 #define RV3_TOOL_PLY_HEADER_CHECK_H
 
+#include <CGAL/IO/io.h>
+
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -19,6 +22,33 @@ struct Input_error : std::runtime_error
   using std::runtime_error::runtime_error;
 };
 
+inline bool is_float_type(const std::string& t)
+{
+  return t == "float" || t == "float32" || t == "double" || t == "float64";
+}
+
+/// Reads one ascii value of PLY type `type` exactly as CGAL 5.5's PLY reader does (characters as
+/// short integers, the others with operator>> or CGAL::IO::iformat()), so that the stream stops where
+/// CGAL's stops; `value` gets the integer CGAL gets (0 for floating-point types). `false` if it fails.
+inline bool read_ascii_number(std::istream& in, const std::string& type, long long& value)
+{
+  auto as = [&](auto t) {
+    if (!(in >> t)) return false;
+    value = static_cast<long long>(t);
+    return true;
+  };
+  if (type == "char" || type == "int8") { short s; if (!(in >> s)) return false; value = static_cast<signed char>(s); return true; }
+  if (type == "uchar" || type == "uint8") { unsigned short s; if (!(in >> s)) return false; value = static_cast<unsigned char>(s); return true; }
+  if (type == "short" || type == "int16") return as(std::int16_t());
+  if (type == "ushort" || type == "uint16") return as(std::uint16_t());
+  if (type == "int" || type == "int32") return as(std::int32_t());
+  if (type == "uint" || type == "uint32") return as(std::uint32_t());
+  value = 0;
+  if (type == "float" || type == "float32") { float f; return static_cast<bool>(in >> CGAL::IO::iformat(f)); }
+  double d;
+  return static_cast<bool>(in >> CGAL::IO::iformat(d));
+}
+
 /// CGAL 5.5's PLY reader trusts the header: a "property" line before any "element" line crashes it
 /// (back() of an empty vector), an element without property is looped over for its whole count (a
 /// hang; "-5" reads as 2^64 - 5), a vertex element without x, y, z gives points at the origin, and
@@ -26,7 +56,11 @@ struct Input_error : std::runtime_error
 /// of 2^32 - 1 allocates and fills gigabytes). Checks what it would trust; throws Input_error.
 inline void check_ply_file(const std::string& file)
 {
-  struct Property { std::string name; int size = 0; int count_size = 0; bool count_signed = false; };
+  struct Property
+  {
+    std::string name, type, count_type;  // type: of the value or of a list's items
+    int size = 0, count_size = 0;
+  };
   struct Element { std::string name; unsigned long long count = 0; std::vector<Property> properties; };
   auto type_size = [](const std::string& t) {
     if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
@@ -64,16 +98,13 @@ inline void check_ply_file(const std::string& file)
       if (!(words >> type >> p.name)) return;
       if (elements.empty()) throw Input_error(where + "PLY property '" + p.name + "' comes before any element");
       if (type == "list") {  // "property list <count type> <item type> <name>"
-        const std::string count_type = p.name;
-        std::string item;
-        if (!(words >> item >> p.name)) return;
-        p.size = type_size(item);
-        if (count_type != "float" && count_type != "float32" && count_type != "double" && count_type != "float64")
-          p.count_size = type_size(count_type);
-        p.count_signed = count_type == "char" || count_type == "int8" || count_type == "short" ||
-                         count_type == "int16" || count_type == "int" || count_type == "int32";
+        p.count_type = p.name;
+        if (!(words >> p.type >> p.name)) return;
+        p.size = type_size(p.type);
+        if (!is_float_type(p.count_type)) p.count_size = type_size(p.count_type);
         if (p.count_size == 0) p.size = 0;  // CGAL ignores it
       } else {
+        p.type = type;
         p.size = type_size(type);
       }
       if (p.size > 0) elements.back().properties.push_back(p);
@@ -87,7 +118,7 @@ inline void check_ply_file(const std::string& file)
   in.seekg(0, std::ios::end);
   const std::streamoff end = in.tellg();
   const unsigned long long body = static_cast<unsigned long long>(end - header);
-  bool wide_lists = false;
+  bool wide_lists = false, lists = false;
   unsigned long long least = 0;  // bytes the announced items need at least
   for (const Element& e : elements) {
     bool x = false, y = false, z = false;
@@ -95,6 +126,7 @@ inline void check_ply_file(const std::string& file)
     for (const Property& p : e.properties) {
       item += ascii ? 2 : (p.count_size > 0 ? p.count_size : p.size);  // ascii: a digit and a separator
       wide_lists = wide_lists || p.count_size > 2;
+      lists = lists || p.count_size > 0;
       x = x || (p.name == "x" && p.count_size == 0);
       y = y || (p.name == "y" && p.count_size == 0);
       z = z || (p.name == "z" && p.count_size == 0);
@@ -109,9 +141,11 @@ inline void check_ply_file(const std::string& file)
                         " items, the file cannot hold them");
     least += e.count * item;
   }
-  if (!wide_lists) return;
-  // 4-byte list sizes: read them all, as CGAL will, and check each against what is left (a size that
-  // cannot be read is an uninitialised value for CGAL)
+  // the list sizes, read as CGAL will, each checked against what is left (a size that cannot be read
+  // is an uninitialised value for CGAL): binary files need it for 4-byte sizes only (the smaller ones
+  // allocate at most 512 KiB); in ascii files a value CGAL reads differently from a whitespace-separated
+  // word ("3+300000000" is the double 3, then the size 300000000) shifts every size after it
+  if (ascii ? !lists : !wide_lists) return;
   in.clear();
   in.seekg(header);
   for (const Element& e : elements)
@@ -125,14 +159,16 @@ inline void check_ply_file(const std::string& file)
         if (p.count_size > 0) {
           long long n = 0;
           if (ascii) {
-            if (!(in >> n)) throw Input_error(truncated);
+            if (!read_ascii_number(in, p.count_type, n)) throw Input_error(truncated);
           } else {
             unsigned char b[4] = {0, 0, 0, 0};
             if (!in.read(reinterpret_cast<char*>(b), p.count_size)) throw Input_error(truncated);
             unsigned long long u = 0;
             for (int k = 0; k < p.count_size; ++k) u = (u << 8) | b[big_endian ? k : p.count_size - 1 - k];
             const unsigned long long sign = 1ull << (8 * p.count_size - 1);
-            n = p.count_signed && (u & sign) ? -1 : static_cast<long long>(u);
+            const bool count_signed = p.count_type == "char" || p.count_type == "int8" || p.count_type == "short" ||
+                                      p.count_type == "int16" || p.count_type == "int" || p.count_type == "int32";
+            n = count_signed && (u & sign) ? -1 : static_cast<long long>(u);
           }
           if (n < 0) throw Input_error(where + "PLY list '" + p.name + "' has a negative size");
           items = static_cast<unsigned long long>(n);
@@ -141,9 +177,9 @@ inline void check_ply_file(const std::string& file)
                               " values, the file cannot hold them");
         }
         if (ascii) {
-          std::string word;
+          long long ignored = 0;
           for (unsigned long long k = 0; k < items; ++k)
-            if (!(in >> word)) throw Input_error(truncated);
+            if (!read_ascii_number(in, p.type, ignored)) return;  // CGAL stops at this property: nothing more allocated
         } else {
           in.seekg(static_cast<std::streamoff>(items * static_cast<unsigned long long>(p.size)), std::ios::cur);
         }
