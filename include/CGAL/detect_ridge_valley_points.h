@@ -173,13 +173,18 @@ FT no_epd_value()
      with a feature point of the same type within that scale's spacing) are left out: on dense clouds
      the finest scales see the noise only (noisy sine surface at 10^5-10^6 points: precision 0.05-0.31
      without this rule, 1.00 with it);
+   - a feature point of the finest scale kept whose place is uncertain (standard error of its
+     extremum at least 0.1 spacing) takes the inverse-variance mean of its place across the line and
+     that of the nearest feature point of the same type of the next scale (at most 1.5 spacings
+     across): between the two regimes the finest scale finds the lines but the next one places them
+     (noisy sine surface at 30k / 50k / 70k points: precision 0.89 / 0.69 / 0.63 -> 0.98 / 0.85 / 0.76);
    - the feature points are put back on their line and on the surface: each moves by the mean offset,
      across its tangent, of the feature points of its type within 1.5 spacings whose tangent is
      within 30 degrees of its own (twice), then along its normal onto the height quadric of the
      unsmoothed positions within \f$ 3\rho \f$ (wide fits and smoothing both cut into convex
      features).
    On the package's quality benchmark (Gaussian noise of \f$ 0.2\rho \f$ on four analytic surfaces)
-   this raises F1 from 0.02-0.68 to 0.95-1.00 (0.90-1.00 over three noise seeds); a noisy cloud costs
+   this raises F1 from 0.02-0.68 to 0.95-1.00 (0.91-1.00 over three noise seeds); a noisy cloud costs
    about 2-4 times a clean one of the same size (the neighbourhoods of the EPD fits hold about 5 times
    more points), a clean one a few percent more than without the noise estimate. A `neighbor_radius`
    given on noisy input switches the widening off (see the manual, "Noisy and Irregular Data").
@@ -463,6 +468,7 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
       RVI::refine_noisy_positions<ConcurrencyTag>(cloud, narrow_mls, narrow, settings.threshold,
                                                   5. * settings.spacing, features);
     }
+    RVI::pool_with_next_scale(scale_results, RVI::first_kept_scale(scale_results, noisy), features);
     RVI::settle_noisy_features(raw, settings.spacing, features);
   }
   const std::vector<RVI::Epd_point>& finest = scale_results[0].results;

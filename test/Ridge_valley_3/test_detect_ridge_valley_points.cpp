@@ -633,7 +633,9 @@ bool test_noise()
   // (the scale agreement rule of Detection_scales.h; without it: 473 feature points, precision 0.45,
   // coverage 0.50). The same goals, within the dense rho. At 186k points
   // (step 0.014) the lines come from scale 1 and lie within 1.5 rho (precision 0.98, coverage 0.92)
-  // but only 0.83 / 0.59 within rho: the clean-scale location serves the finest scale only.
+  // but only 0.83 / 0.59 within rho: the clean-scale location serves the finest scale only. Between
+  // the two (step 0.028, 47k points) the goal is not met: precision 0.83, coverage 0.97 (the known
+  // limit of the manual's "Noisy and Irregular Data", after pool_with_next_scale()).
   const std::vector<Sample> dense_clean = sine_surface(0.02, 0.1, 2);
   const double dense_rho = spacing_of(dense_clean);
   std::vector<Sample> dense = dense_clean;

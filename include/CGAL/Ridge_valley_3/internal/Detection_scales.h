@@ -232,6 +232,16 @@ inline double scale_agreement(const Scale_result& fine, const Scale_result& coar
 /// the least agreement (scale_agreement()) of a noisy cloud's scale with the next one that keeps it
 constexpr double min_noisy_scale_agreement = 0.4;
 
+/// the finest scale kept: on a noisy cloud, the first that agrees with the next one (0 otherwise)
+inline std::size_t first_kept_scale(const std::vector<Scale_result>& scales, bool noisy)
+{
+  std::size_t first = 0;
+  if (noisy)
+    while (first + 1 < scales.size() && scale_agreement(scales[first], scales[first + 1]) < min_noisy_scale_agreement)
+      ++first;
+  return first;
+}
+
 /*
   Combines the features of all scales (finest first), sorted by source index:
   - persistence: a mild feature of scale k < K (K the coarsest; mild: its fitted profile drops by
@@ -261,11 +271,7 @@ inline void merge_scales(const std::vector<Dpoint>& points, const std::vector<Sc
   features.clear();
   std::vector<std::size_t> near;
   // noisy: the scales finer than the first that agrees with the next one see noise only
-  std::size_t first = 0;
-  if (noisy)
-    while (first + 1 < scales.size() && scale_agreement(scales[first], scales[first + 1]) < min_noisy_scale_agreement)
-      ++first;
-  for (std::size_t k = first; k < scales.size(); ++k) {
+  for (std::size_t k = first_kept_scale(scales, noisy); k < scales.size(); ++k) {
     const Scale_result& sc = scales[k];
     // peaks predicted by the next coarser scale
     std::vector<Dpoint> predicted;

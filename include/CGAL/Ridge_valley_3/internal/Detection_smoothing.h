@@ -300,6 +300,71 @@ void refine_noisy_positions(const Point_cloud& cloud, const Mls_settings& narrow
 }
 
 /*
+  Dense noisy clouds, between the regimes of scale_agreement(): the finest scale kept finds the
+  lines but places them badly, since at a fixed spacing the curvature profile across a broad feature
+  flattens as the density grows (x_max = -b3 / (2 b0) with b0 small). The next scale, whose MLS
+  curvatures average 4 times more points, places them far better: on the noisy sine (0.2 rho) at 20k,
+  30k, 50k and 70k points its feature points lie within 0.04-0.14 of its spacing from the lines,
+  those of the finest scale wobble by about one spacing (mean offsets of 0.5 over a third of a line).
+  So each feature point of the finest kept scale whose own location is uncertain (standard error
+  >= `min_se` spacing) takes the inverse-variance mean of its place across the line and that of the
+  nearest feature point of the same type of the next scale (within 2 of that scale's spacings, at
+  most `max_offset` spacings across); the coarser variance gets a floor of (`bias_floor` spacing)^2
+  for what its residuals do not show (its wider window sees the neighbouring feature: the quality
+  benchmark's two ridges 9 rho apart, pooled without floor nor bounds: F1 0.988 -> 0.971).
+  Measured (noisy sine of `sine_ridge()`, analytic normals, precision within the spacing) at 20k /
+  30k / 50k / 70k points: 0.969 / 0.894 / 0.685 / 0.634 -> 0.990 / 0.976 / 0.851 / 0.759 (100k
+  and more: the finest scale is left out, unchanged 1.000); quality benchmark at 0.2 rho, F1 seeds
+  1 / 2 / 3: sine 0.960 / 0.901 / 0.976 -> 0.959 / 0.917 / 0.989, curved ridge 0.949 / 0.974 / 0.938
+  -> 0.950 / 0.976 / 0.943, two ridges 0.988 / 0.991 / 0.980 -> 0.987 / 0.985 / 0.980, box 1.000.
+  Without the bounds (any offset within 2 spacings, every point) the sine at 50k / 70k reached 0.922
+  / 0.955 and the two ridges fell to 0.971.
+*/
+struct Pooling_settings
+{
+  double min_se = 0.1;      // in the spacing of the finest kept scale
+  double max_offset = 1.5;  // in that spacing
+  double bias_floor = 0.1;  // in that spacing
+};
+
+inline void pool_with_next_scale(const std::vector<Scale_result>& scales, std::size_t first,
+                                 std::vector<Scaled_feature>& features, const Pooling_settings& s = Pooling_settings())
+{
+  if (first + 1 >= scales.size()) return;
+  const Scale_result& fine = scales[first];
+  const Scale_result& next = scales[first + 1];
+  std::vector<Dpoint> positions;
+  std::vector<const Epd_point*> partners;
+  for (std::size_t j = 0; j < next.results.size(); ++j)
+    if (next.is_feature(j)) {
+      positions.push_back(next.results[j].position);
+      partners.push_back(&next.results[j]);
+    }
+  if (positions.empty()) return;
+  const Neighbor_query query(positions);
+  const double spacing = fine.settings.spacing;
+  const double floor2 = s.bias_floor * spacing * s.bias_floor * spacing;
+  std::vector<std::size_t> near;
+  for (Scaled_feature& f : features) {
+    if (f.spacing != spacing || !(f.epd.location_se >= s.min_se * spacing)) continue;  // another scale's, or sure
+    query.in_radius(f.epd.position, 2. * next.settings.spacing, near);
+    const Epd_point* partner = nullptr;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t k : near) {
+      const double d2 = CGAL::squared_distance(positions[k], f.epd.position);
+      if (partners[k]->type == f.epd.type && d2 < nearest) { nearest = d2; partner = partners[k]; }
+    }
+    if (!partner) continue;
+    const Dvector across = CGAL::cross_product(f.epd.normal, f.epd.tangent);
+    const double offset = (partner->position - f.epd.position) * across;
+    if (!(std::abs(offset) <= s.max_offset * spacing)) continue;
+    const double own = f.epd.location_se * f.epd.location_se;
+    const double other = partner->location_se * partner->location_se + floor2;
+    f.epd.position = f.epd.position + (offset * own / (own + other)) * across;
+  }
+}
+
+/*
   The feature points of a noisy cloud, put back on its line and on its surface. Measured on a box
   with 3 rho fillets and 0.1 rho of noise: the points of one edge scatter about 0.25 rho across it,
   and sit 0.4 rho inside the surface (the smoothing and the 6 rho height fits of the noisy scale

@@ -56,6 +56,8 @@ struct Epd_point
   std::size_t used = 0;  // number of screened neighbours
   // diagnostics of the acceptance rules
   double contrast = 0., curvature_t = 0., bending_t = 0., offset = 0., noise_bending_t = 0.;
+  // of a PEAK: the standard error of its extremum across the line, from the curvature fit's residuals
+  double location_se = std::numeric_limits<double>::infinity();
   Dpoint position = CGAL::ORIGIN;
   Dvector normal = CGAL::NULL_VECTOR, tangent = CGAL::NULL_VECTOR;
   Dvector side_normals[2] = {CGAL::NULL_VECTOR, CGAL::NULL_VECTOR};  // twofold normal (section 3)
@@ -224,6 +226,12 @@ inline Epd_point epd_at(const Point_cloud& cloud, const std::vector<Point_curvat
 
   out.status = Epd_point::PEAK;
   out.epd = std::abs(xm) * s.spacing;
+  {  // first-order propagation of the covariance of (b0, b3) to x_max = -b3 / (2 b0)
+    const double g0 = b3 / (2. * b0 * b0), g3 = -1. / (2. * b0);
+    const double variance = residual.col(0).squaredNorm() / dof *
+                            (g0 * g0 * inverse(0, 0) + 2. * g0 * g3 * inverse(0, 3) + g3 * g3 * inverse(3, 3));
+    out.location_se = variance > 0. ? std::sqrt(variance) * s.spacing : 0.;
+  }
   out.strength = std::abs(fm);
   out.type = fm > 0. ? 1 : -1;
 
