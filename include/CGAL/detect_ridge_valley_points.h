@@ -460,7 +460,8 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
     levels.push_back(std::move(level));
   }
   std::vector<RVI::Scaled_feature> features;
-  RVI::merge_scales(cloud.points, scale_results, noisy, features);
+  const std::size_t first_scale = RVI::first_kept_scale(scale_results, noisy);
+  RVI::merge_scales(cloud.points, scale_results, first_scale, features);
   if (noisy) {
     if (epd_radius != narrow_mls.radius) {  // widened: the clean scale locates what the widened one found
       RVI::Epd_settings narrow = settings;
@@ -468,7 +469,7 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
       RVI::refine_noisy_positions<ConcurrencyTag>(cloud, narrow_mls, narrow, settings.threshold,
                                                   5. * settings.spacing, features);
     }
-    RVI::pool_with_next_scale(scale_results, RVI::first_kept_scale(scale_results, noisy), features);
+    RVI::pool_with_next_scale(scale_results, first_scale, features);
     RVI::settle_noisy_features(raw, settings.spacing, features);
   }
   const std::vector<RVI::Epd_point>& finest = scale_results[0].results;

@@ -265,13 +265,13 @@ inline std::size_t first_kept_scale(const std::vector<Scale_result>& scales, boo
     the coarser scale.
 */
 inline void merge_scales(const std::vector<Dpoint>& points, const std::vector<Scale_result>& scales,
-                         bool noisy, std::vector<Scaled_feature>& features)
+                         std::size_t first, std::vector<Scaled_feature>& features)
 {
   constexpr std::size_t min_support = 3;
   features.clear();
   std::vector<std::size_t> near;
-  // noisy: the scales finer than the first that agrees with the next one see noise only
-  for (std::size_t k = first_kept_scale(scales, noisy); k < scales.size(); ++k) {
+  // `first`: first_kept_scale() (noisy: the finer scales, which do not agree with the next one, see noise only)
+  for (std::size_t k = first; k < scales.size(); ++k) {
     const Scale_result& sc = scales[k];
     // peaks predicted by the next coarser scale
     std::vector<Dpoint> predicted;

@@ -60,6 +60,7 @@ inline void check_ply_file(const std::string& file)
   {
     std::string name, type, count_type;  // type: of the value or of a list's items
     int size = 0, count_size = 0;
+    bool count_signed = false;
   };
   struct Element { std::string name; unsigned long long count = 0; std::vector<Property> properties; };
   auto type_size = [](const std::string& t) {
@@ -102,6 +103,8 @@ inline void check_ply_file(const std::string& file)
         if (!(words >> p.type >> p.name)) return;
         p.size = type_size(p.type);
         if (!is_float_type(p.count_type)) p.count_size = type_size(p.count_type);
+        p.count_signed = p.count_type == "char" || p.count_type == "int8" || p.count_type == "short" ||
+                         p.count_type == "int16" || p.count_type == "int" || p.count_type == "int32";
         if (p.count_size == 0) p.size = 0;  // CGAL ignores it
       } else {
         p.type = type;
@@ -166,9 +169,7 @@ inline void check_ply_file(const std::string& file)
             unsigned long long u = 0;
             for (int k = 0; k < p.count_size; ++k) u = (u << 8) | b[big_endian ? k : p.count_size - 1 - k];
             const unsigned long long sign = 1ull << (8 * p.count_size - 1);
-            const bool count_signed = p.count_type == "char" || p.count_type == "int8" || p.count_type == "short" ||
-                                      p.count_type == "int16" || p.count_type == "int" || p.count_type == "int32";
-            n = count_signed && (u & sign) ? -1 : static_cast<long long>(u);
+            n = p.count_signed && (u & sign) ? -1 : static_cast<long long>(u);
           }
           if (n < 0) throw Input_error(where + "PLY list '" + p.name + "' has a negative size");
           items = static_cast<unsigned long long>(n);
