@@ -25,13 +25,8 @@ targets="${RV3_FUZZ_TARGETS:-read_point_cloud pipeline}"
 fuzz="$top/test/Ridge_valley_3/fuzz"
 out="$top/build-fuzz"
 
-# clang 14 of Debian 12 provides -fsanitize=fuzzer (libclang-rt-14-dev comes with it)
-if ! dpkg-query -W -f='${Status}' clang 2>/dev/null | grep -q "install ok installed"; then
-  echo "Installing the Debian package clang (libFuzzer)"
-  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
-  $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends clang
-fi
+# clang and its runtime libraries (libFuzzer, the sanitizers): the install script names them
+bash "$top/scripts/install_dependencies.sh" --fuzz
 
 # ccache: paths relative to the checkout, so that clones (CI) share hits, also for -g builds
 export CCACHE_BASEDIR="$top" CCACHE_NOHASHDIR=1
