@@ -1,4 +1,6 @@
 # Benchmarks: built only with -DRIDGE_VALLEY_3_BUILD_BENCHMARKS=ON, never registered as tests.
+set(RIDGE_VALLEY_3_CGAL_DATA_DIR "${PROJECT_SOURCE_DIR}/data/cgal" CACHE PATH
+    "Directory of the meshes of CGAL's data set used by the tests (fandisk.off; see scripts/fetch_cgal_data.sh)")
 # One executable (performance and, with --quality, accuracy): CGAL code compiles slowly.
 add_executable(bench_estimate_mls_curvature bench_estimate_mls_curvature.cpp)
 target_link_libraries(bench_estimate_mls_curvature PRIVATE ridge_valley_3_programs)
@@ -16,8 +18,10 @@ target_compile_options(bench_detect_ridge_valley_points PRIVATE -Wall -Wextra $<
 # baselines are a second translation unit, not recompiled when the package's headers change
 add_executable(bench_detection_quality Quality/bench_detection_quality.cpp Quality/detection_quality_baselines.cpp)
 target_link_libraries(bench_detection_quality PRIVATE ridge_valley_3_programs)
-target_include_directories(bench_detection_quality PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/Quality)
+target_include_directories(bench_detection_quality PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/Quality
+                           ${PROJECT_SOURCE_DIR}/tools/Ridge_valley_3/include)
 target_compile_options(bench_detection_quality PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)
+target_compile_definitions(bench_detection_quality PRIVATE RV3_CGAL_DATA_DIR="${RIDGE_VALLEY_3_CGAL_DATA_DIR}")
 
 # Enhancement (SHARPEN, CAD) on a rounded box against one bilateral_smooth_point_set() iteration
 add_executable(bench_enhance_features bench_enhance_features.cpp)
@@ -31,7 +35,5 @@ add_executable(bench_enhancement_quality Quality/bench_enhancement_quality.cpp)
 target_link_libraries(bench_enhancement_quality PRIVATE ridge_valley_3_programs)
 target_include_directories(bench_enhancement_quality PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/tools/Ridge_valley_3/include)
-set(RIDGE_VALLEY_3_CGAL_DATA_DIR "${PROJECT_SOURCE_DIR}/data/cgal" CACHE PATH
-    "Directory of the meshes of CGAL's data set used by the tests (fandisk.off; see scripts/fetch_cgal_data.sh)")
 target_compile_definitions(bench_enhancement_quality PRIVATE RV3_CGAL_DATA_DIR="${RIDGE_VALLEY_3_CGAL_DATA_DIR}")
 target_compile_options(bench_enhancement_quality PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)

@@ -103,17 +103,82 @@ bool test_sphere(std::size_t N)
   return true;
 }
 
-// Irregular (random) sampling: at a fixed neighbourhood radius the error is a sampling error that
-// falls like 1/sqrt(points per neighbourhood), i.e. halves when the density quadruples. Measured
-// on a random torus with r = 0.25: mean |dH| r = 0.14, 0.083, 0.041 at 10k, 40k, 160k points.
-// Bound: each quadrupling cuts the error by at least 25 %, and the densest run is below 6 %.
+// Accuracy of the default estimator on area-uniform random samples (20000 points, exact outward
+// normals, default parameters), against the analytic curvatures, clean and with Gaussian noise of
+// 0.2 rho on every coordinate. The bounds are the package's stated accuracy on irregular samples:
+// relative RMS error of H <= 0.01 clean and <= 0.15 noisy, the sign of H right at >= 99 % of the
+// points, the direction of the larger principal curvature within 0.5 degree (median, clean, where
+// k1 - k2 exceeds a tenth of the largest |k|), no |k| beyond 10 times the largest true one, every
+// fit a success. Measured (slope fit): torus 0.0044 clean / 0.091 noisy, ellipsoid 0.0020 / 0.071,
+// sign 1.000, direction 0.013 / 0.011 degree; the paper's implicit MLS on the same clouds: 0.37 /
+// 16.5 and 0.31 / 28.6 (printed, not asserted).
+struct Random_accuracy { double h_error, sign_right, direction_median, k_ratio; std::size_t failures; };
+
+Random_accuracy random_accuracy(const std::vector<test::Sample>& s, const std::vector<Result>& r)
+{
+  double se = 0., st = 0., k_true = 0., k_est = 0.;
+  std::size_t right = 0, failures = 0;
+  for (const test::Sample& x : s) k_true = (std::max)(k_true, (std::max)(std::abs(x.k1), std::abs(x.k2)));
+  std::vector<double> angles;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (r[i].status != RV::Fit_status::SUCCESS) ++failures;
+    se += (r[i].mean - s[i].mean) * (r[i].mean - s[i].mean);
+    st += s[i].mean * s[i].mean;
+    right += (r[i].mean > 0.) == (s[i].mean > 0.);
+    k_est = (std::max)(k_est, (std::max)(std::abs(r[i].k_max), std::abs(r[i].k_min)));
+    if (s[i].k1 - s[i].k2 <= 0.1 * k_true) continue;
+    const double* d = r[i].k_max >= r[i].k_min ? r[i].dmax : r[i].dmin;  // the larger signed one
+    const double c = std::abs(d[0] * s[i].d1[0] + d[1] * s[i].d1[1] + d[2] * s[i].d1[2]);
+    angles.push_back(std::acos((std::min)(1., c)) * 180. / CGAL_PI);
+  }
+  std::sort(angles.begin(), angles.end());
+  return {std::sqrt(se / st), double(right) / double(s.size()), angles.empty() ? 0. : angles[angles.size() / 2],
+          k_est / k_true, failures};
+}
+
+bool test_random_samples()
+{
+  for (const char* name : {"torus", "ellipsoid"}) {
+    CGAL::Random rnd(5);
+    std::vector<test::Sample> s = std::string(name) == "torus" ? test::torus(20000, 1., 0.35, rnd)
+                                                               : test::ellipsoid(20000, 1., 0.7, 0.45, rnd);
+    std::vector<Sc::Point_3> pts;
+    for (const test::Sample& x : s) pts.push_back(Sc::Point_3(x.p[0], x.p[1], x.p[2]));
+    const double rho = test::reference_spacing(pts);
+    for (double noise : {0., 0.2}) {
+      std::vector<test::Sample> noisy = s;
+      CGAL::Random nrnd(6);
+      if (noise > 0.) test::add_noise(noisy, noise * rho, nrnd);
+      const Random_accuracy a = random_accuracy(noisy, run<Sc, CGAL::Parallel_if_available_tag>(noisy, true));
+      const Random_accuracy paper = random_accuracy(
+        noisy, run<Sc, CGAL::Parallel_if_available_tag>(noisy, true, RV_np::curvature_estimator(RV::Curvature_estimator::IMPLICIT_MLS)));
+      std::cout << "  random " << name << ", noise " << noise << " rho: H error " << a.h_error << ", sign right "
+                << a.sign_right << ", direction median " << a.direction_median << " deg, max |k| / true "
+                << a.k_ratio << ", failures " << a.failures << " (implicit MLS: H error " << paper.h_error
+                << ", sign right " << paper.sign_right << ")" << std::endl;
+      CHECK(a.h_error <= (noise > 0. ? 0.15 : 0.01));
+      CHECK(a.sign_right >= 0.99);
+      if (noise == 0.) CHECK(a.direction_median <= 0.5);
+      CHECK(a.k_ratio <= 10.);
+      CHECK(a.failures == 0);
+    }
+  }
+  return true;
+}
+
+// The paper's estimator (curvature_estimator = IMPLICIT_MLS) on random samples: at a fixed
+// neighbourhood radius its error is a sampling error that falls like 1/sqrt(points per
+// neighbourhood), i.e. halves when the density quadruples. Measured on a random torus with
+// r = 0.25: mean |dH| r = 0.14, 0.083, 0.041 at 10k, 40k, 160k points. Bound: each quadrupling
+// cuts the error by at least 25 %, and the densest run is below 6 %.
 bool test_convergence_random_sampling()
 {
   double previous = 1e9, last = 0.;
   for (std::size_t N : {10000, 40000, 160000}) {
     CGAL::Random rnd(7);
     const std::vector<test::Sample> s = test::torus(N, 2., 0.7, rnd);
-    const test::Error_stats h = errors(s, run<Sc, CGAL::Parallel_if_available_tag>(s, true, RV_np::neighbor_radius(0.25)),
+    const test::Error_stats h = errors(s, run<Sc, CGAL::Parallel_if_available_tag>(s, true, RV_np::neighbor_radius(0.25)
+                                         .curvature_estimator(RV::Curvature_estimator::IMPLICIT_MLS)),
                                        [](const test::Sample& a, const Result& b) { return (b.mean - a.mean) * 0.7; });
     std::cout << "  random torus, r = 0.25, N=" << N << ": mean |dH| r " << h.mean << " p90 " << h.p90 << std::endl;
     CHECK(h.mean < 0.75 * previous);
@@ -547,7 +612,8 @@ int main()
   ok = test::report("Epick sphere", test_sphere<Epick>(8000)) && ok;
   ok = test::report("Epeck sphere", test_sphere<Epeck>(2000)) && ok;
   ok = test::report("minimal traits", test_minimal_traits()) && ok;
-  ok = test::report("convergence on random samples", test_convergence_random_sampling()) && ok;
+  ok = test::report("random samples", test_random_samples()) && ok;
+  ok = test::report("implicit MLS: convergence on random samples", test_convergence_random_sampling()) && ok;
   ok = test::report("cylinder", test_cylinder()) && ok;
   ok = test::report("plane", test_plane()) && ok;
   ok = test::report("saddle", test_saddle()) && ok;

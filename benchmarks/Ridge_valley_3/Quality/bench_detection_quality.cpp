@@ -23,6 +23,7 @@
 #include <CGAL/Point_set_3.h>
 #include <CGAL/compute_average_spacing.h>
 #include <CGAL/detect_ridge_valley_points.h>
+#include <CGAL/extract_ridge_valley_lines.h>
 #include <CGAL/Random.h>
 #include <CGAL/Real_timer.h>
 #include <CGAL/tags.h>
@@ -47,6 +48,8 @@
 
 #include "detection_quality.h"
 #include "detection_quality_baselines.h"
+
+#include <rv3_tool/blurred_surface.h>
 
 namespace {
 
@@ -204,6 +207,40 @@ quality::Case box_case(CGAL::Random& rnd)
   return c;
 }
 
+// A CAD mesh of CGAL's data set (RV3_CGAL_DATA_DIR/NAME.off), sampled with N area-uniform random
+// points and blurred by a Gaussian of `blur` rho over its surface (rv3_tool/blurred_surface.h): the
+// samples carry the exact normals of the blurred surface; the true lines are the images of the
+// mesh's sharp edges (dihedral angle above 30 degrees), ridges where convex.
+quality::Case mesh_case(const std::string& name, std::size_t N, double blur, unsigned int seed)
+{
+  const rv3_tool::Reference_mesh mesh(std::string(RV3_CGAL_DATA_DIR) + "/" + name + ".off");
+  const std::vector<rv3_tool::Surface_point> on_mesh = rv3_tool::area_uniform_sample(mesh, N, seed);
+  std::vector<rv3_tool::Vec3> positions;
+  for (const rv3_tool::Surface_point& s : on_mesh) positions.push_back(s.p);
+  const double rho = rv3_tool::mean_spacing(positions);
+  const rv3_tool::Gaussian_blur gb(mesh, blur * rho);
+  quality::Case c;
+  c.name = name + "_blur" + std::to_string(blur).substr(0, 3);
+  c.samples.resize(N);
+  for (std::size_t i = 0; i < N; ++i) {
+    rv3_tool::Vec3 image, normal;
+    gb.map(on_mesh[i].p, on_mesh[i].face, image, normal);
+    bench::Sample& x = c.samples[i];
+    for (int k = 0; k < 3; ++k) { x.p[k] = image[std::size_t(k)]; x.n[k] = normal[std::size_t(k)]; }
+    x.H = std::numeric_limits<double>::quiet_NaN();  // not known
+  }
+  for (const rv3_tool::Crest_line& l : rv3_tool::blurred_crest_lines(mesh, gb, rho / 4.)) {
+    quality::Line line;
+    for (const rv3_tool::Vec3& p : l.points) line.pts.push_back(P3{p[0], p[1], p[2]});
+    line.type = l.ridge ? quality::RIDGE : quality::VALLEY;
+    line.chain = int(l.chain);
+    c.lines.push_back(line);
+  }
+  c.open = false;
+  c.blur = blur;
+  return c;
+}
+
 double gaussian(CGAL::Random& rnd)  // Box-Muller
 {
   const double u1 = rnd.get_double(1e-12, 1.), u2 = rnd.get_double(0., 1.);
@@ -283,6 +320,31 @@ quality::Row run_epd(const quality::Case& c, const quality::Cloud& cl, bool with
                  quality::score(c, det, true), timer.time(),
                  std::to_string(ridges) + " ridge / " + std::to_string(found.size() - ridges) + " valley points"};
   quality::print_row(r);
+  {
+    // the polylines of the feature points (default parameters), scored against the true lines
+    std::vector<RV::Feature_line<K> > lines;
+    CGAL::extract_ridge_valley_lines(found, std::back_inserter(lines));
+    std::vector<quality::Line> pl;
+    for (const auto& l : lines) {
+      quality::Line q;
+      for (const auto& nd : l.nodes) q.pts.push_back(P3{nd.position.x(), nd.position.y(), nd.position.z()});
+      if (l.is_closed && !l.nodes.empty()) q.pts.push_back(q.pts.front());
+      q.type = l.type == RV::Feature_type::RIDGE ? quality::RIDGE : quality::VALLEY;
+      pl.push_back(q);
+    }
+    const quality::Line_score ls = quality::score_lines(c, pl);
+    // feature points far from every true line: 3 blur widths + 3 rho (mesh cases) or 3 rho away
+    std::size_t far = 0;
+    for (const quality::Detection& d : det) {
+      double nearest = 1e300;
+      for (const quality::Line& l : c.lines) nearest = (std::min)(nearest, quality::line_distance(d.p, l));
+      far += nearest > (3. * c.blur + 3.) * c.rho;
+    }
+    std::printf("lines, %s, %s, %s, polylines %zu, chains %zu, matched %zu, fragments %zu, unmatched %zu, precision %.4f, "
+                "recall %.4f, f1 %.4f, far_points %zu\n", c.name.c_str(), cl.noise.c_str(), method.c_str(), ls.lines,
+                ls.chains, ls.matched_chains, ls.fragments, ls.unmatched, ls.s.precision, ls.s.recall, ls.s.f1, far);
+    std::fflush(stdout);
+  }
   // RV3_DUMP_DIR=DIR: the cloud (kind 0) and the feature points (1 ridge, 2 valley) as x,y,z,kind per line,
   // in DIR/<surface>_<noise>_<method>.csv, for pictures
   if (const char* dir = std::getenv("RV3_DUMP_DIR")) {
@@ -359,6 +421,8 @@ int main(int argc, char** argv)
   int threads = 0;
   double custom[3] = {0., 0., 0.};  // --epd-custom r,h,nr (in rho): one more NON-default EPD run, for diagnosis
   double sine_step = 0.04;          // --sine-step: the sine surface's grid step (0.04: 23k points)
+  std::size_t mesh_points = 20000;  // --mesh-points: samples of a mesh case (mesh:NAME)
+  double blur = 2.;                 // --blur: the Gaussian blur of a mesh case, in rho
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string o = argv[i], v = argv[i + 1];
     if (o == "--surfaces") surfaces = split(v);
@@ -367,6 +431,8 @@ int main(int argc, char** argv)
     else if (o == "--seed") seed = unsigned(std::atoi(v.c_str()));
     else if (o == "--threads") threads = std::atoi(v.c_str());
     else if (o == "--sine-step") sine_step = std::atof(v.c_str());
+    else if (o == "--mesh-points") mesh_points = std::size_t(std::atol(v.c_str()));
+    else if (o == "--blur") blur = std::atof(v.c_str());
     else if (o == "--epd-custom") {
       const std::vector<std::string> f = split(v);
       for (std::size_t k = 0; k < 3 && k < f.size(); ++k) custom[k] = std::atof(f[k].c_str());
@@ -384,7 +450,8 @@ int main(int argc, char** argv)
   std::vector<quality::Row> all;
   for (const std::string& name : surfaces) {
     CGAL::Random rnd(seed);
-    quality::Case c = name == "sine" ? sine_case(rnd, sine_step) : name == "two_ridges" ? two_ridges_case(rnd)
+    quality::Case c = name.compare(0, 5, "mesh:") == 0 ? mesh_case(name.substr(5), mesh_points, blur, seed)
+                    : name == "sine" ? sine_case(rnd, sine_step) : name == "two_ridges" ? two_ridges_case(rnd)
                     : name == "curved_ridge" ? curved_ridge_case(rnd) : box_case(rnd);
     c.rho = spacing_of(c.samples);
     c.band = c.open ? 3. * c.rho : 0.;

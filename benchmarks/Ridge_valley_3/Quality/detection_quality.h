@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -31,6 +32,7 @@ struct Line
 {
   std::vector<P3> pts;
   int type = RIDGE;
+  int chain = -1;  // of a mesh case: the chain of sharp edges between corners it belongs to
 };
 
 /// A detected point: position and type (RIDGE, VALLEY, or ANY_TYPE for a type-blind method).
@@ -52,6 +54,7 @@ struct Case
   double x0 = 0., x1 = 0., y0 = 0., y1 = 0.;
   double rho = 0.;                // average spacing of the clean samples (mean distance to the 6 nearest)
   double band = 0.;
+  double blur = 0.;               // a mesh case: the blur, in rho (0: an analytic surface)
   std::vector<Detection> truth;   // the lines sampled every rho/4, border band removed (for recall)
 };
 
@@ -200,6 +203,54 @@ inline std::vector<double> recall_per_line(const Case& c, const std::vector<Dete
   }
   for (std::size_t i = 0; i < covered.size(); ++i) covered[i] = total[i] > 0. ? covered[i] / total[i] : 0.;
   return covered;
+}
+
+/// Scores of polylines against the true lines: the polylines sampled every rho/4 are scored as detections
+/// (precision, recall, F1 as in score()); each polyline is assigned to the chain of the true line nearest
+/// to most of its samples (within rho); fragments are the polylines beyond the first of each chain.
+struct Line_score
+{
+  Score s;
+  std::size_t lines = 0, chains = 0, matched_chains = 0, fragments = 0, unmatched = 0;
+};
+
+inline Line_score score_lines(const Case& c, const std::vector<Line>& polylines)
+{
+  Line_score out;
+  out.lines = polylines.size();
+  std::vector<Detection> det;
+  std::map<int, std::size_t> per_chain;
+  for (const Line& l : c.lines) per_chain[l.chain] = 0;
+  out.chains = per_chain.size();
+  for (const Line& pl : polylines) {
+    Case one;
+    one.lines = {pl};
+    one.rho = c.rho;
+    prepare_truth(one);  // the polyline's samples every rho/4
+    std::map<int, std::size_t> votes;
+    for (Detection d : one.truth) {
+      det.push_back(d);
+      double best = c.rho;
+      int chain = -2;
+      for (const Line& l : c.lines) {
+        if (l.type != pl.type) continue;
+        const double e = line_distance(d.p, l);
+        if (e <= best) { best = e; chain = l.chain; }
+      }
+      ++votes[chain];
+    }
+    int chain = -2;
+    std::size_t most = 0;
+    for (const auto& v : votes) if (v.second > most) { most = v.second; chain = v.first; }
+    if (chain == -2) ++out.unmatched;
+    else ++per_chain[chain];
+  }
+  for (const auto& pc : per_chain) {
+    out.matched_chains += pc.second > 0;
+    out.fragments += pc.second > 1 ? pc.second - 1 : 0;
+  }
+  out.s = score(c, det, true);
+  return out;
 }
 
 /// One result line: a method (with a threshold, or "-") on one case at one noise level.

@@ -16,6 +16,14 @@ namespace CGAL {
 namespace Ridge_valley_3 {
 
 /// \ingroup PkgRidgeValley3NamedParameters
+/// Curvature estimators of `CGAL::estimate_mls_curvature()` (named parameter `curvature_estimator`).
+enum class Curvature_estimator
+{
+  SLOPE_FIT,    ///< weighted least-squares fit of a cubic height function to the slopes of the neighbours' normals (default: unbiased on irregular samples)
+  IMPLICIT_MLS  ///< the implicit MLS surface of equations (1)-(2) of the paper (exact on regular samples, biased by irregular ones)
+};
+
+/// \ingroup PkgRidgeValley3NamedParameters
 /// Enhancement modes of `CGAL::enhance_features()` (section 4 of the paper).
 enum class Enhancement_mode
 {

@@ -41,12 +41,17 @@
 
 namespace test {
 
-/// A sample with its exact normal and curvatures (outward normal; convex side positive).
+/// A sample with its exact normal and curvatures (outward normal; convex side positive). The
+/// principal curvatures k1 >= k2 and the direction d1 of k1 are set by the samplers that know them
+/// (`has_principal`).
 struct Sample
 {
   double p[3];
   double n[3];
   double mean, gaussian;
+  double k1 = 0., k2 = 0.;
+  double d1[3] = {0., 0., 0.};
+  bool has_principal = false;
 };
 
 inline Sample make_sample(double x, double y, double z, double nx, double ny, double nz, double h, double k)
@@ -95,7 +100,66 @@ inline std::vector<Sample> torus(std::size_t N, double R, double r, CGAL::Random
     const double c = std::cos(v), w = R + r * c;
     const double n[3] = {c * std::cos(u), c * std::sin(u), std::sin(v)};
     const double mean = (R + 2. * r * c) / (2. * r * w), gauss = c / (r * w);
-    out.push_back(make_sample(w * std::cos(u), w * std::sin(u), r * std::sin(v), n[0], n[1], n[2], mean, gauss));
+    Sample x = make_sample(w * std::cos(u), w * std::sin(u), r * std::sin(v), n[0], n[1], n[2], mean, gauss);
+    // across the tube 1 / r, along it cos v / (R + r cos v) <= 1 / (R + r) < 1 / r
+    x.k1 = 1. / r;
+    x.k2 = c / w;
+    x.d1[0] = -std::sin(v) * std::cos(u); x.d1[1] = -std::sin(v) * std::sin(u); x.d1[2] = c;
+    x.has_principal = true;
+    out.push_back(x);
+  }
+  return out;
+}
+
+/// Curvatures of the level set F = 0 through `p` from the gradient `g` and the Hessian `H` of F
+/// (outside where F > 0): the outward normal g / |g| and the shape operator t^T H t / |g| on the
+/// tangent plane, diagonalised in closed form.
+inline Sample implicit_surface_sample(const double* p, const double* g, const double H[3][3])
+{
+  const double gl = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  const double n[3] = {g[0] / gl, g[1] / gl, g[2] / gl};
+  double t1[3];  // e_x x n (or e_y x n when n is near e_x), normalised; t2 = n x t1
+  if (std::abs(n[0]) < 0.6) { t1[0] = 0.; t1[1] = -n[2]; t1[2] = n[1]; }
+  else { t1[0] = n[2]; t1[1] = 0.; t1[2] = -n[0]; }
+  const double l1 = std::sqrt(t1[0] * t1[0] + t1[1] * t1[1] + t1[2] * t1[2]);
+  for (double& c : t1) c /= l1;
+  const double t2[3] = {n[1] * t1[2] - n[2] * t1[1], n[2] * t1[0] - n[0] * t1[2], n[0] * t1[1] - n[1] * t1[0]};
+  auto form = [&](const double* a, const double* b) {
+    double s = 0.;
+    for (int i = 0; i < 3; ++i) for (int j = 0; j < 3; ++j) s += a[i] * H[i][j] * b[j];
+    return s / gl;
+  };
+  const double s11 = form(t1, t1), s12 = form(t1, t2), s22 = form(t2, t2);
+  const double half = 0.5 * (s11 + s22), rad = std::sqrt(0.25 * (s11 - s22) * (s11 - s22) + s12 * s12);
+  const double angle = 0.5 * std::atan2(2. * s12, s11 - s22);  // direction of the larger eigenvalue
+  Sample x = make_sample(p[0], p[1], p[2], n[0], n[1], n[2], half, (half + rad) * (half - rad));
+  x.k1 = half + rad;
+  x.k2 = half - rad;
+  for (int i = 0; i < 3; ++i) x.d1[i] = std::cos(angle) * t1[i] + std::sin(angle) * t2[i];
+  x.has_principal = true;
+  return x;
+}
+
+/// An ellipsoid of semi-axes a, b, c (along x, y, z), area-uniform random samples: a direction u
+/// uniform on the unit sphere maps to (a u_x, b u_y, c u_z), whose area element is the sphere's times
+/// |(bc u_x, ac u_y, ab u_z)|, so that factor is the acceptance rate.
+inline std::vector<Sample> ellipsoid(std::size_t N, double a, double b, double c, CGAL::Random& rnd)
+{
+  std::vector<Sample> out;
+  const double top = (std::max)((std::max)(b * c, a * c), a * b);
+  while (out.size() < N) {
+    double u[3], l2 = 0.;
+    do {
+      l2 = 0.;
+      for (double& x : u) { x = rnd.get_double(-1., 1.); l2 += x * x; }
+    } while (l2 > 1. || l2 < 1e-12);
+    for (double& x : u) x /= std::sqrt(l2);
+    const double density = std::sqrt(std::pow(b * c * u[0], 2) + std::pow(a * c * u[1], 2) + std::pow(a * b * u[2], 2));
+    if (rnd.get_double(0., top) > density) continue;
+    const double p[3] = {a * u[0], b * u[1], c * u[2]};
+    const double g[3] = {2. * p[0] / (a * a), 2. * p[1] / (b * b), 2. * p[2] / (c * c)};
+    const double H[3][3] = {{2. / (a * a), 0., 0.}, {0., 2. / (b * b), 0.}, {0., 0., 2. / (c * c)}};
+    out.push_back(implicit_surface_sample(p, g, H));
   }
   return out;
 }

@@ -152,14 +152,13 @@ bool detect_at_scale(const Point_cloud& support, const std::vector<std::size_t>*
   const std::size_t n = level.cloud.size();
   std::vector<Point_curvature> curvatures(n);
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
-    thread_local std::vector<std::size_t> idx;
-    thread_local Local_neighborhood nb;
+    thread_local Curvature_buffers buffers;
     // the scales are nested: the point is in the support, found by its full-cloud index
     const std::size_t j = support_source
       ? std::size_t(std::lower_bound(support_source->begin(), support_source->end(), level.source[i]) -
                     support_source->begin())
       : level.source[i];
-    curvatures[i] = mls_curvature_at(support, j, mls, idx, nb);
+    curvatures[i] = mls_curvature_at(support, j, mls, buffers);
     return progress.step();
   });
   if (progress.interrupted()) return false;

@@ -253,9 +253,8 @@ void refine_noisy_positions(const Point_cloud& cloud, const Mls_settings& narrow
     if (needed[j]) points.push_back(j);
   std::vector<Point_curvature> curvatures(cloud.size());  // only those of `points` are computed
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, points.size()), [&](std::size_t k) -> bool {
-    thread_local std::vector<std::size_t> neighbors;
-    thread_local Local_neighborhood nb;
-    curvatures[points[k]] = mls_curvature_at(cloud, points[k], narrow_mls, neighbors, nb);
+    thread_local Curvature_buffers buffers;
+    curvatures[points[k]] = mls_curvature_at(cloud, points[k], narrow_mls, buffers);
     return true;
   });
   Epd_settings locate = narrow;  // every significance test passed: only the extremum is asked for

@@ -80,6 +80,9 @@ void prepare_input(const PointRange& points, const NamedParameters& np, const ch
   check_length_parameter(user_width, "gaussian_width", caller);
   check_length_parameter(user_normal_radius, "normal_radius", caller);
 
+  in.mls.estimator = choose_parameter(get_parameter(np, Ridge_valley_3::internal_np::curvature_estimator),
+                                      Curvature_estimator::SLOPE_FIT);
+
   copy_points(points, point_map, in.cloud, caller);
   build_search_structure<ConcurrencyTag>(in.cloud, user_spacing);
   const double rho = in.cloud.spacing > 0. ? in.cloud.spacing : 1.;  // all points identical: any unit

@@ -7,6 +7,8 @@
 #include <CGAL/Ridge_valley_3/internal/Mls_surface.h>
 #include <CGAL/Ridge_valley_3/internal/Point_cloud.h>
 #include <CGAL/Ridge_valley_3/internal/Progress.h>
+#include <CGAL/Ridge_valley_3/internal/Slope_fit.h>
+#include <CGAL/Ridge_valley_3/parameters.h>
 
 #include <CGAL/for_each.h>
 #include <CGAL/property_map.h>
@@ -40,17 +42,43 @@ struct Mls_settings
 {
   double radius = 0.;          // neighbourhood radius r
   double width = 0.;           // Gaussian width h of theta(d) = exp(-d^2 / h^2)
-  std::size_t min_neighbors = 6;
+  Curvature_estimator estimator = Curvature_estimator::SLOPE_FIT;
+  // where fewer lie within r, the nearest ones are taken: the implicit MLS function needs a few, the
+  // cubic of the slope fit 9 coefficients from 2 equations per neighbour (12: some normals are unusable)
+  std::size_t min_neighbors() const { return estimator == Curvature_estimator::SLOPE_FIT ? 12 : 6; }
 };
 
-/// MLS curvature at point `i` of the cloud (equations (1)-(2)); `idx` and `nb` are scratch buffers.
-inline Point_curvature mls_curvature_at(const Point_cloud& cloud, std::size_t i, const Mls_settings& s,
-                                       std::vector<std::size_t>& idx, Local_neighborhood& nb)
+/// the slope fit of internal/Slope_fit.h at point `i`, in the units of the input
+inline Point_curvature slope_fit_curvature_at(const Point_cloud& cloud, std::size_t i, const Mls_settings& s,
+                                              std::vector<std::size_t>& idx, Slope_fit_buffers& buffers)
+{
+  Point_curvature out;
+  const Dpoint& p = cloud.points[i];
+  const double span = cloud.query->neighborhood(p, s.radius, s.min_neighbors(), idx);
+  const double h = (std::max)(s.width, span * s.width / s.radius);
+  if (idx.size() < 3) { out.status = Fit_status::TOO_FEW_NEIGHBORS; return out; }
+  if (!cloud.normal_unknown.empty() && cloud.normal_unknown[i]) { out.status = Fit_status::DEGENERATE; return out; }
+  if (!slope_fit_curvature(cloud.points, cloud.normals, p, cloud.normals[i], idx, h, buffers, out.c)) {
+    out.c = Level_set_curvature();
+    out.status = Fit_status::DEGENERATE;
+    return out;
+  }
+  out.c.mean /= h;  // back from local units (lengths divided by h)
+  out.c.k_max /= h;
+  out.c.k_min /= h;
+  out.c.gaussian /= h * h;
+  out.status = Fit_status::SUCCESS;
+  return out;
+}
+
+/// curvature at point `i` of the cloud by the implicit MLS surface of equations (1)-(2)
+inline Point_curvature implicit_mls_curvature_at(const Point_cloud& cloud, std::size_t i, const Mls_settings& s,
+                                                 std::vector<std::size_t>& idx, Local_neighborhood& nb)
 {
   Point_curvature out;
   const Dpoint& p = cloud.points[i];
   const Dvector& np = cloud.normals[i];
-  const double span = cloud.query->neighborhood(p, s.radius, s.min_neighbors, idx);
+  const double span = cloud.query->neighborhood(p, s.radius, s.min_neighbors(), idx);
   // a neighbourhood widened for sparse data widens the Gaussian with it
   const double h = (std::max)(s.width, span * s.width / s.radius);
   // filled in place (no push_back), the extent on the way
@@ -90,7 +118,24 @@ inline Point_curvature mls_curvature_at(const Point_cloud& cloud, std::size_t i,
   return out;
 }
 
-/// MLS curvature of every point; returns false if the callback interrupted the computation.
+/// scratch buffers of one thread for either estimator
+struct Curvature_buffers
+{
+  std::vector<std::size_t> idx;
+  Local_neighborhood nb;
+  Slope_fit_buffers slopes;
+};
+
+/// curvature at point `i` of the cloud by the estimator of the settings
+inline Point_curvature mls_curvature_at(const Point_cloud& cloud, std::size_t i, const Mls_settings& s,
+                                       Curvature_buffers& buffers)
+{
+  if (s.estimator == Curvature_estimator::IMPLICIT_MLS)
+    return implicit_mls_curvature_at(cloud, i, s, buffers.idx, buffers.nb);
+  return slope_fit_curvature_at(cloud, i, s, buffers.idx, buffers.slopes);
+}
+
+/// curvature of every point; returns false if the callback interrupted the computation.
 template <typename ConcurrencyTag>
 bool compute_mls_curvatures(const Point_cloud& cloud, const Mls_settings& s,
                             std::vector<Point_curvature>& out, Progress& progress)
@@ -98,9 +143,8 @@ bool compute_mls_curvatures(const Point_cloud& cloud, const Mls_settings& s,
   out.assign(cloud.size(), Point_curvature());
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, cloud.size()),
                                  [&](std::size_t i) -> bool {
-                                   thread_local std::vector<std::size_t> idx;
-                                   thread_local Local_neighborhood nb;
-                                   out[i] = mls_curvature_at(cloud, i, s, idx, nb);
+                                   thread_local Curvature_buffers buffers;
+                                   out[i] = mls_curvature_at(cloud, i, s, buffers);
                                    return progress.step();
                                  });
   return !progress.interrupted();

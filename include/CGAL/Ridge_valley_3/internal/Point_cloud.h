@@ -186,7 +186,7 @@ void estimate_normals(Point_cloud& cloud, double normal_radius)
       if (j != i) local.push_back(cloud.points[j]);
     if (!spans_a_surface(local)) return true;  // keep the default: Eigen's SVD breaks on such input
     Monge monge;
-    const Dvector nrm = monge(local.begin(), local.end(), 2, 2).normal_direction();
+    const Dvector nrm = monge(local.begin(), local.end(), 3, 2).normal_direction();
     const double l = std::sqrt(nrm.squared_length());
     if (l > 0. && std::isfinite(l)) { cloud.normals[i] = nrm / l; cloud.normal_unknown[i] = 0; }
     return true;

@@ -107,6 +107,7 @@ struct Sharp_edge
   Vec3 pa{{0., 0., 0.}}, pb{{0., 0., 0.}};
   double angle = 0.;          ///< angle between the two face normals, in degrees
   bool convex = true;         ///< a ridge (convex) or a valley (concave), for outward face normals
+  std::size_t chain = 0;      ///< the chain of sharp edges between corners that holds the edge
 };
 
 /*
@@ -269,13 +270,15 @@ private:
       if (corner[v]) m_corners.push_back(blurred_mesh_internal::to_vec(m_vertices[v]));
     }
     // chains: walk from every corner along each of its edges to the next corner; then closed loops
-    std::map<std::pair<std::size_t, std::size_t>, bool> used;
-    for (const Sharp_edge& e : m_sharp) used[std::make_pair(e.a, e.b)] = false;
-    auto take = [&](std::size_t a, std::size_t b) {
-      bool& u = used[std::make_pair((std::min)(a, b), (std::max)(a, b))];
-      const bool was = u;
-      u = true;
-      return !was;
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> edge_index;  // (a < b) -> index in m_sharp
+    for (std::size_t i = 0; i < m_sharp.size(); ++i) edge_index[std::make_pair(m_sharp[i].a, m_sharp[i].b)] = i;
+    std::vector<bool> used(m_sharp.size(), false);
+    auto take = [&](std::size_t a, std::size_t b) {  // marks edge ab as part of the current chain
+      const std::size_t e = edge_index[std::make_pair((std::min)(a, b), (std::max)(a, b))];
+      if (used[e]) return false;
+      used[e] = true;
+      m_sharp[e].chain = m_chains;
+      return true;
     };
     auto walk = [&](std::size_t from, std::size_t to) {
       std::size_t prev = from, cur = to;
@@ -289,10 +292,10 @@ private:
     for (std::size_t v = 0; v < m_vertices.size(); ++v)
       if (corner[v])
         for (std::size_t w : adj[v])
-          if (take(v, w)) { ++m_chains; walk(v, w); }
+          if (take(v, w)) { walk(v, w); ++m_chains; }
     for (std::size_t v = 0; v < m_vertices.size(); ++v)
       for (std::size_t w : adj[v])
-        if (take(v, w)) { ++m_chains; walk(v, w); }
+        if (take(v, w)) { walk(v, w); ++m_chains; }
   }
 };
 
