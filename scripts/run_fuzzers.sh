@@ -33,7 +33,7 @@ export CCACHE_BASEDIR="$top" CCACHE_NOHASHDIR=1
 launcher=()
 command -v ccache >/dev/null && launcher=(ccache)
 read -r -a extra_flags <<< "${RV3_FUZZ_CXXFLAGS:-}"
-flags=("${extra_flags[@]}" -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+flags=("${extra_flags[@]}" -std=c++17 -O1 -gline-tables-only -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 includes=(-I"$top/include" -I"$top/tools/Ridge_valley_3/include" -I/usr/include/eigen3 -DCGAL_EIGEN3_ENABLED)
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" ASAN_OPTIONS="detect_leaks=1"
 # the reader's target writes each input to a temporary file: left behind by a crash, kept here

@@ -121,8 +121,10 @@ FT no_epd_value()
    it gets no EPD and never gives a feature point:
    - at least 10 neighbours remain after screening, and the design matrix is well conditioned
      (ratio of extreme singular values below \f$ 10^6 \f$, in coordinates divided by \f$ \rho \f$);
-   - \f$ p \f$ is not on an open border of the cloud: the centroid of its neighbourhood lies within
-     \f$ r/10 \f$ of \f$ p \f$ in the tangent plane (one-sided neighbourhoods bias the MLS curvature and the fits: with \f$ r/5 \f$, coarser scales found false ridges along the borders of the sine surface);
+   - \f$ p \f$ is not near an open border of the cloud: in each of 16 directions of the tangent plane some
+     neighbour lies at least \f$ r/2 \f$ ahead of \f$ p \f$ (one-sided neighbourhoods bias the MLS curvature
+     and the fits; the centroid of the neighbourhood, also a border sign, wanders by more than \f$ r/10 \f$
+     at half the points of a random sample);
    - contrast: the fitted profile drops by at least 10 % at the distance \f$ r \f$ from the extremum,
      \f$ |b_0| r^2 \geq 0.1\, |f(x_{max})| \f$;
    - significance: \f$ |b_0| \f$ is at least 3 standard errors of \f$ b_0 \f$ (from the residuals of the

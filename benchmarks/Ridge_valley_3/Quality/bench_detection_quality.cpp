@@ -221,21 +221,41 @@ quality::Case mesh_case(const std::string& name, std::size_t N, double blur, uns
   const rv3_tool::Gaussian_blur gb(mesh, blur * rho);
   quality::Case c;
   c.name = name + "_blur" + std::to_string(blur).substr(0, 3);
-  c.samples.resize(N);
-  for (std::size_t i = 0; i < N; ++i) {
+  std::vector<bench::Sample> projected(N);
+  std::vector<char> failed(N, 0);
+  CGAL::for_each<CGAL::Parallel_if_available_tag>(CGAL::make_counting_range<std::size_t>(0, N), [&](std::size_t i) {
     rv3_tool::Vec3 image, normal;
-    gb.map(on_mesh[i].p, on_mesh[i].face, image, normal);
-    bench::Sample& x = c.samples[i];
+    if (!gb.project(on_mesh[i].p, image, normal)) { failed[i] = 1; return true; }
+    bench::Sample& x = projected[i];
     for (int k = 0; k < 3; ++k) { x.p[k] = image[std::size_t(k)]; x.n[k] = normal[std::size_t(k)]; }
     x.H = std::numeric_limits<double>::quiet_NaN();  // not known
-  }
-  for (const rv3_tool::Crest_line& l : rv3_tool::blurred_crest_lines(mesh, gb, rho / 4.)) {
+    return true;
+  });
+  // the samples of parts thinner than about 1.35 sigma have no blurred surface to go to: left out
+  for (std::size_t i = 0; i < N; ++i) if (!failed[i]) c.samples.push_back(projected[i]);
+  if (c.samples.size() < N) std::printf("# %zu of %zu samples did not reach the blurred surface (left out)\n", N - c.samples.size(), N);
+  std::vector<rv3_tool::Vec3> no_crest;
+  const std::vector<rv3_tool::Crest_line> crests = rv3_tool::blurred_crest_lines(mesh, gb, rho, &no_crest);
+  if (!no_crest.empty())
+    std::printf("# %zu samples of the sharp edges have no crest on the blurred surface (not scored around)\n", no_crest.size());
+  for (const rv3_tool::Vec3& q : no_crest) c.ignore.push_back(quality::Line{{P3{q[0], q[1], q[2]}}});
+  for (const rv3_tool::Crest_line& l : crests) {
     quality::Line line;
     for (const rv3_tool::Vec3& p : l.points) line.pts.push_back(P3{p[0], p[1], p[2]});
     line.type = l.ridge ? quality::RIDGE : quality::VALLEY;
     line.chain = int(l.chain);
     c.lines.push_back(line);
   }
+  const rv3_tool::Reference_mesh creases(std::string(RV3_CGAL_DATA_DIR) + "/" + name + ".off", 4.);
+  for (const rv3_tool::Sharp_edge& e : creases.sharp_edges()) {
+    if (e.angle >= 30.) continue;
+    quality::Line line;
+    line.pts = {P3{e.pa[0], e.pa[1], e.pa[2]}, P3{e.pb[0], e.pb[1], e.pb[2]}};
+    c.ignore.push_back(line);
+  }
+  c.ignore_radius = (blur + 1.) * rho;
+  for (const rv3_tool::Vec3& q : mesh.corners()) c.corners.push_back(P3{q[0], q[1], q[2]});
+  c.corner_radius = (2. * blur + 1.) * rho;
   c.open = false;
   c.blur = blur;
   return c;
@@ -333,11 +353,22 @@ quality::Row run_epd(const quality::Case& c, const quality::Cloud& cl, bool with
       pl.push_back(q);
     }
     const quality::Line_score ls = quality::score_lines(c, pl);
-    // feature points far from every true line: 3 blur widths + 3 rho (mesh cases) or 3 rho away
+    if (const char* dir = std::getenv("RV3_DUMP_DIR")) {  // the polylines (kind 5 ridge, 6 valley, then the line index)
+      std::ofstream out(std::string(dir) + "/" + c.name + "_" + cl.noise + "_" + method + "_lines.csv");
+      out.precision(10);
+      for (std::size_t k = 0; k < pl.size(); ++k)
+        for (const P3& q : pl[k].pts) out << q[0] << ',' << q[1] << ',' << q[2] << ',' << (pl[k].type == quality::RIDGE ? 5 : 6) << ',' << k << '\n';
+      for (const quality::Detection& t : c.truth)  // the truth samples (kind 3 ridge, 4 valley, then the line index)
+        out << t.p[0] << ',' << t.p[1] << ',' << t.p[2] << ',' << (t.type == quality::RIDGE ? 3 : 4) << ',' << t.line << '\n';
+      for (std::size_t k = 0; k < c.ignore.size(); ++k)  // the weak creases (kind 7, then the segment index)
+        for (const P3& q : c.ignore[k].pts) out << q[0] << ',' << q[1] << ',' << q[2] << ",7," << k << '\n';
+    }
+    // feature points on a face: farther than 3 blur widths + 3 rho from every true line and weak crease
     std::size_t far = 0;
     for (const quality::Detection& d : det) {
       double nearest = 1e300;
       for (const quality::Line& l : c.lines) nearest = (std::min)(nearest, quality::line_distance(d.p, l));
+      for (const quality::Line& l : c.ignore) nearest = (std::min)(nearest, quality::line_distance(d.p, l));
       far += nearest > (3. * c.blur + 3.) * c.rho;
     }
     std::printf("lines, %s, %s, %s, polylines %zu, chains %zu, matched %zu, fragments %zu, unmatched %zu, precision %.4f, "
@@ -381,8 +412,11 @@ quality::Row run_epd(const quality::Case& c, const quality::Cloud& cl, bool with
   }
   std::string per_line = " Recall per true line:";
   const std::vector<double> rl = quality::recall_per_line(c, det);
-  for (std::size_t k = 0; k < rl.size(); ++k)
-    per_line += std::string(" ") + (c.lines[k].type == quality::RIDGE ? "R" : "V") + " " + std::to_string(rl[k]).substr(0, 4);
+  if (c.blur == 0.)
+    for (std::size_t k = 0; k < rl.size(); ++k)
+      per_line += std::string(" ") + (c.lines[k].type == quality::RIDGE ? "R" : "V") + " " + std::to_string(rl[k]).substr(0, 4);
+  else
+    per_line += " (mesh case: " + std::to_string(rl.size()) + " edges, see the lines row)";
   std::string scales;
   for (const auto& b : by_scale)
     scales += " " + std::to_string(1 << (std::max)(0, b.first)) + "rho: " + std::to_string(b.second.first) + " (" +
@@ -459,7 +493,10 @@ int main(int argc, char** argv)
     std::ostringstream note;
     note << "# case " << c.name << ": N = " << c.samples.size() << ", rho = " << c.rho << ", " << c.lines.size()
          << " true lines (";
-    for (const quality::Line& l : c.lines) note << (l.type == quality::RIDGE ? "R" : "V");
+    if (c.blur == 0.)
+      for (const quality::Line& l : c.lines) note << (l.type == quality::RIDGE ? "R" : "V");
+    else
+      note << "one per sharp edge of the mesh";
     note << "), " << c.truth.size() << " truth samples every rho/4"
          << (c.open ? ", border band 3 rho excluded" : ", closed surface");
     for (const quality::Line& l : c.lines) if (l.pts.size() < 2) note << " (EMPTY TRUE LINE)";
@@ -467,6 +504,9 @@ int main(int argc, char** argv)
       note << ", lines at x =";
       for (const quality::Line& l : c.lines) note << " " << l.pts[0][0];
     }
+    if (c.blur > 0.)
+      note << ", " << c.ignore.size() << " weak creases (4-30 degrees) ignored within " << c.ignore_radius / c.rho << " rho, "
+           << c.corners.size() << " corners not scored within " << c.corner_radius / c.rho << " rho";
     std::printf("%s\n", note.str().c_str());
     for (const std::string& nz : noises) {
       const double sigma = nz == "clean" ? 0. : std::atof(nz.c_str());

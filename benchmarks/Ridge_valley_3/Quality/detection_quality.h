@@ -55,6 +55,16 @@ struct Case
   double rho = 0.;                // average spacing of the clean samples (mean distance to the 6 nearest)
   double band = 0.;
   double blur = 0.;               // a mesh case: the blur, in rho (0: an analytic surface)
+  // a mesh case: the weaker creases of the mesh (dihedral angle between 4 and 30 degrees, mostly the
+  // facets of its tessellated curved faces, which the blur keeps as shallow crests): a detection within
+  // `ignore_radius` of one and farther than rho from every true line is neither right nor wrong; also
+  // the points of sharp edges whose crest vanished with a thin part in the blur (one-point lines)
+  std::vector<Line> ignore;
+  double ignore_radius = 0.;
+  // a mesh case: the corners of its sharp-edge graph, where the blurred crests bend away from the
+  // edges' bisectors and meet in a rounded cap: truth and detections within corner_radius are not scored
+  std::vector<P3> corners;
+  double corner_radius = 0.;
   std::vector<Detection> truth;   // the lines sampled every rho/4, border band removed (for recall)
 };
 
@@ -76,14 +86,23 @@ inline double segment_distance(const P3& q, const P3& a, const P3& b)
 
 inline double line_distance(const P3& q, const Line& l)
 {
-  double d = std::numeric_limits<double>::infinity();
+  double d = l.pts.size() == 1 ? std::sqrt(dist2(q, l.pts[0])) : std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k + 1 < l.pts.size(); ++k) d = (std::min)(d, segment_distance(q, l.pts[k], l.pts[k + 1]));
   return d;
 }
 
+inline bool near_corner(const Case& c, const P3& p)
+{
+  for (const P3& q : c.corners)
+    if (dist2(p, q) <= c.corner_radius * c.corner_radius) return true;
+  return false;
+}
+
+/// outside the scored region: in the border band of an open case, or near a corner of a mesh case
 inline bool in_band(const Case& c, const P3& p)
 {
-  return c.open && (p[0] < c.x0 + c.band || p[0] > c.x1 - c.band || p[1] < c.y0 + c.band || p[1] > c.y1 - c.band);
+  return (c.open && (p[0] < c.x0 + c.band || p[0] > c.x1 - c.band || p[1] < c.y0 + c.band || p[1] > c.y1 - c.band)) ||
+         near_corner(c, p);
 }
 
 /// Samples the true lines every rho/4 (recall reference), dropping the border band.
@@ -157,6 +176,14 @@ struct Score
   the band) with a detection of their type within rho; mean distance: mean over the scored detections
   of the distance to the nearest true line of any type, in rho.
 */
+/// is `p` within the ignore radius of a weak crease of `c` (see Case::ignore)?
+inline bool near_ignored(const Case& c, const P3& p)
+{
+  for (const Line& l : c.ignore)
+    if (line_distance(p, l) <= c.ignore_radius) return true;
+  return false;
+}
+
 inline Score score(const Case& c, const std::vector<Detection>& det, bool typed)
 {
   Score s;
@@ -166,14 +193,15 @@ inline Score score(const Case& c, const std::vector<Detection>& det, bool typed)
   double sum = 0.;
   for (const Detection& d : det) {
     if (in_band(c, d.p)) continue;
-    kept.push_back(d);
-    if (!typed) kept.back().type = ANY_TYPE;
     double nearest = std::numeric_limits<double>::infinity(), nearest_typed = nearest;
     for (const Line& l : c.lines) {
       const double e = line_distance(d.p, l);
       nearest = (std::min)(nearest, e);
       if (!typed || d.type == ANY_TYPE || d.type == l.type) nearest_typed = (std::min)(nearest_typed, e);
     }
+    if (nearest_typed > c.rho && near_ignored(c, d.p)) continue;
+    kept.push_back(d);
+    if (!typed) kept.back().type = ANY_TYPE;
     sum += nearest;
     if (nearest_typed <= c.rho) ++good;
   }

@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -35,7 +36,7 @@ struct Epd_settings
 
   std::size_t min_points = 10;     // screened neighbours needed (6 unknowns + 4 of redundancy)
   double max_condition = 1e6;      // sigma_max / sigma_min of the design matrix (coordinates / rho)
-  double max_offset = 0.1;         // |neighbourhood centroid - p| (tangent part) <= 0.1 r: not near a border
+  double min_reach = 0.5;          // the neighbourhood reaches 0.5 r in every tangent direction: not near a border
   std::size_t min_side_points = 3; // neighbours on each side of x_max, beyond rho / 2
   double min_contrast = 0.1;       // |b0| r^2 >= 0.1 |f(x_max)|: |c| drops by 10 % at distance r
   double min_curvature_t = 3.;     // |b0| >= 3 standard errors (curvature-fit residuals)
@@ -55,7 +56,7 @@ struct Epd_point
   int type = 0;          // +1 ridge (positive peak), -1 valley (negative trough)
   std::size_t used = 0;  // number of screened neighbours
   // diagnostics of the acceptance rules
-  double contrast = 0., curvature_t = 0., bending_t = 0., offset = 0., noise_bending_t = 0.;
+  double contrast = 0., curvature_t = 0., bending_t = 0., reach = 0., noise_bending_t = 0.;
   // of a PEAK: the standard error of its extremum across the line, from the curvature fit's residuals
   double location_se = std::numeric_limits<double>::infinity();
   Dpoint position = CGAL::ORIGIN;
@@ -72,6 +73,34 @@ struct Epd_buffers
 };
 
 inline Dvector to_dvector(const double* v) { return Dvector(v[0], v[1], v[2]); }
+
+/*
+  How far the neighbourhood reaches in its least covered tangent direction: the smallest, over 16
+  directions u of the plane (ex, ey), of the largest projection (q - p) . u of a neighbour q, divided by
+  the neighbourhood's radius r. A full disk reaches about 0.9 r in every direction; at a distance d < r
+  from an open border of the cloud or the rim of a hole it reaches d towards it. With the smallest reach
+  at 0.5 r, m random neighbours leave a direction short by chance with a probability of about 8 x 0.8^m
+  (3 % for 25, about the size of a 3 rho neighbourhood; 0.1 % for 40). Why not the angle of the largest gap
+  between neighbours around p: the neighbours closer to p than d fill it (a point 0.3 r from a border
+  showed gaps of 0.8 rad); nor the offset of the neighbourhood's centroid: on random samples its
+  fluctuation alone (about r / (2 sqrt(m)) per axis) exceeded a tenth of r at half the points.
+*/
+inline double smallest_reach(const Point_cloud& cloud, const Dpoint& p, const Dvector& ex, const Dvector& ey,
+                             const std::vector<std::size_t>& neighbors, double radius)
+{
+  constexpr int directions = 16;
+  double reach[directions];
+  for (double& h : reach) h = 0.;
+  for (std::size_t j : neighbors) {
+    const Dvector d = cloud.points[j] - p;
+    const double x = d * ex, y = d * ey;
+    for (int k = 0; k < directions; ++k) {
+      const double a = 2. * CGAL_PI * k / directions;
+      reach[k] = (std::max)(reach[k], x * std::cos(a) + y * std::sin(a));
+    }
+  }
+  return *std::min_element(reach, reach + directions) / radius;
+}
 
 /*
   The inverse of the normal matrix A^T A (symmetric 6 x 6) when its condition number is below
@@ -129,18 +158,9 @@ inline Epd_point epd_at(const Point_cloud& cloud, const std::vector<Point_curvat
   };
 
   const double span = cloud.query->neighborhood(p, s.radius, s.min_points, buf.neighbors);
-  {
-    // a one-sided neighbourhood (open border of the cloud) biases the MLS curvature and the fits
-    double cx = 0., cy = 0.;
-    for (std::size_t j : buf.neighbors) {
-      const Dvector d = cloud.points[j] - p;
-      cx += d * ex;
-      cy += d * ey;
-    }
-    const double m = double(buf.neighbors.size());
-    out.offset = std::sqrt(cx * cx + cy * cy) / (m * span);
-    if (!(out.offset <= s.max_offset)) { out.status = Epd_point::BORDER; return out; }
-  }
+  // a one-sided neighbourhood (open border of the cloud) biases the curvature and the fits
+  out.reach = smallest_reach(cloud, p, ex, ey, buf.neighbors, span);
+  if (!(out.reach >= s.min_reach)) { out.status = Epd_point::BORDER; return out; }
   if (s.screening) {
     screen_neighbors(cloud, i, signed_curvature, s.link_length, buf.neighbors, buf.screening);
   } else {

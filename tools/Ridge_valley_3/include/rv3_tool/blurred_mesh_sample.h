@@ -29,6 +29,7 @@
 #include <CGAL/Search_traits_adapter.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Fuzzy_sphere.h>
+#include <CGAL/Fuzzy_iso_box.h>
 #include <CGAL/Kd_tree.h>
 #include <CGAL/property_map.h>
 #include <CGAL/jet_estimate_normals.h>
@@ -87,6 +88,11 @@ public:
   {
     out.clear();
     m_tree.search(std::back_inserter(out), CGAL::Fuzzy_sphere<Traits>(q, r, 0., m_tree.traits()));
+  }
+  void in_box(const Point& lo, const Point& hi, std::vector<std::size_t>& out) const
+  {
+    out.clear();
+    m_tree.search(std::back_inserter(out), CGAL::Fuzzy_iso_box<Traits>(lo, hi, 0., m_tree.traits()));
   }
   // distances to the k nearest points (the query itself first when it is a data point)
   void k_nearest(const Point& q, unsigned int k, std::vector<double>& dist) const

@@ -1,20 +1,29 @@
 // Copyright (c) 2026 The Ridge_valley_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// A CAD mesh blurred by a Gaussian over its surface, as ground truth for irregular samples: the
-// blurred surface, its exact normals and its crest lines. Independent of the package (CGAL's kd-tree
-// and the mesh only), so that the truth never depends on the code under test.
+// A CAD mesh blurred by a Gaussian, as ground truth for irregular samples: a smooth surface, its exact
+// normals and its crest lines. Independent of the package (CGAL's kd-tree and the mesh only), so that
+// the truth never depends on the code under test.
 //
-// The blurred surface is the image of the mesh under the map
-//   B(x) = int_S y G(x - y) dA(y) / int_S G(x - y) dA(y),   G(d) = exp(-|d|^2 / (2 sigma^2)),
-// restricted to the faces whose normal is within 120 degrees of the face of x (opposite sides of a thin
-// part must not merge). The integral is a quadrature: every face cut into congruent sub-triangles of
-// edge at most sigma / 4, each weighted by its area at its centroid (G varies by a few percent over
-// one). B leaves a plane's points on the plane and rounds a sharp edge over about 2 sigma; its
-// differential is dB = C / sigma^2 with C the G-weighted covariance of the y, so the normal of the
-// blurred surface at B(x) is dB t1 x dB t2 for the face's tangents t1, t2: exact up to the quadrature.
-// The crest line of a blurred sharp edge is the image of the edge (B keeps the symmetry plane of the
-// two faces; near corners and other edges that holds approximately).
+// The blurred surface is the level set 1/2 of the solid's indicator function convolved with the 3D
+// Gaussian of standard deviation sigma, Phi(x) = int_V G(y - x) dy (a closed, consistently oriented
+// mesh bounds V). Phi is smooth, so the level set is a smooth surface: a plane stays a plane, a sharp
+// edge becomes a rounding of width about 2 sigma whose curvature across is a single bell (no overshoot,
+// no flat spot: measured on the 2D corner), a curved face moves inward by about sigma^2 times its mean
+// curvature, a tessellated curved face keeps shallow crests along its facets' edges, and parts thinner
+// than about 1.35 sigma vanish. (Smoothing maps applied to the mesh's points, such as the weighted
+// centroid of their neighbourhood, keep a crease at every edge, only less sharp; the weighted mean of
+// the faces' planes rounds an edge by a bulge with a valley beside it.)
+// Both Phi and its gradient are surface integrals, computed by quadrature on nodes y_j of the mesh
+// (every face cut into congruent sub-triangles of edge at most sigma / 2, of area A_j and face normal n_j):
+//   grad Phi(x) = -sum_j G(y_j - x) n_j A_j                     (divergence theorem on grad G),
+//   Phi(x) = sum_j E(a . (y_j - x)) g2(y_j - x) (a . n_j) A_j    (the same on the field a E g2),
+// with a the coordinate axis closest to the local normal, E the cumulative 1D normal distribution minus
+// 1/2 along a and g2 the 2D Gaussian across a: the second sum runs over the nodes of the box of
+// half-width 5 sigma around the axis line through x, over the whole mesh (far crossings add +-1/2).
+// A sample of the mesh is moved to the level set by Newton steps along grad Phi, whose direction is
+// (minus) the exact normal there. The crest line of a sharp edge is the curvature maximum of the level
+// set's cross-section in the plane orthogonal to the edge (Gaussian_blur::crest_across).
 
 #ifndef RV3_TOOL_BLURRED_SURFACE_H
 #define RV3_TOOL_BLURRED_SURFACE_H
@@ -22,11 +31,16 @@
 #include <rv3_tool/blurred_mesh_sample.h>
 
 #include <CGAL/Random.h>
+#include <CGAL/for_each.h>
+#include <CGAL/tags.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
+#include <memory>
+#include <numeric>
 #include <vector>
 
 namespace rv3_tool {
@@ -75,7 +89,7 @@ inline double mean_spacing(const std::vector<Vec3>& p)
   return sum / (6. * double(pts.size()));
 }
 
-/// The Gaussian blur B of a mesh surface (see the header comment).
+/// The blurred surface of a mesh (see the header comment).
 class Gaussian_blur
 {
   typedef blurred_mesh_internal::Point Point;
@@ -84,12 +98,19 @@ class Gaussian_blur
   std::vector<Point> m_nodes;          // quadrature nodes
   std::vector<double> m_weights;       // their areas
   std::vector<std::size_t> m_node_face;
+  double m_lo[3], m_hi[3];             // bounding box of the nodes
   std::unique_ptr<blurred_mesh_internal::Index_tree> m_tree;
+
+  static double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+  // the sums stop at 5 sigma: a node entering them changes Phi by at most e^-12.5 of its share (~1e-8),
+  // well below the tolerance of the Newton steps on Phi - 1/2 (1e-6, a position error of ~3e-6 sigma)
+  static constexpr double cutoff = 5.;
+  static constexpr double tolerance = 1e-6;
 
 public:
   Gaussian_blur(const Reference_mesh& mesh, double sigma) : m_mesh(mesh), m_sigma(sigma)
   {
-    const double max_edge = sigma / 4.;
+    const double max_edge = sigma / 2.;
     for (std::size_t f = 0; f < mesh.number_of_faces(); ++f) {
       const auto& tri = mesh.faces()[f];
       const Vec3 a = mesh.vertex(tri[0]), b = mesh.vertex(tri[1]), c = mesh.vertex(tri[2]);
@@ -99,8 +120,8 @@ public:
       const double longest = (std::max)((std::max)(length(a, b), length(b, c)), length(c, a));
       const int k = (std::max)(1, int(std::ceil(longest / max_edge)));  // k^2 sub-triangles
       const double w = mesh.face_area(f) / double(k * k);
-      // sub-triangles of the barycentric grid: (i, j) upward with centroid (i + 1/3, j + 1/3) / k, and
-      // (i, j) downward with centroid (i + 2/3, j + 2/3) / k
+      // the sub-triangles of the barycentric grid, by their centroids: upward (i + 1/3, j + 1/3) / k,
+      // downward (i + 2/3, j + 2/3) / k
       for (int i = 0; i < k; ++i)
         for (int j = 0; i + j < k; ++j)
           for (int down = 0; down < 2; ++down) {
@@ -112,49 +133,169 @@ public:
             m_node_face.push_back(f);
           }
     }
+    for (int a = 0; a < 3; ++a) { m_lo[a] = std::numeric_limits<double>::infinity(); m_hi[a] = -m_lo[a]; }
+    for (const Point& p : m_nodes)
+      for (int a = 0; a < 3; ++a) { m_lo[a] = (std::min)(m_lo[a], p[a]); m_hi[a] = (std::max)(m_hi[a], p[a]); }
     m_tree.reset(new blurred_mesh_internal::Index_tree(m_nodes));
   }
 
   double sigma() const { return m_sigma; }
 
-  /// B(x) for x on face `face`, and the unit normal of the blurred surface there (oriented like the face)
-  void map(const Vec3& x, std::size_t face, Vec3& image, Vec3& normal) const
+  /// grad Phi at `x` (local: the nodes within 5 sigma)
+  Vec3 gradient(const Vec3& x) const
   {
     thread_local std::vector<std::size_t> found;
-    const Point q = blurred_mesh_internal::to_point(x);
-    m_tree->in_radius(q, 4. * m_sigma, found);
-    const Vec3 nf = m_mesh.face_normal(face);
-    double W = 0., m[3] = {0., 0., 0.}, S[3][3] = {{0., 0., 0.}, {0., 0., 0.}, {0., 0., 0.}};
+    m_tree->in_radius(blurred_mesh_internal::to_point(x), cutoff * m_sigma, found);
+    const double norm = 1. / std::pow(2. * CGAL_PI * m_sigma * m_sigma, 1.5);
+    Vec3 g{{0., 0., 0.}};
     for (std::size_t j : found) {
-      const Vec3 nj = m_mesh.face_normal(m_node_face[j]);
-      if (nj[0] * nf[0] + nj[1] * nf[1] + nj[2] * nf[2] < -0.5) continue;
-      const double d2 = CGAL::squared_distance(q, m_nodes[j]);
-      const double w = m_weights[j] * std::exp(-d2 / (2. * m_sigma * m_sigma));
-      const double y[3] = {m_nodes[j].x() - x[0], m_nodes[j].y() - x[1], m_nodes[j].z() - x[2]};  // relative: precision
-      W += w;
-      for (int a = 0; a < 3; ++a) {
-        m[a] += w * y[a];
-        for (int b = 0; b < 3; ++b) S[a][b] += w * y[a] * y[b];
+      const double r2 = CGAL::squared_distance(blurred_mesh_internal::to_point(x), m_nodes[j]);
+      const double w = m_weights[j] * norm * std::exp(-0.5 * r2 / (m_sigma * m_sigma));
+      const Vec3 n = m_mesh.face_normal(m_node_face[j]);
+      for (int a = 0; a < 3; ++a) g[a] -= w * n[a];
+    }
+    return g;
+  }
+
+  /// Phi at `x`, with the axis `axis` (0, 1, 2) of the integration; best taken along the normal
+  double value(const Vec3& x, int axis) const
+  {
+    thread_local std::vector<std::size_t> found;
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    double lo[3], hi[3];
+    lo[axis] = m_lo[axis] - 1.; hi[axis] = m_hi[axis] + 1.;
+    lo[u] = x[u] - cutoff * m_sigma; hi[u] = x[u] + cutoff * m_sigma;
+    lo[v] = x[v] - cutoff * m_sigma; hi[v] = x[v] + cutoff * m_sigma;
+    m_tree->in_box(Point(lo[0], lo[1], lo[2]), Point(hi[0], hi[1], hi[2]), found);
+    const double s2 = m_sigma * m_sigma, norm2 = 1. / (2. * CGAL_PI * s2);
+    double phi = 0.;
+    for (std::size_t j : found) {
+      const Vec3 n = m_mesh.face_normal(m_node_face[j]);
+      if (n[axis] == 0.) continue;
+      const double r[3] = {m_nodes[j].x() - x[0], m_nodes[j].y() - x[1], m_nodes[j].z() - x[2]};
+      const double g2 = norm2 * std::exp(-0.5 * (r[u] * r[u] + r[v] * r[v]) / s2);
+      const double E = 0.5 * std::erf(r[axis] / (m_sigma * std::sqrt(2.)));
+      phi += E * g2 * n[axis] * m_weights[j];
+    }
+    // the field a (E + 1/2) g2 has the same flux through a closed surface as a E g2: Phi = 1 deep inside
+    return phi;
+  }
+
+  static int axis_of(const Vec3& n)
+  {
+    int a = 0;
+    for (int k = 1; k < 3; ++k) if (std::abs(n[k]) > std::abs(n[a])) a = k;
+    return a;
+  }
+
+  /// the point of the blurred surface reached from `x` by Newton steps along grad Phi, and the unit
+  /// outward normal there; false if the steps do not converge (the part vanished in the blur)
+  bool project(const Vec3& x, Vec3& image, Vec3& normal) const
+  {
+    image = x;
+    for (int it = 0; it < 30; ++it) {
+      const Vec3 g = gradient(image);
+      const double g2 = dot(g, g);
+      if (!(g2 > 0.)) return false;
+      const double excess = value(image, axis_of(g)) - 0.5;
+      double step = excess / g2;
+      const double limit = m_sigma / std::sqrt(g2);  // at most sigma per step
+      if (std::abs(step) > limit) step = step > 0. ? limit : -limit;
+      for (int a = 0; a < 3; ++a) image[a] -= step * g[a];
+      if (std::abs(excess) < tolerance) {
+        const double l = std::sqrt(g2);
+        for (int a = 0; a < 3; ++a) normal[a] = -g[a] / l;
+        return true;
       }
     }
-    if (!(W > 0.)) { image = x; normal = nf; return; }
-    double mean[3], C[3][3];
-    for (int a = 0; a < 3; ++a) mean[a] = m[a] / W;
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) C[a][b] = S[a][b] / W - mean[a] * mean[b];
-    for (int a = 0; a < 3; ++a) image[a] = x[a] + mean[a];
-    // tangents of the face, their images under dB = C / sigma^2 (the factor does not change the normal)
-    double t1[3] = {std::abs(nf[0]) < 0.6 ? 0. : nf[2], std::abs(nf[0]) < 0.6 ? -nf[2] : 0., std::abs(nf[0]) < 0.6 ? nf[1] : -nf[0]};
-    const double l1 = std::sqrt(t1[0] * t1[0] + t1[1] * t1[1] + t1[2] * t1[2]);
-    for (double& c : t1) c /= l1;
-    const double t2[3] = {nf[1] * t1[2] - nf[2] * t1[1], nf[2] * t1[0] - nf[0] * t1[2], nf[0] * t1[1] - nf[1] * t1[0]};
-    double u[3] = {0., 0., 0.}, v[3] = {0., 0., 0.};
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) { u[a] += C[a][b] * t1[b]; v[a] += C[a][b] * t2[b]; }
-    double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-    const double ln = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    const double sign = n[0] * nf[0] + n[1] * nf[1] + n[2] * nf[2] < 0. ? -1. : 1.;
-    for (int a = 0; a < 3; ++a) normal[a] = ln > 0. ? sign * n[a] / ln : nf[a];
+    return false;
+  }
+
+  /// the point of the level set on the line through `x` along unit `direction` near x: Newton steps
+  /// (at most sigma each), or, when they do not converge, the sign change of Phi - 1/2 nearest to x
+  /// within 6 sigma (samples every sigma / 2) refined by bisection
+  bool level_along(const Vec3& x, const Vec3& direction, Vec3& image) const
+  {
+    const int axis = axis_of(direction);
+    auto point = [&](double t) { return Vec3{{x[0] + t * direction[0], x[1] + t * direction[1], x[2] + t * direction[2]}}; };
+    auto excess = [&](double t) { return value(point(t), axis) - 0.5; };
+    double t = 0.;
+    for (int it = 0; it < 12; ++it) {
+      const Vec3 q = point(t);
+      const double e = value(q, axis) - 0.5;
+      if (std::abs(e) < tolerance) { image = q; return true; }
+      const double slope = dot(gradient(q), direction);
+      if (!(std::abs(slope) > 1e-12)) break;
+      double step = e / slope;
+      if (std::abs(step) > m_sigma) step = step > 0. ? m_sigma : -m_sigma;
+      t -= step;
+    }
+    // bracket: the sign change nearest to x, then bisection
+    const double h = 0.5 * m_sigma;
+    const double e0 = excess(0.);
+    double a = 0., ea = e0, b = 0., last[2] = {e0, e0};
+    bool found = false;
+    for (int k = 1; k <= 12 && !found; ++k)
+      for (int side = 0; side < 2 && !found; ++side) {
+        const double outer = (side ? 1. : -1.) * k * h, eo = excess(outer);
+        if ((last[side] < 0.) != (eo < 0.)) { a = outer - (side ? h : -h); ea = last[side]; b = outer; found = true; }
+        last[side] = eo;
+      }
+    if (!found) return false;
+    for (int it = 0; it < 60; ++it) {
+      const double m = 0.5 * (a + b), em = excess(m);
+      if (std::abs(em) < tolerance) { image = point(m); return true; }
+      if ((em < 0.) == (ea < 0.)) { a = m; ea = em; } else { b = m; }
+    }
+    image = point(0.5 * (a + b));
+    return true;
+  }
+
+  /*
+    The crest of the level set across an edge: in the plane through `x` spanned by unit `along_normal`
+    (the edge's bisector) and unit `across` (orthogonal to the edge), the level set is the curve of the
+    points reached from x + t across along `along_normal`; its curvature d(theta)/ds, theta the angle of
+    the normal in that plane, is sampled every sigma / 4 for |t| <= 3 sigma, and its largest magnitude
+    refined by a parabola through the three samples around it. Where the curve ends within 3 sigma (a
+    thin part next to the edge vanished in the blur), the samples up to its end are used, if they reach
+    1.5 sigma on both sides. Returns false if the curve is broken nearer to x.
+  */
+  bool crest_across(const Vec3& x, const Vec3& along_normal, const Vec3& across, Vec3& crest) const
+  {
+    const int m = 12, reach = 6;  // samples t = (k - m) sigma / 4, k = 0 .. 2m; at least k = m -+ reach
+    std::vector<Vec3> q(2 * m + 1);
+    std::vector<double> theta(2 * m + 1);
+    auto sample = [&](int k) {
+      const double t = (k - m) * m_sigma / 4.;
+      const Vec3 start{{x[0] + t * across[0], x[1] + t * across[1], x[2] + t * across[2]}};
+      if (!level_along(start, along_normal, q[std::size_t(k)])) return false;
+      const Vec3 g = gradient(q[std::size_t(k)]);
+      theta[std::size_t(k)] = std::atan2(-dot(g, across), -dot(g, along_normal));
+      return true;
+    };
+    if (!sample(m)) return false;
+    int lo = m, hi = m;
+    while (lo > 0 && sample(lo - 1)) --lo;
+    while (hi < 2 * m && sample(hi + 1)) ++hi;
+    if (m - lo < reach || hi - m < reach) return false;
+    // curvature between consecutive samples k, k + 1 (lo <= k < hi), at their midpoints
+    std::vector<double> kappa(std::size_t(hi - lo));
+    for (int k = lo; k < hi; ++k) {
+      const Vec3& a = q[std::size_t(k)];
+      const Vec3& b = q[std::size_t(k + 1)];
+      const double ds = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+      if (!(ds > 0.)) return false;
+      kappa[std::size_t(k - lo)] = std::abs(theta[std::size_t(k + 1)] - theta[std::size_t(k)]) / ds;
+    }
+    std::size_t best = 1;
+    for (std::size_t k = 1; k + 1 < kappa.size(); ++k) if (kappa[k] > kappa[best]) best = k;
+    const double y0 = kappa[best - 1], y1 = kappa[best], y2 = kappa[best + 1];
+    const double den = y0 - 2. * y1 + y2;
+    const double shift = den < 0. ? (std::max)(-0.5, (std::min)(0.5, 0.5 * (y0 - y2) / den)) : 0.;
+    // the midpoint of samples lo + best and lo + best + 1 is at t = (lo + best + 0.5 - m) sigma / 4
+    const double t = (double(lo) + double(best) + 0.5 + shift - m) * m_sigma / 4.;
+    const Vec3 start{{x[0] + t * across[0], x[1] + t * across[1], x[2] + t * across[2]}};
+    return level_along(start, along_normal, crest);
   }
 };
 
@@ -167,29 +308,49 @@ struct Crest_line
 };
 
 /*
-  The images under `blur` of the sharp edges of the mesh, one polyline per sharp edge, sampled every
-  `step` along the edge (each sample mapped on the first face of its edge: on the edge both faces give
-  the same image). Edges are not chained here: the scoring needs samples, not topology.
+  The crest lines of the blurred surface along the sharp edges of the mesh, one polyline per sharp
+  edge, sampled every `step` along the edge: for each sample, the crest of the blurred surface in the
+  plane orthogonal to the edge (Gaussian_blur::crest_across, around the edge's bisector: the mean of its
+  two face normals). Edges are not chained here: the scoring needs samples, not topology. The edge
+  points without a crest (thin parts vanished in the blur) go to `failed_samples`.
 */
-inline std::vector<Crest_line> blurred_crest_lines(const Reference_mesh& mesh, const Gaussian_blur& blur, double step)
+inline std::vector<Crest_line> blurred_crest_lines(const Reference_mesh& mesh, const Gaussian_blur& blur, double step,
+                                                   std::vector<Vec3>* failed_samples = nullptr)
 {
-  std::vector<Crest_line> out;
-  for (const Sharp_edge& e : mesh.sharp_edges()) {
-    Crest_line line;
+  const std::vector<Sharp_edge>& edges = mesh.sharp_edges();
+  std::vector<Crest_line> lines(edges.size());
+  std::vector<std::vector<Vec3> > failures(edges.size());
+  CGAL::for_each<CGAL::Parallel_if_available_tag>(CGAL::make_counting_range<std::size_t>(0, edges.size()), [&](std::size_t i) {
+    const Sharp_edge& e = edges[i];
+    Crest_line& line = lines[i];
     line.ridge = e.convex;
     line.chain = e.chain;
-    const double len = std::sqrt((e.pb[0] - e.pa[0]) * (e.pb[0] - e.pa[0]) + (e.pb[1] - e.pa[1]) * (e.pb[1] - e.pa[1]) +
-                                 (e.pb[2] - e.pa[2]) * (e.pb[2] - e.pa[2]));
+    const Vec3 n0 = mesh.face_normal(e.f0), n1 = mesh.face_normal(e.f1);
+    Vec3 bisector{{n0[0] + n1[0], n0[1] + n1[1], n0[2] + n1[2]}};
+    const double lb = std::sqrt(bisector[0] * bisector[0] + bisector[1] * bisector[1] + bisector[2] * bisector[2]);
+    if (!(lb > 1e-9)) return true;  // a fin folded flat: no bisector
+    for (double& c : bisector) c /= lb;
+    const Vec3 d{{e.pb[0] - e.pa[0], e.pb[1] - e.pa[1], e.pb[2] - e.pa[2]}};
+    Vec3 across{{d[1] * bisector[2] - d[2] * bisector[1], d[2] * bisector[0] - d[0] * bisector[2], d[0] * bisector[1] - d[1] * bisector[0]}};
+    const double la = std::sqrt(across[0] * across[0] + across[1] * across[1] + across[2] * across[2]);
+    if (!(la > 0.)) return true;
+    for (double& c : across) c /= la;
+    const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     const int m = (std::max)(1, int(std::ceil(len / step)));
-    for (int i = 0; i <= m; ++i) {
-      const double t = double(i) / m;
-      Vec3 x, image, normal;
+    for (int k = 0; k <= m; ++k) {
+      const double t = double(k) / m;
+      Vec3 x, image;
       for (int c = 0; c < 3; ++c) x[c] = (1. - t) * e.pa[c] + t * e.pb[c];
-      blur.map(x, e.f0, image, normal);
-      line.points.push_back(image);
+      if (blur.crest_across(x, bisector, across, image)) line.points.push_back(image);
+      else failures[i].push_back(x);
     }
-    out.push_back(line);
-  }
+    return true;
+  });
+  if (failed_samples)
+    for (const std::vector<Vec3>& f : failures) failed_samples->insert(failed_samples->end(), f.begin(), f.end());
+  std::vector<Crest_line> out;
+  for (Crest_line& l : lines)
+    if (l.points.size() >= 2) out.push_back(std::move(l));
   return out;
 }
 
