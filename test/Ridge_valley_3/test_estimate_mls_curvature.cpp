@@ -255,8 +255,9 @@ bool test_saddle()
 
 // Torus R = 2, r = 0.7 on a regular (u, v) grid: curvature varies over the surface, K changes
 // sign, H > 0 everywhere. Same discretisation bounds as the sphere, relative to the tube's 1/r.
-// On random samples at the default radius (about 10 points under the Gaussian) the sampling
-// error dominates: measured mean |dH| r = 0.15, p90 0.31 on 40k points; bounded at 0.2 / 0.4.
+// On 40k random samples the default estimator (slope fit) measured mean |dH| r = 0.0011, p90 0.0015
+// (commit 4c8f71c); bounded at 0.005 / 0.01, half the goal of 1 % for the RMS error of H
+// (the implicit MLS has its own random-sample test, test_convergence_random_sampling()).
 bool test_torus()
 {
   const double R = 2., r = 0.7;
@@ -282,7 +283,7 @@ bool test_torus()
   CHECK(h.mean < 0.02 && h.max < 0.08);
   CHECK(k.mean < 0.04);
   CHECK(positive == grid.size());
-  CHECK(hr.mean < 0.2 && hr.p90 < 0.4);
+  CHECK(hr.mean < 0.005 && hr.p90 < 0.01);
   return true;
 }
 
