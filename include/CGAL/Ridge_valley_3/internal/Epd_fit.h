@@ -89,15 +89,17 @@ inline double smallest_reach(const Point_cloud& cloud, const Dpoint& p, const Dv
                              const std::vector<std::size_t>& neighbors, double radius)
 {
   constexpr int directions = 16;
-  double reach[directions];
-  for (double& h : reach) h = 0.;
+  double reach[directions], cosine[directions], sine[directions];
+  for (int k = 0; k < directions; ++k) {  // once per point, not per neighbour
+    const double a = 2. * CGAL_PI * k / directions;
+    cosine[k] = std::cos(a);
+    sine[k] = std::sin(a);
+    reach[k] = 0.;
+  }
   for (std::size_t j : neighbors) {
     const Dvector d = cloud.points[j] - p;
     const double x = d * ex, y = d * ey;
-    for (int k = 0; k < directions; ++k) {
-      const double a = 2. * CGAL_PI * k / directions;
-      reach[k] = (std::max)(reach[k], x * std::cos(a) + y * std::sin(a));
-    }
+    for (int k = 0; k < directions; ++k) reach[k] = (std::max)(reach[k], x * cosine[k] + y * sine[k]);
   }
   return *std::min_element(reach, reach + directions) / radius;
 }
