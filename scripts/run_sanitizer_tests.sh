@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# The package's own tests (test/Ridge_valley_3: one executable per public header) again, built with
-# AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/. The examples and the program run in the
-# Release tests (scripts/run_tests.sh) and the program's pipeline and reader under the sanitizers in the
-# fuzzers (scripts/run_fuzzers.sh); building them here too doubled this phase's time.
+# Builds in build-asan/ with AddressSanitizer + UndefinedBehaviorSanitizer and runs there:
+#   run_sanitizer_tests.sh               the replay of the fuzz targets' regression inputs and seed corpus
+#                                        (test/Ridge_valley_3/fuzz/, g++, a plain main(): the whole pipeline
+#                                        in every mode, the bad parameters, the reader's bad files)
+#   run_sanitizer_tests.sh --unit-tests  also the package's own tests (test/Ridge_valley_3, one executable
+#                                        per public header): about 40 minutes more on 2 cores, mostly the
+#                                        compile of their three kernels under the sanitizers
+# The examples and the program run in the Release tests (scripts/run_tests.sh).
 # -O1 with line tables only (-g1): stack traces keep file and line, the compiler writes far less.
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
@@ -10,8 +14,13 @@ top="$(cd "$(dirname "$0")/.." && pwd)"
 export CCACHE_BASEDIR="$top" CCACHE_NOHASHDIR=1
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-tests=(test_estimate_mls_curvature test_parameters test_detect_ridge_valley_points
-       test_extract_ridge_valley_lines test_enhance_features)
+tests=(replay_fuzz_read_point_cloud replay_fuzz_pipeline)
+case "${1:-}" in
+  --unit-tests) tests+=(test_estimate_mls_curvature test_parameters test_detect_ridge_valley_points
+                        test_extract_ridge_valley_lines test_enhance_features) ;;
+  "") ;;
+  *) echo "usage: run_sanitizer_tests.sh [--unit-tests]" >&2; exit 2 ;;
+esac
 cmake -S "$top" -B "$top/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DRIDGE_VALLEY_3_SANITIZE=ON -DBUILD_TESTING=ON -DRIDGE_VALLEY_3_BUILD_EXAMPLES=OFF -DRIDGE_VALLEY_3_BUILD_TOOLS=OFF \
   "${launcher[@]}" > "$top/build-asan.configure.log" 2>&1 || { cat "$top/build-asan.configure.log"; exit 1; }

@@ -17,6 +17,23 @@ set(RIDGE_VALLEY_3_CGAL_DATA_DIR "${PROJECT_SOURCE_DIR}/data/cgal" CACHE PATH
 target_include_directories(test_enhance_features PRIVATE ${PROJECT_SOURCE_DIR}/tools/Ridge_valley_3/include)
 target_compile_definitions(test_enhance_features PRIVATE RV3_CGAL_DATA_DIR="${RIDGE_VALLEY_3_CGAL_DATA_DIR}")
 
+# The sanitizer build (scripts/run_sanitizer_tests.sh) also replays the fuzz targets' kept regression
+# inputs and seed corpus (fuzz/), with a plain main() instead of libFuzzer: each bug the fuzzers found
+# stays fixed, checked by AddressSanitizer + UndefinedBehaviorSanitizer, without clang.
+if(RIDGE_VALLEY_3_SANITIZE)
+  foreach(t read_point_cloud pipeline)
+    add_executable(replay_fuzz_${t} fuzz/fuzz_${t}.cpp fuzz/replay_main.cpp)
+    target_link_libraries(replay_fuzz_${t} PRIVATE ridge_valley_3_programs)
+    target_include_directories(replay_fuzz_${t} PRIVATE ${PROJECT_SOURCE_DIR}/tools/Ridge_valley_3/include)
+    set(dir ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+    add_test(NAME replay_fuzz_${t} COMMAND replay_fuzz_${t} ${dir}/regressions/${t} ${dir}/corpus/${t})
+    # the reader's target writes each input to a temporary file; a huge allocation is a finding
+    # (libFuzzer's -rss_limit_mb=2048 of scripts/run_fuzzers.sh)
+    set_tests_properties(replay_fuzz_${t} PROPERTIES TIMEOUT 600
+      ENVIRONMENT "TMPDIR=${CMAKE_CURRENT_BINARY_DIR};ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:hard_rss_limit_mb=2048:allocator_may_return_null=0")
+  endforeach()
+endif()
+
 # A separate CGAL application consuming the installed package through find_package()
 # (not part of the sanitizer build: it compiles a plain application).
 if(NOT RIDGE_VALLEY_3_SANITIZE)
