@@ -214,26 +214,19 @@ quality::Case box_case(CGAL::Random& rnd)
 quality::Case mesh_case(const std::string& name, std::size_t N, double blur, unsigned int seed)
 {
   const rv3_tool::Reference_mesh mesh(std::string(RV3_CGAL_DATA_DIR) + "/" + name + ".off");
-  const std::vector<rv3_tool::Surface_point> on_mesh = rv3_tool::area_uniform_sample(mesh, N, seed);
-  std::vector<rv3_tool::Vec3> positions;
-  for (const rv3_tool::Surface_point& s : on_mesh) positions.push_back(s.p);
-  const double rho = rv3_tool::mean_spacing(positions);
-  const rv3_tool::Gaussian_blur gb(mesh, blur * rho);
+  const rv3_tool::Random_blurred_sample sample = rv3_tool::random_blurred_sample(mesh, N, blur, seed);
+  const double rho = sample.spacing;
+  const rv3_tool::Gaussian_blur& gb = *sample.blur;
   quality::Case c;
   c.name = name + "_blur" + std::to_string(blur).substr(0, 3);
-  std::vector<bench::Sample> projected(N);
-  std::vector<char> failed(N, 0);
-  CGAL::for_each<CGAL::Parallel_if_available_tag>(CGAL::make_counting_range<std::size_t>(0, N), [&](std::size_t i) {
-    rv3_tool::Vec3 image, normal;
-    if (!gb.project(on_mesh[i].p, image, normal)) { failed[i] = 1; return true; }
-    bench::Sample& x = projected[i];
-    for (int k = 0; k < 3; ++k) { x.p[k] = image[std::size_t(k)]; x.n[k] = normal[std::size_t(k)]; }
+  for (std::size_t i = 0; i < sample.points.size(); ++i) {
+    bench::Sample x;
+    for (int k = 0; k < 3; ++k) { x.p[k] = sample.points[i][std::size_t(k)]; x.n[k] = sample.normals[i][std::size_t(k)]; }
     x.H = std::numeric_limits<double>::quiet_NaN();  // not known
-    return true;
-  });
+    c.samples.push_back(x);
+  }
   // the samples of parts thinner than about 1.35 sigma have no blurred surface to go to: left out
-  for (std::size_t i = 0; i < N; ++i) if (!failed[i]) c.samples.push_back(projected[i]);
-  if (c.samples.size() < N) std::printf("# %zu of %zu samples did not reach the blurred surface (left out)\n", N - c.samples.size(), N);
+  if (sample.left_out > 0) std::printf("# %zu of %zu samples did not reach the blurred surface (left out)\n", sample.left_out, N);
   std::vector<rv3_tool::Vec3> no_crest;
   const std::vector<rv3_tool::Crest_line> crests = rv3_tool::blurred_crest_lines(mesh, gb, rho, &no_crest);
   if (!no_crest.empty())

@@ -11,6 +11,10 @@
 //            truth = the sharp box [-(A + R), A + R] and its 12 edges;
 //   fandisk: CGAL's fandisk.off sampled and blurred over 3 rho by rv3_tool::sample_blurred_mesh()
 //            (80k points); truth = the mesh (AABB tree) and its sharp edges (dihedral angle > 30 degrees);
+//   mesh:NAME: RV3_CGAL_DATA_DIR/NAME.off sampled at random by area (--mesh-n points, default 20k) and moved
+//            onto the mesh blurred by a Gaussian of --blur rho (default 2) by rv3_tool::random_blurred_sample(),
+//            with the exact normals of the blurred surface (the clouds of bench_detection_quality's
+//            mesh:NAME cases); truth as for fandisk;
 // each clean and with isotropic Gaussian noise of 0.1 rho per coordinate (normals then re-estimated by
 // CGAL::jet_estimate_normals, k = 18, oriented like the true normal of each sample).
 // Measures, the same for every method, on the whole output cloud (rho: spacing of the clean sample):
@@ -25,8 +29,8 @@
 //   enhancement, the enhancement alone in enhance_seconds).
 // Not a test: nothing is checked, every number is printed.
 //
-//   bench_enhancement_quality [--inputs box,fandisk] [--noise clean,0.1] [--methods input,conformal,sharpen,cad,bilateral,upsample]
-//                             [--box-n N] [--fandisk-n N] [--upsample-n N] [--fandisk FILE] [--threads T] [--seed S]
+//   bench_enhancement_quality [--inputs box,fandisk,mesh:NAME] [--noise clean,0.1] [--methods input,conformal,sharpen,cad,bilateral,upsample]
+//                             [--box-n N] [--fandisk-n N] [--mesh-n N] [--blur S] [--upsample-n N] [--fandisk FILE] [--threads T] [--seed S]
 //                             [--conformal-amplitude A] [--noisy-detection-radius R]
 // --conformal-amplitude: CONFORMAL's enhancement_amplitude in rho (default 1); --noisy-detection-radius:
 // the detection's neighbor_radius in rho on the noisy inputs (default: not given, so the package chooses:
@@ -73,6 +77,7 @@
 
 #include "bench_surfaces.h"
 #include <rv3_tool/blurred_mesh_sample.h>
+#include <rv3_tool/blurred_surface.h>
 
 namespace {
 
@@ -263,6 +268,28 @@ Input make_fandisk(const std::string& file, std::size_t n, double noise, unsigne
   if (noise > 0.) add_noise(in.points, faces, noise * in.rho, seed);
   std::printf("# fandisk: %zu points, rho %.5g, blur radius 3 rho; %zu sharp edges, length %.4g\n", in.points.size(), in.rho,
               truth->mesh->sharp_edges().size(), truth->mesh->sharp_edge_length());
+  return in;
+}
+
+Input make_random_mesh(const std::string& name, std::size_t n, double blur, double noise, unsigned int seed)
+{
+  const std::string file = std::string(RV3_CGAL_DATA_DIR) + "/" + name + ".off";
+  std::shared_ptr<Mesh_truth> truth = std::make_shared<Mesh_truth>(file);
+  const rv3_tool::Random_blurred_sample s = rv3_tool::random_blurred_sample(*truth->mesh, n, blur, 1);
+  Input in;
+  in.name = "mesh:" + name;
+  std::vector<Vector> exact;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    in.points.push_back(PN(pt(s.points[i]), vec(s.normals[i])));
+    exact.push_back(vec(s.normals[i]));
+  }
+  in.rho = s.spacing;
+  in.truth = truth;
+  in.noise = noise;
+  if (noise > 0.) add_noise(in.points, exact, noise * in.rho, seed);
+  std::printf("# %s: %zu random points (%zu left out: thin parts), rho %.5g, Gaussian blur %.3g rho; %zu sharp edges, length %.4g\n",
+              in.name.c_str(), in.points.size(), s.left_out, in.rho, blur, truth->mesh->sharp_edges().size(),
+              truth->mesh->sharp_edge_length());
   return in;
 }
 
@@ -519,7 +546,8 @@ int main(int argc, char** argv)
 {
   std::vector<std::string> inputs = {"box", "fandisk"}, noises = {"clean", "0.1"},
                            methods = {"input", "conformal", "sharpen", "cad", "bilateral", "upsample"};
-  std::size_t box_n = 100000, fandisk_n = 80000, upsample_n = 0;
+  std::size_t box_n = 100000, fandisk_n = 80000, mesh_n = 20000, upsample_n = 0;
+  double blur = 2.;                 // rho, for the mesh:NAME inputs
   std::string fandisk_file = RV3_CGAL_DATA_DIR "/fandisk.off";
   unsigned int seed = 23;
   int threads = 0;
@@ -533,6 +561,8 @@ int main(int argc, char** argv)
     else if (a == "--methods" && more) methods = split(argv[++i]);
     else if (a == "--box-n" && more) box_n = std::size_t(std::atof(argv[++i]));
     else if (a == "--fandisk-n" && more) fandisk_n = std::size_t(std::atof(argv[++i]));
+    else if (a == "--mesh-n" && more) mesh_n = std::size_t(std::atof(argv[++i]));
+    else if (a == "--blur" && more) blur = std::atof(argv[++i]);
     else if (a == "--upsample-n" && more) upsample_n = std::size_t(std::atof(argv[++i]));
     else if (a == "--fandisk" && more) fandisk_file = argv[++i];
     else if (a == "--conformal-amplitude" && more) conformal_amplitude = std::atof(argv[++i]);
@@ -541,8 +571,8 @@ int main(int argc, char** argv)
     else if (a == "--threads" && more) threads = std::atoi(argv[++i]);
     else {
       std::fprintf(stderr,
-                   "usage: bench_enhancement_quality [--inputs box,fandisk] [--noise clean,0.1] "
-                   "[--methods input,conformal,sharpen,cad,bilateral,upsample] [--box-n N] [--fandisk-n N] [--upsample-n N] "
+                   "usage: bench_enhancement_quality [--inputs box,fandisk,mesh:NAME] [--noise clean,0.1] "
+                   "[--methods input,conformal,sharpen,cad,bilateral,upsample] [--box-n N] [--fandisk-n N] [--mesh-n N] [--blur S] [--upsample-n N] "
                    "[--fandisk FILE] [--conformal-amplitude A] [--noisy-detection-radius R] [--seed S] [--threads T]\n");
       return EXIT_FAILURE;
     }
@@ -565,17 +595,20 @@ int main(int argc, char** argv)
     for (const std::string& noise_name : noises) {
       const double noise = noise_name == "clean" ? 0. : std::atof(noise_name.c_str());
       auto make = [&](std::size_t n) {
-        Input in = name == "box" ? make_box(n, noise, seed) : make_fandisk(fandisk_file, n, noise, seed);
+        Input in = name == "box"                 ? make_box(n, noise, seed)
+                   : name.compare(0, 5, "mesh:") == 0 ? make_random_mesh(name.substr(5), n, blur, noise, seed)
+                                                      : make_fandisk(fandisk_file, n, noise, seed);
         in.noise_name = noise > 0. ? noise_name + "rho" : "clean";
         return in;
       };
-      if (name != "box" && name != "fandisk") {
+      const bool random_mesh = name.compare(0, 5, "mesh:") == 0;
+      if (name != "box" && name != "fandisk" && !random_mesh) {
         std::fprintf(stderr, "unknown input '%s'\n", name.c_str());
         return EXIT_FAILURE;
       }
       Input in;
       try {
-        in = make(name == "box" ? box_n : fandisk_n);
+        in = make(name == "box" ? box_n : random_mesh ? mesh_n : fandisk_n);
       } catch (const std::exception& e) {
         std::fprintf(stderr, "%s: %s\n", name.c_str(), e.what());
         return EXIT_FAILURE;

@@ -354,6 +354,49 @@ inline std::vector<Crest_line> blurred_crest_lines(const Reference_mesh& mesh, c
   return out;
 }
 
+/// An area-uniform random sample of a mesh moved onto its blurred surface (random_blurred_sample()).
+struct Random_blurred_sample
+{
+  std::vector<Vec3> points;          ///< on the blurred surface
+  std::vector<Vec3> normals;         ///< its exact unit outward normals there
+  std::vector<Vec3> face_normals;    ///< normal of the mesh face each sample was drawn on
+  double spacing = 0.;               ///< rho of the sample before blurring (mean_spacing())
+  std::size_t left_out = 0;          ///< samples that did not reach the blurred surface
+  std::unique_ptr<Gaussian_blur> blur;  ///< the blurred surface (it refers to the mesh)
+};
+
+/*
+  `n` area-uniform random points of `mesh` (area_uniform_sample(), CGAL::Random(seed)), each moved to the
+  blurred surface of Gaussian_blur(mesh, sigma = `blur_in_spacings` rho) by Gaussian_blur::project(), with
+  the exact normal there; rho is the spacing of the sample before blurring. The samples of parts thinner
+  than about 1.35 sigma have no blurred surface to go to: they are left out and counted. The result
+  refers to `mesh`, which must outlive it.
+*/
+inline Random_blurred_sample random_blurred_sample(const Reference_mesh& mesh, std::size_t n, double blur_in_spacings,
+                                                   unsigned int seed)
+{
+  const std::vector<Surface_point> on_mesh = area_uniform_sample(mesh, n, seed);
+  std::vector<Vec3> positions;
+  for (const Surface_point& s : on_mesh) positions.push_back(s.p);
+  Random_blurred_sample out;
+  out.spacing = mean_spacing(positions);
+  out.blur.reset(new Gaussian_blur(mesh, blur_in_spacings * out.spacing));
+  std::vector<Vec3> images(n), normals(n);
+  std::vector<char> reached(n, 0);
+  const Gaussian_blur& gb = *out.blur;
+  CGAL::for_each<CGAL::Parallel_if_available_tag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) {
+    reached[i] = gb.project(on_mesh[i].p, images[i], normals[i]) ? 1 : 0;
+    return true;
+  });
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!reached[i]) { ++out.left_out; continue; }
+    out.points.push_back(images[i]);
+    out.normals.push_back(normals[i]);
+    out.face_normals.push_back(mesh.face_normal(on_mesh[i].face));
+  }
+  return out;
+}
+
 } // namespace rv3_tool
 
 #endif // RV3_TOOL_BLURRED_SURFACE_H
