@@ -120,6 +120,13 @@ template <typename GT> struct Feature_line_traits<Feature_line<GT> > { typedef G
    a plane on one side borrows the one of the nearest node of its line that has one, within its
    maintain radius \f$ R_m \f$ (farther along the line the plane describes another part of the surface),
    and otherwise its points on that side are expected at their input positions with their input normals.
+   <b>Only where the planes meet as a rounded edge</b> (`SHARPEN` with automatic amplitude, `CAD`): an
+   edge of turning angle \f$ \varphi \f$ (between the plane normals) rounded inside the start
+   \f$ b \f$ of the fitting band (\f$ R_e/2 \f$, or \f$ 3\rho \f$) lies at most \f$ b \tan(\varphi/4) \f$ from
+   the corner of its planes. A node whose target is farther than twice that (two edges closer than the
+   fitting band, such as a narrow step blurred into one bump, whose planes are nearly parallel and meet
+   far away; or a curved side) has no corner to restore: it and its points keep their positions and
+   normals. The solved displacement of every point of a node's region is bounded by the same distance.
 
    <b>Parameterization (section 5).</b> Every node has a frame (x: tangent, z: normal); the line is
    unrolled by its arc length so that the affiliated points of the nodes form a height field. With

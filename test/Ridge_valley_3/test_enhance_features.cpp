@@ -8,7 +8,9 @@
 //      detection and line extraction: RMS distance to the true sharp box within the blurred band
 //      (targets: 50 % less in SHARPEN, 70 % less in CAD mode), normals near the edges, no hole, faces
 //      far from the edges bitwise unchanged, inserted nodes on the true edges; the same box with
-//      noise and estimated normals, measured only;
+//      noise and estimated normals, measured only; fandisk of CGAL's data set, blurred, sampled evenly
+//      and at random by area (the random cloud: no point flung off the surface where the detected
+//      line does not sit on one rounded edge);
 //  (3) rotation optimisation on a curved (circular) ridge with noisy node normals: fewer folds;
 //  (4) kernels, concurrency, Point_set_3, a user solver, cancellation, bad input.
 // Ground truth comes from the surface equations only. Tolerances are stated where they are checked.
@@ -47,6 +49,7 @@
 
 #include "test_utils.h"
 #include <rv3_tool/blurred_mesh_sample.h>
+#include <rv3_tool/blurred_surface.h>
 
 namespace RV = CGAL::Ridge_valley_3;
 namespace RV_np = CGAL::Ridge_valley_3::parameters;
@@ -658,6 +661,73 @@ bool test_fandisk(std::size_t n_points, double blur)
   return ok;
 }
 
+// (2c) fandisk sampled at random by area (20000 points) and moved onto the mesh blurred by a Gaussian of
+// 2 rho (rv3_tool::random_blurred_sample(), exact normals of the blurred surface). Its narrow steps (two
+// parallel sharp edges 2-3 rho apart) blur into one rounded bump whose side planes are nearly parallel
+// and meet far away; there the restoration must leave the surface as it is rather than fling the points
+// towards that far corner. Truth: the mesh. Bounds, for SHARPEN and CAD:
+//  - no output point farther than 6 rho from the mesh: a point of a rounded edge lies at most
+//    inner tan(phi / 4) from the corner of its two side planes (inner = the start of their fitting band,
+//    3 rho in CAD), twice that for a rounding that is not circular, so at most 6 rho for any angle
+//    (measured: 2.0 rho SHARPEN, 5.0 CAD; with targets beyond that bound allowed, 12 and 15 rho);
+//  - the RMS distance of the points farther than 3 rho from every sharp edge at most twice the input's
+//    (measured: 1.23x SHARPEN, 1.61x CAD; with far targets allowed, about 7x and 5x);
+//  - the RMS distance within 3 rho of the sharp edges at least 30 % lower (measured: 43 %, 50 %).
+bool test_fandisk_random()
+{
+  const std::string file = std::string(RV3_CGAL_DATA_DIR) + "/fandisk.off";
+  if (!std::ifstream(file)) {
+    std::cerr << "  " << file << " is missing: run scripts/fetch_cgal_data.sh" << std::endl;
+    return false;
+  }
+  const rv3_tool::Reference_mesh mesh(file, 30.);
+  const rv3_tool::Random_blurred_sample s = rv3_tool::random_blurred_sample(mesh, 20000, 2., 1);
+  const double rho = s.spacing;
+  std::vector<PN> pts;
+  for (std::size_t i = 0; i < s.points.size(); ++i) pts.push_back(PN(pt(s.points[i]), vec(s.normals[i])));
+  std::vector<RV::Feature_point<Sc> > features;
+  CGAL::detect_ridge_valley_points<CGAL::Parallel_if_available_tag>(
+    pts, std::back_inserter(features), RV_np::point_map(Pmap()).normal_map(Nmap()).average_spacing(rho));
+  std::vector<RV::Feature_line<Sc> > lines;
+  CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines), RV_np::average_spacing(rho));
+  for (const auto& line : lines)
+    for (const auto& nd : line.nodes) pts.push_back(PN(nd.position, nd.normal));
+  // RMS distance to the mesh within and beyond 3 rho of the sharp edges, and the largest distance
+  auto measure = [&](const std::vector<PN>& cloud, double& band, double& rest, double& worst) {
+    double sb = 0., sr = 0.;
+    std::size_t nb = 0, nr = 0;
+    worst = 0.;
+    for (const PN& p : cloud) {
+      const double d = mesh.distance(v3(p.first));
+      worst = (std::max)(worst, d);
+      if (mesh.distance_to_sharp_edges(v3(p.first)) < 3. * rho) { sb += d * d; ++nb; } else { sr += d * d; ++nr; }
+    }
+    band = std::sqrt(sb / double((std::max)(nb, std::size_t(1))));
+    rest = std::sqrt(sr / double((std::max)(nr, std::size_t(1))));
+  };
+  double band0, rest0, worst0;
+  measure(pts, band0, rest0, worst0);
+  std::cout << "  fandisk, random: " << s.points.size() << " points, rho " << rho << ", " << lines.size() << " lines; input: RMS "
+            << band0 / rho << " rho within 3 rho of the sharp edges, " << rest0 / rho << " beyond, farthest " << worst0 / rho
+            << " rho" << std::endl;
+  bool ok = true;
+  for (RV::Enhancement_mode mode : {RV::Enhancement_mode::SHARPEN, RV::Enhancement_mode::CAD}) {
+    std::vector<PN> out = pts;
+    const auto res = CGAL::enhance_features<CGAL::Parallel_if_available_tag>(
+      out, lines, RV_np::point_map(Pmap()).normal_map(Nmap()).enhancement_mode(mode).average_spacing(rho));
+    CHECK_MSG(res.success(), res.message);
+    double band, rest, worst;
+    measure(out, band, rest, worst);
+    const bool r = worst <= 6. * rho && rest <= 2. * rest0 && band <= 0.7 * band0;
+    std::cout << "    " << (mode == RV::Enhancement_mode::CAD ? "CAD" : "SHARPEN") << ": RMS " << band / rho
+              << " rho within 3 rho (" << 100. * (1. - band / band0) << " % less, at least 30), " << rest / rho
+              << " beyond (" << rest / rest0 << " x the input's, at most 2), farthest " << worst / rho << " rho (at most 6)"
+              << (r ? "" : "  FAILED") << std::endl;
+    ok = ok && r;
+  }
+  return ok;
+}
+
 // ------------------------------------------------------------------------------------------------
 // (1b) free 3D versus z-only on the Gaussian ridge; the plain (not augmented) cloud
 
@@ -1146,6 +1216,7 @@ int main(int argc, char** argv)
   }
   // fandisk: 80000 points (rho about 0.0058 for its 1 x 0.5 x 1 size, see (2b)), blurred over 3 rho
   if (want("fandisk (sharpen and CAD)")) ok = test::report("fandisk (sharpen and CAD)", test_fandisk(80000, 3.)) && ok;
+  if (want("fandisk, random")) ok = test::report("fandisk, random", test_fandisk_random()) && ok;
   total.stop();
   std::cout << "total " << total.time() << " s" << std::endl;
   std::cout << (ok ? "OK" : "FAILED") << std::endl;

@@ -40,6 +40,9 @@
 //
 // Lines: quality_enh, input, noise, method, points, rms_all_rho, band_points, rms_band_rho,
 //        rms_outside_band_rho, normal_band_deg, edge_coverage, seconds, enhance_seconds   (then a Markdown table)
+// RV3_BENCH_DUMP=DIR writes DIR/<method>.csv for each mode of the package, a line per output point: input
+// position, output position, distance to the true surface and of the input position to the true sharp
+// edges (both in rho), 1 for an inserted node; and DIR/lines.csv (line, node position, 1 for a ridge).
 // Method "augmented": the input plus the line nodes (augment_point_set), not enhanced: a control for what
 // the inserted nodes alone contribute to the measures of the three modes.
 
@@ -304,12 +307,16 @@ struct Scores
   // farther (only a line off the true edges moves them)
   std::size_t ring = 0, far = 0;
   double rms_ring = 0., rms_far = 0.;
+  // output points farther than stray_distance from the true surface, and the largest distance
+  std::size_t stray = 0;
+  double worst = 0.;
 };
 
 const double band_radius = 3.;      // rho
 const double cover_radius = 0.5;    // rho
 const double edge_step = 0.1;       // rho
 const double ring_radius = 6.;      // rho (diagnosis only)
+const double stray_distance = 2.;   // rho (diagnosis only)
 
 Scores score(const Input& in, const std::vector<PN>& out)
 {
@@ -322,6 +329,8 @@ Scores score(const Input& in, const std::vector<PN>& out)
     Vector fn;
     const double d = t.distance(p.first, &fn);
     sa += d * d;
+    if (d > stray_distance * rho) ++s.stray;
+    s.worst = (std::max)(s.worst, d / rho);
     if (t.distance_to_edges(p.first) < band_radius * rho) {
       sb += d * d;
       ++s.band;
@@ -388,8 +397,10 @@ void report(const Input& in, const std::string& method, const std::vector<PN>& o
   std::printf("quality_enh, %s, %s, %s, %zu, %.4f, %zu, %.4f, %.4f, %.3f, %.4f, %.3f, %.3f\n", r.input.c_str(), r.noise.c_str(),
               method.c_str(), r.s.points, r.s.rms_all, r.s.band, r.s.rms_band, r.s.rms_rest, r.s.normal_band, r.s.coverage, seconds,
               enhance_seconds);
-  std::printf("# diag %s %s %s: outside the band, 3-%.0f rho from a true edge %zu points RMS %.4f rho, farther %zu points RMS %.4f rho\n",
-              r.input.c_str(), r.noise.c_str(), method.c_str(), ring_radius, r.s.ring, r.s.rms_ring, r.s.far, r.s.rms_far);
+  std::printf("# diag %s %s %s: outside the band, 3-%.0f rho from a true edge %zu points RMS %.4f rho, farther %zu points RMS %.4f rho; "
+              "%zu points farther than %.0f rho from the true surface, the farthest %.3g rho\n",
+              r.input.c_str(), r.noise.c_str(), method.c_str(), ring_radius, r.s.ring, r.s.rms_ring, r.s.far, r.s.rms_far,
+              r.s.stray, stray_distance, r.s.worst);
   std::fflush(stdout);
   rows.push_back(r);
 }
@@ -471,6 +482,20 @@ void run_package(const Input& in, const std::vector<std::string>& methods, doubl
                                ? std::string("conformal_") + [&] { std::ostringstream o; o << conformal_amplitude; return o.str(); }() + "rho"
                                : std::string(m.name);
     report(in, name, out, t_detect + t.time(), t.time(), result.success() ? "" : "failed");
+    if (const char* dir = std::getenv("RV3_BENCH_DUMP")) {  // per output point: input x y z, output x y z, distances (see the header)
+      std::ofstream f(std::string(dir) + "/" + name + ".csv");
+      f.precision(9);
+      for (std::size_t i = 0; i < out.size(); ++i) {
+        const Point p0 = i < in.points.size() ? in.points[i].first : ps.point(Point_set::Index(i));
+        f << p0.x() << ',' << p0.y() << ',' << p0.z() << ',' << out[i].first.x() << ',' << out[i].first.y() << ','
+          << out[i].first.z() << ',' << in.truth->distance(out[i].first, nullptr) / rho << ','
+          << in.truth->distance_to_edges(p0) / rho << ',' << (i < in.points.size() ? 0 : 1) << '\n';
+      }
+      std::ofstream g(std::string(dir) + "/lines.csv");
+      for (std::size_t k = 0; k < lines.size(); ++k)
+        for (const auto& nd : lines[k].nodes)
+          g << k << ',' << nd.position.x() << ',' << nd.position.y() << ',' << nd.position.z() << ',' << int(lines[k].type == RV::Feature_type::RIDGE) << '\n';
+    }
     // diagnosis: the input points farther than 6 rho from every true sharp edge that the mode moved, and
     // how many of them lie within 8.33 rho (the default maintain radius) of a node off the true edges
     std::size_t far_moved = 0, far_moved_near_off = 0;

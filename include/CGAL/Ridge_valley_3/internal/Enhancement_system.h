@@ -105,6 +105,9 @@ Enh_solve_status enh_solve(const std::vector<Enh_node>& nodes, const Enh_items& 
     if (col[i] == enh_none) continue;
     Dvector d = CGAL::NULL_VECTOR;
     for (std::size_t k = 0; k < dim; ++k) d = d + x[col[i] + k] * basis(i, k);
+    // a restoration moves no point farther than the corner of its rounded edge lies (Enh_target::reach)
+    const double l2 = d.squared_length();
+    if (l2 > CGAL::square(targets[i].reach)) d = d * (targets[i].reach / std::sqrt(l2));
     out_p[i] = items.pts[i] + d;
   }
   // achieved normals

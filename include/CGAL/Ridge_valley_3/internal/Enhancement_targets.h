@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -67,6 +68,7 @@ struct Enh_target
   double w_pos = 0.;
   Dvector n = CGAL::NULL_VECTOR;
   bool normal_rows = true;
+  double reach = std::numeric_limits<double>::infinity();  // the largest move the solve may give the item
 };
 
 /// side mean planes of every node, from the points of its line in a slice across it; points whose
@@ -159,31 +161,73 @@ inline bool enh_onto_edge(const Dpoint& v, const Dvector& z, const Enh_node_plan
   return std::isfinite(x(0)) && std::isfinite(x(1)) && std::isfinite(x(2));
 }
 
-/// expected positions and normals of every item of the enhance region; node amplitudes achieved by the targets
+/// The farthest a point of the rounded edge of node `nd` may lie from the corner of its two side planes.
+/// The planes are fitted from points at least `inner` from the line (the rounding lies inside), and an
+/// edge of turning angle phi (between the plane normals) rounded within `inner` of the corner is at most
+/// inner tan(phi / 4) from it (a circular fillet tangent at `inner`: radius inner / tan(phi / 2)); twice
+/// that allows for a rounding that is not circular and a node beside the bisector. A target farther than
+/// this is not the corner of a rounded edge: two edges closer than the fitting band (a step, whose planes
+/// are nearly parallel and meet far away), or a curved side. Infinity without two planes.
+inline double enh_corner_reach(const Enh_node& nd, const Enh_node_planes& pl, const Enh_settings& s)
+{
+  if (!(pl.side[0].valid && pl.side[1].valid)) return std::numeric_limits<double>::infinity();
+  const double inner = s.mode == 1 ? 0.5 * nd.enhance_radius : s.band_min;
+  const double c = (std::max)(-1., (std::min)(1., pl.side[0].m * pl.side[1].m));
+  return 2. * inner * std::tan(0.25 * std::acos(c));
+}
+
+/// the expected position of a node in the modes that move it onto its planes (CAD, SHARPEN with automatic
+/// amplitude): on the planes' intersection line, or, with one plane (or two nearly parallel) in CAD, on
+/// the first plane; `consistent` false if the two planes do not meet as a rounded edge there (the move
+/// exceeds enh_corner_reach()), the node then stays
+inline Dpoint enh_node_on_planes(const Enh_node& nd, const Enh_node_planes& pl, const Enh_settings& s, bool& consistent)
+{
+  consistent = true;
+  const Dpoint& p = nd.p;
+  Dpoint q = p;
+  if (!(pl.side[0].valid && pl.side[1].valid && enh_onto_edge(p, nd.n, pl, s.free_3d, q))) {
+    if (s.mode != 2 || !(pl.side[0].valid || pl.side[1].valid)) return p;
+    q = enh_onto_plane(p, nd.n, pl.side[0].valid ? pl.side[0] : pl.side[1], s.free_3d);
+  }
+  if (CGAL::squared_distance(p, q) > CGAL::square(enh_corner_reach(nd, pl, s))) {
+    consistent = false;
+    return p;
+  }
+  return q;
+}
+
+/// expected positions and normals of every item of the enhance region; node amplitudes achieved by the
+/// targets. Around a node whose planes do not meet as a rounded edge (enh_node_on_planes()), the points
+/// keep their positions and normals as in the maintain region: a fit that sees two edges, or a curved
+/// side, has no corner to restore.
 inline void enh_targets(std::vector<Enh_node>& nodes, const Enh_items& items, const std::vector<Enh_node_planes>& planes,
                         const Enh_settings& s, std::vector<Enh_target>& targets)
 {
+  const bool onto_planes = s.mode == 2 || (s.mode == 1 && s.automatic_amplitude);
+  std::vector<Dpoint> node_target(nodes.size());
+  std::vector<char> consistent(nodes.size(), 1);
+  for (std::size_t a = 0; a < nodes.size(); ++a) {
+    if (!onto_planes) continue;
+    bool ok = true;
+    node_target[a] = enh_node_on_planes(nodes[a], planes[a], s, ok);
+    consistent[a] = ok ? 1 : 0;
+  }
   targets.assign(items.pts.size(), Enh_target());
   for (std::size_t i = 0; i < items.pts.size(); ++i) {
     const Enh_item& it = items.info[i];
     if (it.region != Enh_region::ENHANCE) continue;
     Enh_node& nd = nodes[it.node];
     const Enh_node_planes& pl = planes[it.node];
-    const bool both = pl.side[0].valid && pl.side[1].valid;
     Enh_target& tg = targets[i];
     const Dvector z = nd.n;
     const Dpoint& p = items.pts[i];
+    if (onto_planes) tg.reach = enh_corner_reach(nd, pl, s);
     if (it.is_node) {
       tg.w_pos = 1.;
       tg.n = items.nrm[i];
       tg.normal_rows = s.mode == 0;
-      if (s.mode == 2 || (s.mode == 1 && s.automatic_amplitude)) {
-        Dpoint q;
-        if (both && enh_onto_edge(p, z, pl, s.free_3d, q)) tg.p = q;
-        else if (s.mode == 2 && (pl.side[0].valid || pl.side[1].valid)) {
-          const Enh_plane& one = pl.side[0].valid ? pl.side[0] : pl.side[1];
-          tg.p = enh_onto_plane(p, z, one, s.free_3d);
-        } else tg.p = p;
+      if (onto_planes) {
+        tg.p = consistent[it.node] ? node_target[it.node] : p;
         nd.amplitude = std::sqrt(CGAL::squared_distance(p, tg.p));
       } else {
         tg.p = p + double(nd.type) * nd.amplitude * z;
@@ -191,16 +235,17 @@ inline void enh_targets(std::vector<Enh_node>& nodes, const Enh_items& items, co
       continue;
     }
     const Enh_plane& own = pl.side[it.side > 0 ? 1 : 0];
+    const bool use_plane = own.valid && consistent[it.node];
     tg.p = p;
     tg.w_pos = s.anchor;
     tg.n = items.nrm[i];
-    if (s.mode == 1 && own.valid) {
+    if (s.mode == 1 && use_plane) {
       const double w = nd.enhance_radius > 0. ? (std::max)(0., (std::min)(1., 1. - it.distance / nd.enhance_radius)) : 0.;
       const Dvector m = (own.m * items.nrm[i] >= 0. ? 1. : -1.) * own.m;
       const Dvector b = w * m + (1. - w) * items.nrm[i];
       const double l = std::sqrt(b.squared_length());
       if (l > 1e-12) tg.n = b / l;
-    } else if (s.mode == 2 && own.valid) {
+    } else if (s.mode == 2 && use_plane) {
       tg.p = enh_onto_plane(p, z, own, s.free_3d);
       tg.w_pos = 1.;
       tg.n = (own.m * items.nrm[i] >= 0. ? 1. : -1.) * own.m;
