@@ -517,14 +517,20 @@ Fandisk_measure measure_fandisk(const rv3_tool::Reference_mesh& mesh, const rv3_
   return m;
 }
 
-bool test_fandisk(std::size_t n_points, double blur)
+/// the path of CGAL's fandisk.off, or an empty string (and a message) if it is missing
+std::string fandisk_file()
 {
   const std::string file = std::string(RV3_CGAL_DATA_DIR) + "/fandisk.off";
-  if (!std::ifstream(file)) {
-    std::cerr << "  " << file << " is missing: run scripts/fetch_cgal_data.sh (scripts/install_dependencies.sh and CI "
-              << "run it) or set RIDGE_VALLEY_3_CGAL_DATA_DIR" << std::endl;
-    return false;
-  }
+  if (std::ifstream(file)) return file;
+  std::cerr << "  " << file << " is missing: run scripts/fetch_cgal_data.sh (scripts/install_dependencies.sh and CI "
+            << "run it) or set RIDGE_VALLEY_3_CGAL_DATA_DIR" << std::endl;
+  return std::string();
+}
+
+bool test_fandisk(std::size_t n_points, double blur)
+{
+  const std::string file = fandisk_file();
+  if (file.empty()) return false;
   CGAL::Real_timer timer;
   timer.start();
   std::unique_ptr<rv3_tool::Reference_mesh> mesh_ptr;
@@ -675,11 +681,8 @@ bool test_fandisk(std::size_t n_points, double blur)
 //  - the RMS distance within 3 rho of the sharp edges at least 30 % lower (measured: 43 %, 50 %).
 bool test_fandisk_random()
 {
-  const std::string file = std::string(RV3_CGAL_DATA_DIR) + "/fandisk.off";
-  if (!std::ifstream(file)) {
-    std::cerr << "  " << file << " is missing: run scripts/fetch_cgal_data.sh" << std::endl;
-    return false;
-  }
+  const std::string file = fandisk_file();
+  if (file.empty()) return false;
   const rv3_tool::Reference_mesh mesh(file, 30.);
   const rv3_tool::Random_blurred_sample s = rv3_tool::random_blurred_sample(mesh, 20000, 2., 1);
   const double rho = s.spacing;

@@ -254,21 +254,30 @@ Input make_box(std::size_t n_target, double noise, unsigned int seed)
   return in;
 }
 
+/// an input of a mesh: the given positions and normals, the mesh as truth, noise oriented like `reference`
+Input mesh_input(const std::string& name, const std::vector<rv3_tool::Vec3>& points, const std::vector<rv3_tool::Vec3>& normals,
+                 const std::vector<rv3_tool::Vec3>& reference, double rho, std::shared_ptr<Mesh_truth> truth, double noise,
+                 unsigned int seed)
+{
+  Input in;
+  in.name = name;
+  std::vector<Vector> ref;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    in.points.push_back(PN(pt(points[i]), vec(normals[i])));
+    ref.push_back(vec(reference[i]));
+  }
+  in.rho = rho;
+  in.truth = truth;
+  in.noise = noise;
+  if (noise > 0.) add_noise(in.points, ref, noise * in.rho, seed);
+  return in;
+}
+
 Input make_fandisk(const std::string& file, std::size_t n, double noise, unsigned int seed)
 {
   std::shared_ptr<Mesh_truth> truth = std::make_shared<Mesh_truth>(file);
   const rv3_tool::Blurred_sample s = rv3_tool::sample_blurred_mesh(*truth->mesh, n, 3., 1);
-  Input in;
-  in.name = "fandisk";
-  std::vector<Vector> faces;
-  for (std::size_t i = 0; i < s.points.size(); ++i) {
-    in.points.push_back(PN(pt(s.points[i]), vec(s.normals[i])));
-    faces.push_back(vec(s.face_normals[i]));
-  }
-  in.rho = s.spacing;
-  in.truth = truth;
-  in.noise = noise;
-  if (noise > 0.) add_noise(in.points, faces, noise * in.rho, seed);
+  Input in = mesh_input("fandisk", s.points, s.normals, s.face_normals, s.spacing, truth, noise, seed);
   std::printf("# fandisk: %zu points, rho %.5g, blur radius 3 rho; %zu sharp edges, length %.4g\n", in.points.size(), in.rho,
               truth->mesh->sharp_edges().size(), truth->mesh->sharp_edge_length());
   return in;
@@ -276,20 +285,9 @@ Input make_fandisk(const std::string& file, std::size_t n, double noise, unsigne
 
 Input make_random_mesh(const std::string& name, std::size_t n, double blur, double noise, unsigned int seed)
 {
-  const std::string file = std::string(RV3_CGAL_DATA_DIR) + "/" + name + ".off";
-  std::shared_ptr<Mesh_truth> truth = std::make_shared<Mesh_truth>(file);
+  std::shared_ptr<Mesh_truth> truth = std::make_shared<Mesh_truth>(std::string(RV3_CGAL_DATA_DIR) + "/" + name + ".off");
   const rv3_tool::Random_blurred_sample s = rv3_tool::random_blurred_sample(*truth->mesh, n, blur, 1);
-  Input in;
-  in.name = "mesh:" + name;
-  std::vector<Vector> exact;
-  for (std::size_t i = 0; i < s.points.size(); ++i) {
-    in.points.push_back(PN(pt(s.points[i]), vec(s.normals[i])));
-    exact.push_back(vec(s.normals[i]));
-  }
-  in.rho = s.spacing;
-  in.truth = truth;
-  in.noise = noise;
-  if (noise > 0.) add_noise(in.points, exact, noise * in.rho, seed);
+  Input in = mesh_input("mesh:" + name, s.points, s.normals, s.normals, s.spacing, truth, noise, seed);
   std::printf("# %s: %zu random points (%zu left out: thin parts), rho %.5g, Gaussian blur %.3g rho; %zu sharp edges, length %.4g\n",
               in.name.c_str(), in.points.size(), s.left_out, in.rho, blur, truth->mesh->sharp_edges().size(),
               truth->mesh->sharp_edge_length());

@@ -179,8 +179,9 @@ inline double enh_corner_reach(const Enh_node& nd, const Enh_node_planes& pl, co
 /// the expected position of a node in the modes that move it onto its planes (CAD, SHARPEN with automatic
 /// amplitude): on the planes' intersection line, or, with one plane (or two nearly parallel) in CAD, on
 /// the first plane; `consistent` false if the two planes do not meet as a rounded edge there (the move
-/// exceeds enh_corner_reach()), the node then stays
-inline Dpoint enh_node_on_planes(const Enh_node& nd, const Enh_node_planes& pl, const Enh_settings& s, bool& consistent)
+/// exceeds `reach`, enh_corner_reach()), the node then stays
+inline Dpoint enh_node_on_planes(const Enh_node& nd, const Enh_node_planes& pl, const Enh_settings& s, double reach,
+                                 bool& consistent)
 {
   consistent = true;
   const Dpoint& p = nd.p;
@@ -189,7 +190,7 @@ inline Dpoint enh_node_on_planes(const Enh_node& nd, const Enh_node_planes& pl, 
     if (s.mode != 2 || !(pl.side[0].valid || pl.side[1].valid)) return p;
     q = enh_onto_plane(p, nd.n, pl.side[0].valid ? pl.side[0] : pl.side[1], s.free_3d);
   }
-  if (CGAL::squared_distance(p, q) > CGAL::square(enh_corner_reach(nd, pl, s))) {
+  if (CGAL::squared_distance(p, q) > CGAL::square(reach)) {
     consistent = false;
     return p;
   }
@@ -204,14 +205,18 @@ inline void enh_targets(std::vector<Enh_node>& nodes, const Enh_items& items, co
                         const Enh_settings& s, std::vector<Enh_target>& targets)
 {
   const bool onto_planes = s.mode == 2 || (s.mode == 1 && s.automatic_amplitude);
+  // per node, in the modes that move it onto its planes: its target, whether the planes meet as a
+  // rounded edge, and the largest move of its points
   std::vector<Dpoint> node_target(nodes.size());
   std::vector<char> consistent(nodes.size(), 1);
-  for (std::size_t a = 0; a < nodes.size(); ++a) {
-    if (!onto_planes) continue;
-    bool ok = true;
-    node_target[a] = enh_node_on_planes(nodes[a], planes[a], s, ok);
-    consistent[a] = ok ? 1 : 0;
-  }
+  std::vector<double> reach(nodes.size(), std::numeric_limits<double>::infinity());
+  if (onto_planes)
+    for (std::size_t a = 0; a < nodes.size(); ++a) {
+      reach[a] = enh_corner_reach(nodes[a], planes[a], s);
+      bool ok = true;
+      node_target[a] = enh_node_on_planes(nodes[a], planes[a], s, reach[a], ok);
+      consistent[a] = ok ? 1 : 0;
+    }
   targets.assign(items.pts.size(), Enh_target());
   for (std::size_t i = 0; i < items.pts.size(); ++i) {
     const Enh_item& it = items.info[i];
@@ -221,7 +226,7 @@ inline void enh_targets(std::vector<Enh_node>& nodes, const Enh_items& items, co
     Enh_target& tg = targets[i];
     const Dvector z = nd.n;
     const Dpoint& p = items.pts[i];
-    if (onto_planes) tg.reach = enh_corner_reach(nd, pl, s);
+    tg.reach = reach[it.node];
     if (it.is_node) {
       tg.w_pos = 1.;
       tg.n = items.nrm[i];
