@@ -12,6 +12,7 @@
 #include <CGAL/Ridge_valley_3/parameters.h>
 #include <CGAL/Ridge_valley_3/internal/Detection_scales.h>
 #include <CGAL/Ridge_valley_3/internal/Detection_smoothing.h>
+#include <CGAL/Ridge_valley_3/internal/Plateau_centres.h>
 #include <CGAL/Ridge_valley_3/internal/Epd_fit.h>
 #include <CGAL/Ridge_valley_3/internal/Input.h>
 #include <CGAL/Ridge_valley_3/internal/Mls_curvature.h>
@@ -147,6 +148,10 @@ FT no_epd_value()
    input points (which averages noise over more points). A feature point of scale \f$ k > 0 \f$ is kept
    only where no feature point of the same type from a finer scale lies within its neighbourhood
    radius; its `spacing` tells its scale, and its position is accurate to a fraction of that spacing.
+   A feature whose curvature is a plateau across many \f$ \rho \f$ (a fillet of constant radius) is
+   taken by the first scale that sees it whole, a peak whose data drop on both sides: the finer
+   scales' points there, shoulders of the plateau that do not, are left out, and the coarse point moves
+   to the middle of the plateau that the finest curvature shows (manual, "Several Scales").
    Coarser scales also find the features of irregular or noisy samples (Gaussian noise of
    \f$ 0.2\rho \f$) that the finest scale cannot resolve.
 
@@ -464,6 +469,7 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   std::vector<RVI::Scaled_feature> features;
   const std::size_t first_scale = RVI::first_kept_scale(scale_results, noisy);
   RVI::merge_scales(cloud.points, scale_results, first_scale, features);
+  RVI::centre_on_plateaus<ConcurrencyTag>(cloud, curvatures, settings.radius / settings.spacing, features);
   if (noisy) {
     if (epd_radius != narrow_mls.radius) {  // widened: the clean scale locates what the widened one found
       RVI::Epd_settings narrow = settings;

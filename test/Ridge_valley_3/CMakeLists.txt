@@ -14,7 +14,10 @@ endforeach()
 # puts the mesh there. Without it the test fails and says so.
 set(RIDGE_VALLEY_3_CGAL_DATA_DIR "${PROJECT_SOURCE_DIR}/data/cgal" CACHE PATH
     "Directory of the meshes of CGAL's data set used by the tests (fandisk.off; see scripts/fetch_cgal_data.sh)")
-target_include_directories(test_enhance_features PRIVATE ${PROJECT_SOURCE_DIR}/tools/Ridge_valley_3/include)
+# The line tests sample a rounded box at random with rv3_tool/random_rounded_box.h.
+foreach(t test_enhance_features test_extract_ridge_valley_lines)
+  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tools/Ridge_valley_3/include)
+endforeach()
 target_compile_definitions(test_enhance_features PRIVATE RV3_CGAL_DATA_DIR="${RIDGE_VALLEY_3_CGAL_DATA_DIR}")
 
 # The sanitizer build (scripts/run_sanitizer_tests.sh) also replays the fuzz targets' kept regression

@@ -5,7 +5,8 @@
 //  (2) the paper's sine surface (Fig. 5): detection + extraction give one ridge and one valley line,
 //      on the true lines, covering them, with correct tangents, normals and arc lengths;
 //  (3) a box with slightly rounded edges: 12 lines meeting three by three at 8 junctions, each on
-//      its true edge, the junctions at the true corners.
+//      its true edge, the junctions at the true corners; on jittered grids, and sampled at random by
+//      area with fillets 6.5 rho and 14.5 rho wide (the same object at 2 10^4 and 10^5 points).
 // Ground truth comes from the surface equations only, never from the package.
 
 #include <CGAL/Simple_cartesian.h>
@@ -33,6 +34,7 @@
 #include <vector>
 
 #include "test_utils.h"  // CHECK: a check that survives Release builds
+#include <rv3_tool/random_rounded_box.h>
 
 namespace RV = CGAL::Ridge_valley_3;
 namespace RV_np = CGAL::Ridge_valley_3::parameters;
@@ -348,16 +350,22 @@ std::vector<PN> rounded_box(const double* A, double R, double s, unsigned int se
   return test::rounded_box(A, R, s, seed).pts;
 }
 
-// `fillet`: radius of the rounded edges in rho
-bool test_rounded_box(double fillet)
+// Bounds of check_rounded_box_lines(), in the unit of the coordinates.
+struct Box_line_bounds
 {
-  const double A[3] = {0.6, 0.45, 0.35}, s = 0.03;
-  const double rho = spacing_of(rounded_box(A, 0.05, s, 5));  // the flat faces set rho
-  const double R = fillet * rho;
-  const std::vector<PN> pts = rounded_box(A, R, s, 5);
+  double node;         // every node within this distance of its edge's crest...
+  double corner_zone;  // ... unless it lies within this distance of a corner
+  double junction;     // every junction within this distance of its corner
+};
+
+// The lines of the rounded box [-A, A] + sphere(R) sampled as `pts`: 12 lines, one per edge, meeting
+// three by three at 8 junctions, within `bounds` of the edges and corners.
+bool check_rounded_box_lines(const std::vector<PN>& pts, const double* A, double R, double rho,
+                             const Box_line_bounds& bounds, const std::string& label)
+{
   const std::vector<RV::Feature_point<Sc> > features = detect(pts);
   std::vector<RV::Feature_line<Sc> > lines;
-  CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines), RV_np::average_spacing(rho));
+  CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines));  // lengths from the scales that found the points
 
   // true edges: the crest of each fillet, extended to the corner points where three crests meet
   const double e = R / std::sqrt(2.);
@@ -391,7 +399,11 @@ bool test_rounded_box(double fillet)
     for (std::size_t k = 1; k < edges.size(); ++k)
       if (edges[k].distance(mid) < edges[best].distance(mid)) best = k;
     ++edge_hits[best];
-    for (const auto& nd : line.nodes) worst = (std::max)(worst, edges[best].distance(nd.position));
+    for (const auto& nd : line.nodes) {
+      double to_corner = std::numeric_limits<double>::infinity();
+      for (const Point& c : corners) to_corner = (std::min)(to_corner, std::sqrt(CGAL::squared_distance(nd.position, c)));
+      if (to_corner >= bounds.corner_zone) worst = (std::max)(worst, edges[best].distance(nd.position));
+    }
     for (int end = 0; end < 2; ++end) {
       const std::size_t j = end == 0 ? line.start_junction : line.end_junction;
       if (j == RV::Feature_line<Sc>::no_junction) continue;
@@ -409,18 +421,50 @@ bool test_rounded_box(double fillet)
   }
   int three = 0;
   for (const auto& jd : degree) three += jd.second == 3 ? 1 : 0;
-  std::cout << "  rounded box (fillet " << R / rho << " rho, rho = " << rho << "): " << pts.size() << " points, "
+  std::cout << "  " << label << " (fillet " << R / rho << " rho, rho = " << rho << "): " << pts.size() << " points, "
             << features.size() << " feature points -> " << lines.size() << " lines, " << junction_at.size()
             << " junctions (" << three << " of degree 3), max node distance to its edge " << worst / rho
-            << " rho, max junction distance to its corner " << worst_corner / rho << " rho" << std::endl;
+            << " rho (beyond " << bounds.corner_zone / rho << " rho of the corners)"
+            << ", max junction distance to its corner " << worst_corner / rho << " rho" << std::endl;
   CHECK(all_ridges && shared);
   CHECK(lines.size() == 12);
   for (int h : edge_hits) CHECK(h == 1);  // one line per edge
   CHECK(junction_at.size() == 8 && three == 8);
-  // every node within rho of its edge's crest (the detections are), junctions within rho of the corners
-  CHECK(worst < rho);
-  CHECK(worst_corner < rho);
+  CHECK(worst < bounds.node);
+  CHECK(worst_corner < bounds.junction);
   return true;
+}
+
+// `fillet`: radius of the rounded edges in rho
+bool test_rounded_box(double fillet)
+{
+  const double A[3] = {0.6, 0.45, 0.35}, s = 0.03;
+  const double rho = spacing_of(rounded_box(A, 0.05, s, 5));  // the flat faces set rho
+  const double R = fillet * rho;
+  // every node within rho of its edge's crest (the detections are), junctions within rho of the corners
+  return check_rounded_box_lines(rounded_box(A, R, s, 5), A, R, rho, Box_line_bounds{rho, 0., rho}, "rounded box");
+}
+
+// Issue 15: the same object at several densities gives the same lines. The rounded box 2 x 1.5 x 1
+// with fillets of radius 0.1, sampled at random uniformly by area: at 2 10^4 points the fillet is
+// 6.5 rho wide, at 10^5 points 14.5 rho, a plateau of curvature that the finest scale sees as two
+// shoulders. The nodes within rho of the fillets' centre lines; not within 2 R of a corner, where
+// the crests end on the sphere octant (umbilic: no crest) and the lines bend to their junction;
+// the junctions within R / sqrt(2) of the corner, the distance from where the crests end to the
+// point where their extensions meet.
+bool test_random_rounded_box(std::size_t n)
+{
+  const double R = 0.1, A[3] = {1. - R, 0.75 - R, 0.5 - R};
+  const rv3_tool::Rounded_box_sample sample = rv3_tool::random_rounded_box(A, R, n, 3);
+  std::vector<PN> pts;
+  for (std::size_t i = 0; i < sample.points.size(); ++i) {
+    const auto& p = sample.points[i];
+    const auto& v = sample.normals[i];
+    pts.push_back(PN(Point(p[0], p[1], p[2]), Vector(v[0], v[1], v[2])));
+  }
+  const double rho = spacing_of(pts);
+  return check_rounded_box_lines(pts, A, R, rho, Box_line_bounds{rho, 2. * R, R / std::sqrt(2.)},
+                                 "random rounded box");
 }
 
 // Issue 6: the order of the feature points does not matter. The rounded box's feature points,
@@ -519,6 +563,7 @@ int main()
   // "slightly rounded" edges: fillet radii from 1 to 3 rho (at 3 rho the quarter-cylinder is 4.7 rho
   // wide, the curvature profile a plateau, the crest still found within rho)
   for (double fillet : {1., 1.5, 2., 3.}) ok = test_rounded_box(fillet) && ok;
+  for (std::size_t n : {20000, 100000}) ok = test_random_rounded_box(n) && ok;
   ok = test_feature_order() && ok;
   ok = test::report("augmented cloud", test_augmented_cloud()) && ok;
   std::cout << (ok ? "OK" : "FAILED") << std::endl;

@@ -50,6 +50,7 @@
 #include "detection_quality_baselines.h"
 
 #include <rv3_tool/blurred_surface.h>
+#include <rv3_tool/random_rounded_box.h>
 
 namespace {
 
@@ -166,17 +167,11 @@ quality::Case curved_ridge_case(CGAL::Random& rnd)
   return c;
 }
 
-// Box with fillets of radius 2 rho: the 12 crests of the fillets, each continued on the corner ball
-// octants by the great-circle arc to the octant's centre, where three crests meet (all ridges).
-quality::Case box_case(CGAL::Random& rnd)
+// The true lines of the box [-A, A] grown by a ball of radius R: the 12 crests of the fillets, each
+// continued on the corner ball octants by the great-circle arc to the octant's centre, where three
+// crests meet (all ridges).
+void add_box_lines(const double* A, double R, quality::Case& c)
 {
-  const double A[3] = {0.6, 0.45, 0.35}, step = 0.02;
-  CGAL::Random probe_rnd(rnd.get_int(0, 1 << 30));
-  const double rho_faces = spacing_of(bench::rounded_box(A, 0.05, step, 0.1, probe_rnd));
-  const double R = 2. * rho_faces;
-  quality::Case c;
-  c.name = "box";
-  c.samples = bench::rounded_box(A, R, step, 0.1, rnd);
   for (int ax = 0; ax < 3; ++ax) {
     const int u = (ax + 1) % 3, v = (ax + 2) % 3;
     for (int su = -1; su <= 1; su += 2)
@@ -204,6 +199,45 @@ quality::Case box_case(CGAL::Random& rnd)
       }
   }
   c.open = false;
+}
+
+// Box with fillets of radius 2 rho on a jittered grid
+quality::Case box_case(CGAL::Random& rnd)
+{
+  const double A[3] = {0.6, 0.45, 0.35}, step = 0.02;
+  CGAL::Random probe_rnd(rnd.get_int(0, 1 << 30));
+  const double rho_faces = spacing_of(bench::rounded_box(A, 0.05, step, 0.1, probe_rnd));
+  const double R = 2. * rho_faces;
+  quality::Case c;
+  c.name = "box";
+  c.samples = bench::rounded_box(A, R, step, 0.1, rnd);
+  add_box_lines(A, R, c);
+  return c;
+}
+
+// The rounded box 2 x 1.5 x 1 with fillets of radius 0.1, N points at random by area
+// (rv3_tool/random_rounded_box.h): the same object at every N, its fillets 6.5 rho wide at 2 10^4
+// points, 14.5 rho at 10^5, 45 rho at 10^6.
+quality::Case random_box_case(std::size_t N, unsigned int seed)
+{
+  const double R = 0.1, A[3] = {1. - R, 0.75 - R, 0.5 - R};
+  const rv3_tool::Rounded_box_sample sample = rv3_tool::random_rounded_box(A, R, N, seed);
+  quality::Case c;
+  c.name = "random_box_" + std::to_string(N);
+  for (std::size_t i = 0; i < sample.points.size(); ++i) {
+    bench::Sample x;
+    for (int k = 0; k < 3; ++k) { x.p[k] = sample.points[i][std::size_t(k)]; x.n[k] = sample.normals[i][std::size_t(k)]; }
+    x.H = sample.part[i] == 0 ? 0. : sample.part[i] == 1 ? 0.5 / R : 1. / R;
+    c.samples.push_back(x);
+  }
+  add_box_lines(A, R, c);
+  // the corner octants are umbilic (the same curvature in every direction): no crest there, the arcs
+  // of add_box_lines() only a convention that the lines' junctions need not follow once R spans many rho
+  for (int k = 0; k < 8; ++k) {
+    const double u = 1. / std::sqrt(3.);
+    c.corners.push_back(P3{(k & 1 ? 1. : -1.) * (A[0] + R * u), (k & 2 ? 1. : -1.) * (A[1] + R * u), (k & 4 ? 1. : -1.) * (A[2] + R * u)});
+  }
+  c.corner_radius = R;
   return c;
 }
 
@@ -478,6 +512,7 @@ int main(int argc, char** argv)
   for (const std::string& name : surfaces) {
     CGAL::Random rnd(seed);
     quality::Case c = name.compare(0, 5, "mesh:") == 0 ? mesh_case(name.substr(5), mesh_points, blur, seed)
+                    : name.compare(0, 11, "random_box:") == 0 ? random_box_case(std::size_t(std::atof(name.substr(11).c_str())), seed)
                     : name == "sine" ? sine_case(rnd, sine_step) : name == "two_ridges" ? two_ridges_case(rnd)
                     : name == "curved_ridge" ? curved_ridge_case(rnd) : box_case(rnd);
     c.rho = spacing_of(c.samples);
@@ -500,6 +535,8 @@ int main(int argc, char** argv)
     if (c.blur > 0.)
       note << ", " << c.ignore.size() << " weak creases (4-30 degrees) ignored within " << c.ignore_radius / c.rho << " rho, "
            << c.corners.size() << " corners not scored within " << c.corner_radius / c.rho << " rho";
+    else if (!c.corners.empty())
+      note << ", " << c.corners.size() << " corners not scored within " << c.corner_radius / c.rho << " rho";
     std::printf("%s\n", note.str().c_str());
     for (const std::string& nz : noises) {
       const double sigma = nz == "clean" ? 0. : std::atof(nz.c_str());

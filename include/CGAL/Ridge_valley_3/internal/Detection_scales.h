@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <memory>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -190,6 +191,7 @@ struct Scaled_feature
   Epd_point epd;
   std::size_t source = 0;  // index in the full cloud
   double spacing = 0.;     // sampling spacing of its scale
+  bool plateau = false;    // it took a plateau (claim_plateaus()): to be centred
 };
 
 /*
@@ -242,6 +244,76 @@ inline std::size_t first_kept_scale(const std::vector<Scale_result>& scales, boo
 }
 
 /*
+  Plateaus: where a feature's curvature is nearly constant across many spacings (a fillet of
+  constant radius), the scales too fine to see the feature whole find peaks that do not drop on
+  both sides (Epd_point::side_drop, below plateau_side_drop): a parabola fitted where the
+  neighbourhood reaches the plateau's border on one side only, or a centre seen by symmetry only.
+  A feature point of a coarser scale that is a resolved peak there (side drop at least
+  resolved_side_drop) claims the finer feature points of its type within its r across its line and
+  its spacing along it when their median side drop is that of a plateau: they are left out and the
+  claiming point stays whatever the finer scales hold (a resolved point with no finer point of its
+  type in that window is a plateau that the finer scales miss: it is judged by the other rules but
+  centred as well, centre_on_plateaus()). The scales are visited finest first and
+  each looks at the finer points still in play, so a line is taken by the first scale that
+  resolves it. Measured on an area-uniform rounded box (fillet radius 0.1, 2 x 1.5 x 1): median
+  side drop of the finest scale's feature points 0.10 at 10^5 points (4 rho either side of the
+  fillet's centre), 0.43 at 2 10^4 (at the centre); of the scale that sees the fillet whole 0.97
+  and 1.05.
+*/
+constexpr double plateau_side_drop = 0.5;
+constexpr double resolved_side_drop = 0.8;
+
+/// claimed[k][i]: feature point i of scale k is left out; claiming[k][i]: 1 if it claimed finer
+/// ones, 2 if it is a resolved peak with no finer feature point of its type in that window
+inline void claim_plateaus(const std::vector<Scale_result>& scales, std::size_t first,
+                           std::vector<std::vector<char> >& claimed, std::vector<std::vector<char> >& claiming)
+{
+  claimed.assign(scales.size(), std::vector<char>());
+  claiming.assign(scales.size(), std::vector<char>());
+  for (std::size_t k = 0; k < scales.size(); ++k) {
+    claimed[k].assign(scales[k].results.size(), 0);
+    claiming[k].assign(scales[k].results.size(), 0);
+  }
+  std::vector<std::size_t> near;
+  std::vector<double> drops;
+  for (std::size_t k = first + 1; k < scales.size(); ++k) {
+    std::vector<Dpoint> positions;  // the finer feature points still in play
+    std::vector<std::pair<std::size_t, std::size_t> > ids;
+    for (std::size_t j = first; j < k; ++j)
+      for (std::size_t i = 0; i < scales[j].results.size(); ++i)
+        if (scales[j].is_feature(i) && !claimed[j][i]) {
+          positions.push_back(scales[j].results[i].position);
+          ids.push_back(std::make_pair(j, i));
+        }
+    if (positions.empty()) continue;
+    const Neighbor_query query(positions);
+    std::vector<std::pair<std::size_t, std::size_t> > taken;
+    const Scale_result& sc = scales[k];
+    for (std::size_t i = 0; i < sc.results.size(); ++i) {
+      const Epd_point& e = sc.results[i];
+      if (!sc.is_feature(i) || !(e.side_drop >= resolved_side_drop)) continue;
+      query.in_radius(e.position, sc.settings.radius, near);
+      drops.clear();
+      const std::size_t before = taken.size();
+      for (std::size_t m : near) {
+        const Epd_point& f = scales[ids[m].first].results[ids[m].second];
+        if (f.type != e.type || std::abs((f.position - e.position) * e.tangent) > sc.settings.spacing) continue;
+        drops.push_back(f.side_drop);
+        taken.push_back(ids[m]);
+      }
+      if (drops.empty()) {  // a plateau that the finer scales do not see at all: to be centred too
+        claiming[k][i] = 2;
+        continue;
+      }
+      std::nth_element(drops.begin(), drops.begin() + std::ptrdiff_t(drops.size() / 2), drops.end());
+      if (drops[drops.size() / 2] < plateau_side_drop) claiming[k][i] = 1;
+      else taken.resize(before);
+    }
+    for (const auto& t : taken) claimed[t.first][t.second] = 1;
+  }
+}
+
+/*
   Combines the features of all scales (finest first), sorted by source index:
   - persistence: a mild feature of scale k < K (K the coarsest; mild: its fitted profile drops by
     less than its peak value across r, contrast < 1; a crease, whose curvature vanishes within r,
@@ -257,6 +329,7 @@ inline std::size_t first_kept_scale(const std::vector<Scale_result>& scales, boo
     exceeds the part), the finer scale decides alone.
   - noisy clouds: the scales finer than the first one that agrees with the next (scale_agreement())
     are left out.
+  - plateaus: see claim_plateaus().
   - support: a feature of scale k > 0 is dropped if at least 3 kept features of finer scales and
     of the same type lie within its r across their line and within its spacing along it. A finer
     scale that resolves a line gives about two points per sampling interval of its own, hence 8
@@ -268,6 +341,8 @@ inline void merge_scales(const std::vector<Dpoint>& points, const std::vector<Sc
 {
   constexpr std::size_t min_support = 3;
   features.clear();
+  std::vector<std::vector<char> > claimed, claiming;
+  claim_plateaus(scales, first, claimed, claiming);
   std::vector<std::size_t> near;
   // `first`: first_kept_scale() (noisy: the finer scales, which do not agree with the next one, see noise only)
   for (std::size_t k = first; k < scales.size(); ++k) {
@@ -300,8 +375,12 @@ inline void merge_scales(const std::vector<Dpoint>& points, const std::vector<Sc
     if (k > 0 && !finer.empty()) query.reset(new Neighbor_query(finer));
 
     for (std::size_t i = 0; i < sc.results.size(); ++i) {
-      if (!sc.is_feature(i)) continue;
+      if (!sc.is_feature(i) || claimed[k][i]) continue;
       const Epd_point& e = sc.results[i];
+      if (claiming[k][i] == 1) {
+        features.push_back(Scaled_feature{e, sc.source_of(i), sc.settings.spacing, true});
+        continue;
+      }
       if (judges && e.contrast < 1.) {
         judges->in_radius(e.position, persistence, near);
         if (!near.empty()) {
@@ -324,7 +403,8 @@ inline void merge_scales(const std::vector<Dpoint>& points, const std::vector<Sc
             ++support;
         }
       }
-      if (support < min_support) features.push_back(Scaled_feature{e, sc.source_of(i), sc.settings.spacing});
+      if (support < min_support)
+        features.push_back(Scaled_feature{e, sc.source_of(i), sc.settings.spacing, claiming[k][i] == 2});
     }
   }
   std::stable_sort(features.begin(), features.end(),

@@ -56,7 +56,7 @@ struct Epd_point
   int type = 0;          // +1 ridge (positive peak), -1 valley (negative trough)
   std::size_t used = 0;  // number of screened neighbours
   // diagnostics of the acceptance rules
-  double contrast = 0., curvature_t = 0., bending_t = 0., reach = 0., noise_bending_t = 0.;
+  double contrast = 0., curvature_t = 0., bending_t = 0., reach = 0., noise_bending_t = 0., side_drop = 0.;
   // of a PEAK: the standard error of its extremum across the line, from the curvature fit's residuals
   double location_se = std::numeric_limits<double>::infinity();
   Dpoint position = CGAL::ORIGIN;
@@ -127,6 +127,50 @@ inline bool invert_well_conditioned(const Eigen::Matrix<double, 6, 6>& ata, doub
   if (!(ev(0) > 0.) || !(ev(5) < max_condition * ev(0))) return false;
   inverse = eig.eigenvectors() * ev.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
   return true;
+}
+
+/*
+  How much the data drop on the weaker side of a fitted peak, as a share of what the fitted
+  profile f(x) = b0 x^2 + b3 x + b5 predicts. The neighbours are split across the line into the
+  near ones (|x - x_max| <= rho / 2) and the two sides beyond; on each side the drop is the mean
+  signed curvature c'_j of the near neighbours less that of the side's (c'_j: the neighbour's
+  curvature less the fit's terms along the line, b1 y^2 + b2 xy + b4 y), the prediction the same
+  difference of f; the result is the smaller of the two ratios. A peak gives about 1 on both
+  sides. The shoulder of a plateau gives about 0 on its flat side: where a feature's curvature is
+  nearly constant across many rho (a fillet of radius 10 rho), a neighbourhood that reaches the
+  fillet's border on one side only fits a parabola whose maximum falls inside, and accepting it
+  doubled the line 4 rho either side of the fillet's centre (121 fragments for the 12 fillets of a
+  rounded box at 10^5 points). Measured there: 0.10 median on those shoulders, 0.97 at the scale of
+  spacing 4 rho that sees the fillet whole.
+*/
+template <typename Buffers, typename Coefficients>
+double side_drop(const Buffers& buf, const Coefficients& b, double xm)
+{
+  const double fm = b(5) - b(3) * b(3) / (4. * b(0));
+  const double sign = fm > 0. ? 1. : -1.;
+  double observed[3] = {0., 0., 0.}, predicted[3] = {0., 0., 0.};  // below, near, above
+  std::size_t count[3] = {0, 0, 0};
+  for (Eigen::Index k = 0; k < buf.design.rows(); ++k) {
+    const double x = buf.design(k, 3), y = buf.design(k, 4);
+    const double along = b(1) * y * y + b(2) * x * y + b(4) * y;
+    const int part = x < xm - 0.5 ? 0 : x > xm + 0.5 ? 2 : 1;
+    observed[part] += sign * (buf.rhs(k, 0) - along);
+    predicted[part] += sign * (b(0) * x * x + b(3) * x + b(5));
+    ++count[part];
+  }
+  for (int part = 0; part < 3; ++part)
+    if (count[part] == 0) return 0.;
+    else {
+      observed[part] /= double(count[part]);
+      predicted[part] /= double(count[part]);
+    }
+  double share = std::numeric_limits<double>::infinity();
+  for (int part = 0; part < 3; part += 2) {
+    const double expected = predicted[1] - predicted[part];
+    if (!(expected > 0.)) return 0.;
+    share = (std::min)(share, (observed[1] - observed[part]) / expected);
+  }
+  return share;
 }
 
 /*
@@ -245,6 +289,7 @@ inline Epd_point epd_at(const Point_cloud& cloud, const std::vector<Point_curvat
     else if (x > xm + 0.5) ++above;
   }
   if (below < s.min_side_points || above < s.min_side_points) return out;
+  out.side_drop = side_drop(buf, b, xm);  // used by the choice among scales (Detection_scales.h)
 
   out.status = Epd_point::PEAK;
   out.epd = std::abs(xm) * s.spacing;
