@@ -263,17 +263,21 @@ inline std::size_t first_kept_scale(const std::vector<Scale_result>& scales, boo
 constexpr double plateau_side_drop = 0.5;
 constexpr double resolved_side_drop = 0.8;
 
-/// claimed[k][i]: feature point i of scale k is left out; claiming[k][i]: 1 if it claimed finer
-/// ones, 2 if it is a resolved peak with no finer feature point of its type in that window
-inline void claim_plateaus(const std::vector<Scale_result>& scales, std::size_t first,
-                           std::vector<std::vector<char> >& claimed, std::vector<std::vector<char> >& claiming)
+/// what claim_plateaus() decided for a feature point
+enum class Plateau_role : char
 {
-  claimed.assign(scales.size(), std::vector<char>());
-  claiming.assign(scales.size(), std::vector<char>());
-  for (std::size_t k = 0; k < scales.size(); ++k) {
-    claimed[k].assign(scales[k].results.size(), 0);
-    claiming[k].assign(scales[k].results.size(), 0);
-  }
+  NONE,     // no plateau business: the other rules judge it
+  CLAIMED,  // a finer point of a plateau that a coarser scale took: left out
+  TAKES,    // the coarser point that took it: kept, centred
+  ALONE     // a resolved peak with no finer point of its type in its window: judged by the other rules, centred
+};
+
+/// role[k][i]: the role of point i of scale k
+inline void claim_plateaus(const std::vector<Scale_result>& scales, std::size_t first,
+                           std::vector<std::vector<Plateau_role> >& role)
+{
+  role.assign(scales.size(), std::vector<Plateau_role>());
+  for (std::size_t k = 0; k < scales.size(); ++k) role[k].assign(scales[k].results.size(), Plateau_role::NONE);
   std::vector<std::size_t> near;
   std::vector<double> drops;
   for (std::size_t k = first + 1; k < scales.size(); ++k) {
@@ -281,7 +285,7 @@ inline void claim_plateaus(const std::vector<Scale_result>& scales, std::size_t 
     std::vector<std::pair<std::size_t, std::size_t> > ids;
     for (std::size_t j = first; j < k; ++j)
       for (std::size_t i = 0; i < scales[j].results.size(); ++i)
-        if (scales[j].is_feature(i) && !claimed[j][i]) {
+        if (scales[j].is_feature(i) && role[j][i] != Plateau_role::CLAIMED) {
           positions.push_back(scales[j].results[i].position);
           ids.push_back(std::make_pair(j, i));
         }
@@ -301,15 +305,15 @@ inline void claim_plateaus(const std::vector<Scale_result>& scales, std::size_t 
         drops.push_back(f.side_drop);
         taken.push_back(ids[m]);
       }
-      if (drops.empty()) {  // a plateau that the finer scales do not see at all: to be centred too
-        claiming[k][i] = 2;
+      if (drops.empty()) {
+        role[k][i] = Plateau_role::ALONE;
         continue;
       }
       std::nth_element(drops.begin(), drops.begin() + std::ptrdiff_t(drops.size() / 2), drops.end());
-      if (drops[drops.size() / 2] < plateau_side_drop) claiming[k][i] = 1;
+      if (drops[drops.size() / 2] < plateau_side_drop) role[k][i] = Plateau_role::TAKES;
       else taken.resize(before);
     }
-    for (const auto& t : taken) claimed[t.first][t.second] = 1;
+    for (const auto& t : taken) role[t.first][t.second] = Plateau_role::CLAIMED;
   }
 }
 
@@ -341,8 +345,8 @@ inline void merge_scales(const std::vector<Dpoint>& points, const std::vector<Sc
 {
   constexpr std::size_t min_support = 3;
   features.clear();
-  std::vector<std::vector<char> > claimed, claiming;
-  claim_plateaus(scales, first, claimed, claiming);
+  std::vector<std::vector<Plateau_role> > role;
+  claim_plateaus(scales, first, role);
   std::vector<std::size_t> near;
   // `first`: first_kept_scale() (noisy: the finer scales, which do not agree with the next one, see noise only)
   for (std::size_t k = first; k < scales.size(); ++k) {
@@ -375,9 +379,9 @@ inline void merge_scales(const std::vector<Dpoint>& points, const std::vector<Sc
     if (k > 0 && !finer.empty()) query.reset(new Neighbor_query(finer));
 
     for (std::size_t i = 0; i < sc.results.size(); ++i) {
-      if (!sc.is_feature(i) || claimed[k][i]) continue;
+      if (!sc.is_feature(i) || role[k][i] == Plateau_role::CLAIMED) continue;
       const Epd_point& e = sc.results[i];
-      if (claiming[k][i] == 1) {
+      if (role[k][i] == Plateau_role::TAKES) {
         features.push_back(Scaled_feature{e, sc.source_of(i), sc.settings.spacing, true});
         continue;
       }
@@ -404,7 +408,7 @@ inline void merge_scales(const std::vector<Dpoint>& points, const std::vector<Sc
         }
       }
       if (support < min_support)
-        features.push_back(Scaled_feature{e, sc.source_of(i), sc.settings.spacing, claiming[k][i] == 2});
+        features.push_back(Scaled_feature{e, sc.source_of(i), sc.settings.spacing, role[k][i] == Plateau_role::ALONE});
     }
   }
   std::stable_sort(features.begin(), features.end(),

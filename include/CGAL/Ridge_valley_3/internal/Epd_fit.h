@@ -144,9 +144,8 @@ inline bool invert_well_conditioned(const Eigen::Matrix<double, 6, 6>& ata, doub
   spacing 4 rho that sees the fillet whole.
 */
 template <typename Buffers, typename Coefficients>
-double side_drop(const Buffers& buf, const Coefficients& b, double xm)
+double side_drop(const Buffers& buf, const Coefficients& b, double xm, double fm)
 {
-  const double fm = b(5) - b(3) * b(3) / (4. * b(0));
   const double sign = fm > 0. ? 1. : -1.;
   double observed[3] = {0., 0., 0.}, predicted[3] = {0., 0., 0.};  // below, near, above
   std::size_t count[3] = {0, 0, 0};
@@ -289,7 +288,7 @@ inline Epd_point epd_at(const Point_cloud& cloud, const std::vector<Point_curvat
     else if (x > xm + 0.5) ++above;
   }
   if (below < s.min_side_points || above < s.min_side_points) return out;
-  out.side_drop = side_drop(buf, b, xm);  // used by the choice among scales (Detection_scales.h)
+  out.side_drop = side_drop(buf, b, xm, fm);  // used by the choice among scales (Detection_scales.h)
 
   out.status = Epd_point::PEAK;
   out.epd = std::abs(xm) * s.spacing;

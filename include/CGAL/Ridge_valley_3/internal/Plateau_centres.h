@@ -42,7 +42,7 @@ void centre_on_plateaus(const Point_cloud& cloud, const std::vector<Point_curvat
     Scaled_feature& sf = features[f];
     if (!sf.plateau) return true;
     thread_local std::vector<std::size_t> near;
-    thread_local std::vector<double> across, level;
+    thread_local std::vector<double> across, level, sorted;
     const Epd_point& e = sf.epd;
     const double r = radius_in_spacings * sf.spacing;
     const Dvector ax = CGAL::cross_product(e.normal, e.tangent);
@@ -60,7 +60,7 @@ void centre_on_plateaus(const Point_cloud& cloud, const std::vector<Point_curvat
       level.push_back(double(e.type) * c);
     }
     if (level.size() < min_points) return true;
-    std::vector<double> sorted = level;
+    sorted.assign(level.begin(), level.end());
     const std::size_t q = std::size_t(level_quantile * double(sorted.size() - 1));
     std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(q), sorted.end());
     const double half = level_share * sorted[q];
