@@ -483,6 +483,65 @@ bool test_close_ridges()
   return true;
 }
 
+// Two Gaussian ridges 3 sigma apart, z = a (g(x - d/2) + g(x + d/2)), g(u) = exp(-u^2 / (2 sigma^2)),
+// sigma = 3 s, d = 9 s, with Gaussian noise of 0.2 rho on every coordinate and no normals (estimated).
+// Five lines 4.5 rho apart (the two crests, the valley between them, a valley at each outer foot):
+// the next scale's r = 14 rho spans them all and cannot tell whether the finest scale sees noise
+// (scale_agreement() 0.10), but the finest scale's points form lines (line_coherence() 0.998).
+// Truth: the extrema of the profile's curvature f'' / (1 + f'^2)^(3/2), found on a 1e-5 grid.
+bool test_noisy_close_ridges()
+{
+  const double s = 0.01, sigma = 3. * s, d = 9. * s, a = 0.03, W = 0.25, L = 1.25;
+  auto profile = [&](double x, double* f1, double* f2) {
+    double f = 0.;
+    *f1 = *f2 = 0.;
+    for (int k = -1; k <= 1; k += 2) {
+      const double u = x - 0.5 * k * d, g = a * std::exp(-u * u / (2. * sigma * sigma));
+      f += g;
+      *f1 -= g * u / (sigma * sigma);
+      *f2 += g * (u * u / (sigma * sigma) - 1.) / (sigma * sigma);
+    }
+    return f;
+  };
+  auto kappa = [&](double x) { double f1, f2; profile(x, &f1, &f2); return f2 / std::pow(1. + f1 * f1, 1.5); };
+  std::vector<True_line> lines;
+  const double h = 1e-5;
+  for (double x = -W + h; x <= W - h; x += h) {
+    const double k0 = kappa(x - h), k1 = kappa(x), k2 = kappa(x + h);
+    if (std::abs(k1) < 1. || !((k1 > k0 && k1 >= k2) || (k1 < k0 && k1 <= k2))) continue;  // |k| < 1: the flat feet
+    double f1, f2;
+    lines.push_back({{x, 0., profile(x, &f1, &f2)}, {0., 1., 0.}, L,
+                     k1 < 0. ? RV::Feature_type::RIDGE : RV::Feature_type::VALLEY});
+  }
+  std::vector<Sample> samples = sample_height_field(
+    [&](double x, double) { double f1, f2; return profile(x, &f1, &f2); },
+    [&](double x, double) { double f1, f2; profile(x, &f1, &f2); return f1; }, [](double, double) { return 0.; },
+    -W, W, 0., L, s, 0.1, 5);
+  const double rho = spacing_of(samples);
+  CGAL::Random rnd(7);
+  for (Sample& smp : samples)
+    for (int c = 0; c < 3; ++c) smp.p[c] += 0.2 * rho * gaussian(rnd);
+  const Run run_result = run<Sc>(samples, false, RV_np::average_spacing(rho));
+  dump("noisy_two_ridges", samples, run_result);
+  const std::vector<Fp>& f = run_result.features;
+  const double prec = precision(f, lines, rho);
+  double worst_cov = 1.;
+  for (const True_line& line : lines) {  // border band 7 rho: the widened radius of the noisy finest scale
+    const double c = coverage(line, positions_of_type(f, line.type), rho, 7. * rho, rho / 4.);
+    std::cout << "    line x = " << line.a[0] << ": coverage " << c << std::endl;
+    worst_cov = (std::min)(worst_cov, c);
+  }
+  std::cout << "  noisy close ridges (0.2 rho, estimated normals): " << lines.size() << " true lines, " << f.size()
+            << " feature points, precision " << prec << ", least coverage of a line " << worst_cov << std::endl;
+  // the quality benchmark's same surface (twice as long) scores F1 0.958-0.974 over three seeds;
+  // 0.9 is the noisy goal (grid seeds 5-8: least coverage 0.91-0.95, precision 0.98-0.99).
+  // With the finest scale left out: precision 0.05, coverage 0-0.03.
+  CHECK(lines.size() == 5);
+  CHECK(prec >= 0.9);
+  CHECK(worst_cov >= 0.9);
+  return true;
+}
+
 // ------------------------------------------------------------------------------------------------
 // (3) Constant curvature: no feature point
 
@@ -1114,6 +1173,7 @@ int main()
   ok = test_sine_surface(0.3, 6., "sine_j03_r6") && ok;
   ok = test_sine_surface_dense() && ok;
   ok = test_close_ridges() && ok;
+  ok = test_noisy_close_ridges() && ok;
   ok = test_constant_curvature() && ok;
   ok = test_random_sphere() && ok;
   ok = test_noise() && ok;

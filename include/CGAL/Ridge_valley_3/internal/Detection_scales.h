@@ -233,12 +233,69 @@ inline double scale_agreement(const Scale_result& fine, const Scale_result& coar
 /// the least agreement (scale_agreement()) of a noisy cloud's scale with the next one that keeps it
 constexpr double min_noisy_scale_agreement = 0.4;
 
-/// the finest scale kept: on a noisy cloud, the first that agrees with the next one (0 otherwise)
+/// whether two feature points can belong to one line: same type, tangents within 30 degrees
+inline bool on_one_line(const Epd_point& a, const Epd_point& b)
+{
+  static const double min_cos = std::cos(CGAL_PI / 6.);
+  return a.type == b.type && std::abs(a.tangent * b.tangent) >= min_cos;
+}
+
+/*
+  The share of the feature points of a scale that lie on a line of their own scale: at least two
+  others on_one_line() with it, ahead or behind along its tangent by more than half a spacing and
+  within three spacings, and less than half a spacing off the line through it. It answers, without
+  a judge, the question that scale_agreement() asks the next scale: a scale that sees noise finds
+  peaks in short arcs and scattered bumps, one that resolves the features finds lines. It matters
+  where the next scale cannot judge: its r spans several close lines, which it merges or misses
+  (the quality benchmark's two ridges 3 sigma apart, five lines 4.5 rho apart, 0.2 rho of noise,
+  estimated normals: the next scale keeps 137 feature points against 2990, agreement 0.10, and the
+  finest scale was left out for it: F1 0.006). Measured on the noisy sine surface (0.2 rho), scales
+  that see noise: 0.78 at 92k points, 0.77 (scale 0) and 0.61 (scale 1) at 370k, 0.71 / 0.55 /
+  0.74 at 10^6; scales that resolve lines, over the quality benchmark's surfaces clean and noisy
+  with exact and estimated normals: 0.90 to 1.00 (two ridges above: 0.998). Hence the bound 0.85.
+*/
+inline double line_coherence(const Scale_result& scale)
+{
+  std::vector<std::size_t> feature;
+  std::vector<Dpoint> positions;
+  for (std::size_t j = 0; j < scale.results.size(); ++j)
+    if (scale.is_feature(j)) {
+      feature.push_back(j);
+      positions.push_back(scale.results[j].position);
+    }
+  if (feature.empty()) return 1.;
+  const double s = scale.settings.spacing;
+  const Neighbor_query query(positions);
+  std::vector<std::size_t> near;
+  std::size_t on_lines = 0;
+  for (std::size_t a = 0; a < feature.size(); ++a) {
+    const Epd_point& e = scale.results[feature[a]];
+    query.in_radius(e.position, 3. * s, near);
+    int along_line = 0;
+    for (std::size_t b : near) {
+      const Epd_point& f = scale.results[feature[b]];
+      if (b == a || !on_one_line(e, f)) continue;
+      const Dvector d = f.position - e.position;
+      const double along = d * e.tangent;
+      if (std::abs(along) > 0.5 * s && (d - along * e.tangent).squared_length() < 0.25 * s * s) ++along_line;
+    }
+    if (along_line >= 2) ++on_lines;
+  }
+  return double(on_lines) / double(feature.size());
+}
+
+/// the least line_coherence() of a scale that a noisy cloud keeps whatever the next scale says
+constexpr double min_line_coherence = 0.85;
+
+/// the finest scale kept: on a noisy cloud, the first that agrees with the next one or whose feature
+/// points form lines (0 otherwise)
 inline std::size_t first_kept_scale(const std::vector<Scale_result>& scales, bool noisy)
 {
   std::size_t first = 0;
   if (noisy)
-    while (first + 1 < scales.size() && scale_agreement(scales[first], scales[first + 1]) < min_noisy_scale_agreement)
+    while (first + 1 < scales.size() &&
+           scale_agreement(scales[first], scales[first + 1]) < min_noisy_scale_agreement &&
+           line_coherence(scales[first]) < min_line_coherence)
       ++first;
   return first;
 }

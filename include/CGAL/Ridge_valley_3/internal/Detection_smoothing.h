@@ -205,13 +205,6 @@ double smooth_if_noisy(Point_cloud& cloud, const Smoothing_settings& s, Raw_posi
   return noise;
 }
 
-/// whether two feature points can belong to one line: same type, tangents within 30 degrees
-inline bool on_one_line(const Epd_point& a, const Epd_point& b)
-{
-  static const double min_cos = std::cos(CGAL_PI / 6.);
-  return a.type == b.type && std::abs(a.tangent * b.tangent) >= min_cos;
-}
-
 /*
   The feature points of the widened finest scale of a noisy cloud, moved to the extremum that the
   EPD fit of the clean scale (`narrow`: MLS h = rho within 3 rho, fits within 3 rho) finds from
