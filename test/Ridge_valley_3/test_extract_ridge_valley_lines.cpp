@@ -35,6 +35,7 @@
 
 #include "test_utils.h"  // CHECK: a check that survives Release builds
 #include <rv3_tool/random_rounded_box.h>
+#include <rv3_tool/scan_lines.h>
 
 namespace RV = CGAL::Ridge_valley_3;
 namespace RV_np = CGAL::Ridge_valley_3::parameters;
@@ -75,12 +76,16 @@ double spacing_of(const std::vector<PN>& pts)
   return test::reference_spacing(p);
 }
 
-std::vector<RV::Feature_point<Sc> > detect(const std::vector<PN>& pts)
+std::vector<RV::Feature_point<Sc> > detect(const std::vector<PN>& pts, bool with_normals = true)
 {
   std::vector<RV::Feature_point<Sc> > f;
-  CGAL::detect_ridge_valley_points<CGAL::Parallel_if_available_tag>(
-    pts, std::back_inserter(f),
-    RV_np::point_map(CGAL::First_of_pair_property_map<PN>()).normal_map(CGAL::Second_of_pair_property_map<PN>()));
+  if (with_normals)
+    CGAL::detect_ridge_valley_points<CGAL::Parallel_if_available_tag>(
+      pts, std::back_inserter(f),
+      RV_np::point_map(CGAL::First_of_pair_property_map<PN>()).normal_map(CGAL::Second_of_pair_property_map<PN>()));
+  else  // the package estimates them
+    CGAL::detect_ridge_valley_points<CGAL::Parallel_if_available_tag>(
+      pts, std::back_inserter(f), RV_np::point_map(CGAL::First_of_pair_property_map<PN>()));
   return f;
 }
 
@@ -361,9 +366,9 @@ struct Box_line_bounds
 // The lines of the rounded box [-A, A] + sphere(R) sampled as `pts`: 12 lines, one per edge, meeting
 // three by three at 8 junctions, within `bounds` of the edges and corners.
 bool check_rounded_box_lines(const std::vector<PN>& pts, const double* A, double R, double rho,
-                             const Box_line_bounds& bounds, const std::string& label)
+                             const Box_line_bounds& bounds, const std::string& label, bool with_normals = true)
 {
-  const std::vector<RV::Feature_point<Sc> > features = detect(pts);
+  const std::vector<RV::Feature_point<Sc> > features = detect(pts, with_normals);
   std::vector<RV::Feature_line<Sc> > lines;
   CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines));  // lengths from the scales that found the points
 
@@ -467,6 +472,64 @@ bool test_random_rounded_box(std::size_t n)
                                  "random rounded box");
 }
 
+// Issue 15: a scan-line cloud (rv3_tool/scan_lines.h) of the same rounded box, about n points on
+// planes oblique to the axes and `gap` rho_even apart, rho_even = sqrt(area / n) the spacing of n
+// points spread evenly (at gap 2.5: 4.2 times the mean distance to the 6 nearest points, which
+// measures the spacing along the lines). The points come from the coarser scales, whose grid
+// subsamples are isotropic once their spacing exceeds the gap; the lines join the crossings of the
+// scan lines with the fillets. Bounds as for the random box, in rho_even, the resolution across the
+// lines; with normals given and estimated (on a scan line the 18 nearest points lie on one curve:
+// the normal estimation widens its neighbourhood until it spans a surface).
+bool test_scan_line_rounded_box(std::size_t n, double gap, bool with_normals)
+{
+  const double R = 0.1, A[3] = {1. - R, 0.75 - R, 0.5 - R};
+  const double rho_even = std::sqrt(rv3_tool::rounded_box_area(A, R) / double(n));
+  const double width = 0.5 * rho_even / gap;  // the points along a line rho_even / gap apart on average
+  const rv3_tool::Rounded_box_sample dense =
+    rv3_tool::random_rounded_box(A, R, std::size_t(std::ceil(double(n) * gap * rho_even / width)), 3);
+  std::vector<PN> pts;
+  for (std::size_t i : rv3_tool::scan_line_indices(dense.points, rv3_tool::oblique_scan_direction(), gap * rho_even, width)) {
+    const auto& p = dense.points[i];
+    const auto& v = dense.normals[i];
+    pts.push_back(PN(Point(p[0], p[1], p[2]), Vector(v[0], v[1], v[2])));
+  }
+  std::cout << "  scan lines " << gap << " rho_even apart: the mean distance to the 6 nearest points is "
+            << spacing_of(pts) / rho_even << " rho_even" << std::endl;
+  return check_rounded_box_lines(pts, A, R, rho_even, Box_line_bounds{rho_even, 2. * R, R / std::sqrt(2.)},
+                                 with_normals ? "scan-line rounded box" : "scan-line rounded box, estimated normals",
+                                 with_normals);
+}
+
+// The normals that the package estimates on the scan-line box at 10^5 points, 2.5 rho_even apart,
+// against the exact ones: the share of points off by more than 5 degrees (unoriented). Measured:
+// 0.15 % with the widened neighbourhoods, 0.36 % with the 18 nearest points only (the osculating
+// planes of the scan lines across the fillets; bench_detection_quality scan_box:100000:2.5,
+// estimated normals, lines F1 0.88-0.92 -> 0.98-1.00); bound 0.25 %.
+bool test_scan_line_normals()
+{
+  const double R = 0.1, A[3] = {1. - R, 0.75 - R, 0.5 - R}, n = 100000, gap = 2.5;
+  const double rho_even = std::sqrt(rv3_tool::rounded_box_area(A, R) / n), width = 0.5 * rho_even / gap;
+  const rv3_tool::Rounded_box_sample dense =
+    rv3_tool::random_rounded_box(A, R, std::size_t(std::ceil(n * gap * rho_even / width)), 3);
+  const std::vector<std::size_t> kept =
+    rv3_tool::scan_line_indices(dense.points, rv3_tool::oblique_scan_direction(), gap * rho_even, width);
+  RV::internal::Point_cloud cloud;
+  for (std::size_t i : kept) cloud.points.push_back(RV::internal::Dpoint(dense.points[i][0], dense.points[i][1], dense.points[i][2]));
+  RV::internal::build_search_structure<CGAL::Parallel_if_available_tag>(cloud, 0.);
+  RV::internal::estimate_normals<CGAL::Parallel_if_available_tag>(cloud, 3. * cloud.spacing);
+  std::size_t off = 0;
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    const auto& v = dense.normals[kept[k]];
+    const double c = std::abs(cloud.normals[k].x() * v[0] + cloud.normals[k].y() * v[1] + cloud.normals[k].z() * v[2]);
+    off += c < std::cos(5. * CGAL_PI / 180.) ? 1 : 0;
+  }
+  const double share = double(off) / double(kept.size());
+  std::cout << "  scan-line box, " << kept.size() << " points: estimated normals off by more than 5 degrees at "
+            << 100. * share << " % of the points" << std::endl;
+  CHECK(share < 0.0025);
+  return true;
+}
+
 // Issue 6: the order of the feature points does not matter. The rounded box's feature points,
 // permuted, give the same lines: same count, and every node of each line within 1e-6 rho of a node of
 // the corresponding line (the line whose middle node is nearest), same type and node count.
@@ -564,6 +627,8 @@ int main()
   // wide, the curvature profile a plateau, the crest still found within rho)
   for (double fillet : {1., 1.5, 2., 3.}) ok = test_rounded_box(fillet) && ok;
   for (std::size_t n : {20000, 100000}) ok = test_random_rounded_box(n) && ok;
+  for (bool with_normals : {true, false}) ok = test_scan_line_rounded_box(20000, 2.5, with_normals) && ok;
+  ok = test_scan_line_normals() && ok;
   ok = test_feature_order() && ok;
   ok = test::report("augmented cloud", test_augmented_cloud()) && ok;
   std::cout << (ok ? "OK" : "FAILED") << std::endl;

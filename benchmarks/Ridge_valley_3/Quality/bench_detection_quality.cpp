@@ -14,6 +14,8 @@
 //
 //   bench_detection_quality [--surfaces sine,two_ridges,curved_ridge,box] [--noise clean,0.2] [--methods epd,jet,vcm,ridges[,epd_r6,epd_r9]]
 //                           [--seed S] [--threads T] [--epd-custom r,h,nr] [--sine-step S]
+// (more surfaces: random_box:N, the rounded box at N area-uniform random points; scan_box:N[:G], the
+// same box as about N points on scan lines G rho_even apart, default 3; mesh:NAME, a CGAL mesh)
 // (--sine-step: grid step of the sine surface, default 0.04 = 23k points; 0.02 = 92k, 0.01 = 370k: the
 // density at which broad lines leave the finest scales to the coarser ones)
 // (epd_r6, epd_r9 and --epd-custom add NON-default EPD runs, radii in rho, for diagnosis only;
@@ -51,6 +53,7 @@
 
 #include <rv3_tool/blurred_surface.h>
 #include <rv3_tool/random_rounded_box.h>
+#include <rv3_tool/scan_lines.h>
 
 namespace {
 
@@ -238,6 +241,30 @@ quality::Case random_box_case(std::size_t N, unsigned int seed)
     c.corners.push_back(P3{(k & 1 ? 1. : -1.) * (A[0] + R * u), (k & 2 ? 1. : -1.) * (A[1] + R * u), (k & 4 ? 1. : -1.) * (A[2] + R * u)});
   }
   c.corner_radius = R;
+  return c;
+}
+
+// The same rounded box as a scan-line cloud of about N points (rv3_tool/scan_lines.h): planes oblique
+// to the axes, G times rho_even apart, rho_even = sqrt(area / N) the spacing of N points spread evenly,
+// which is also the tolerance of the scores (the mean distance to the 6 nearest points measures the
+// spacing along the lines: about 0.6 rho_even at G = 3). Along a line the points are rho_even / G apart
+// on average; the planes keep the points within half of that of them.
+quality::Case scan_box_case(std::size_t N, double G, unsigned int seed)
+{
+  const double R = 0.1, A[3] = {1. - R, 0.75 - R, 0.5 - R};
+  const double rho_even = std::sqrt(rv3_tool::rounded_box_area(A, R) / double(N)), gap = G * rho_even;
+  const double width = 0.5 * rho_even / G;  // a share width / gap of the dense points is kept
+  const rv3_tool::Rounded_box_sample dense =
+    rv3_tool::random_rounded_box(A, R, std::size_t(std::ceil(double(N) * gap / width)), seed);
+  quality::Case c = random_box_case(0, seed);
+  c.name = "scan_box_" + std::to_string(N) + "_gap" + std::to_string(G).substr(0, 3);
+  for (std::size_t i : rv3_tool::scan_line_indices(dense.points, rv3_tool::oblique_scan_direction(), gap, width)) {
+    bench::Sample x;
+    for (int k = 0; k < 3; ++k) { x.p[k] = dense.points[i][std::size_t(k)]; x.n[k] = dense.normals[i][std::size_t(k)]; }
+    x.H = dense.part[i] == 0 ? 0. : dense.part[i] == 1 ? 0.5 / R : 1. / R;
+    c.samples.push_back(x);
+  }
+  c.rho = rho_even;
   return c;
 }
 
@@ -513,9 +540,12 @@ int main(int argc, char** argv)
     CGAL::Random rnd(seed);
     quality::Case c = name.compare(0, 5, "mesh:") == 0 ? mesh_case(name.substr(5), mesh_points, blur, seed)
                     : name.compare(0, 11, "random_box:") == 0 ? random_box_case(std::size_t(std::atof(name.substr(11).c_str())), seed)
+                    : name.compare(0, 9, "scan_box:") == 0 ? scan_box_case(std::size_t(std::atof(name.substr(9).c_str())),
+                                                                           name.find(':', 9) == std::string::npos ? 3.
+                                                                             : std::atof(name.substr(name.find(':', 9) + 1).c_str()), seed)
                     : name == "sine" ? sine_case(rnd, sine_step) : name == "two_ridges" ? two_ridges_case(rnd)
                     : name == "curved_ridge" ? curved_ridge_case(rnd) : box_case(rnd);
-    c.rho = spacing_of(c.samples);
+    if (c.rho == 0.) c.rho = spacing_of(c.samples);  // a scan-line case sets its own (scan_box_case())
     c.band = c.open ? 3. * c.rho : 0.;
     quality::prepare_truth(c);
     std::ostringstream note;

@@ -146,7 +146,7 @@ void build_search_structure(Point_cloud& cloud, double user_spacing)
 }
 
 /// `false` when the points are too few, coincide or are collinear: no surface (and no jet) through them
-inline bool spans_a_surface(const std::vector<Dpoint>& pts)
+inline bool spans_a_surface(const std::vector<Dpoint>& pts, double min_ratio = 1e-12)
 {
   if (pts.size() < 6) return false;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -158,7 +158,7 @@ inline bool spans_a_surface(const std::vector<Dpoint>& pts)
     cov += d * d.transpose();
   }
   const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov, Eigen::EigenvaluesOnly).eigenvalues();
-  return std::isfinite(ev(2)) && ev(2) > 0. && ev(1) > 1e-12 * ev(2);  // two directions of extent
+  return std::isfinite(ev(2)) && ev(2) > 0. && ev(1) > min_ratio * ev(2);  // two directions of extent
 }
 
 /*
@@ -168,6 +168,14 @@ inline bool spans_a_surface(const std::vector<Dpoint>& pts)
   CGAL::mst_orient_normals), seeded at the highest point with its normal turned to +z, per
   connected component.
 */
+/*
+  A neighbourhood spans a surface for normal estimation when its second extent (eigenvalue of its
+  covariance) is at least min_surface_spread of the first: a scan line crossing a fillet of radius
+  R over a length of 0.8 R gives about 0.02, a disc 1, a half disc at a border 0.5.
+*/
+constexpr double min_surface_spread = 0.05;
+constexpr std::size_t max_normal_neighbors = 576;
+
 template <typename ConcurrencyTag>
 void estimate_normals(Point_cloud& cloud, double normal_radius)
 {
@@ -181,9 +189,19 @@ void estimate_normals(Point_cloud& cloud, double normal_radius)
     thread_local std::vector<Dpoint> local;
     cloud.query->neighborhood(cloud.points[i], normal_radius, 18, idx);
     // Monge_via_jet_fitting expresses the jet at the first point of its range: the query first
-    local.assign(1, cloud.points[i]);
-    for (std::size_t j : idx)
-      if (j != i) local.push_back(cloud.points[j]);
+    auto gather = [&]() {
+      local.assign(1, cloud.points[i]);
+      for (std::size_t j : idx)
+        if (j != i) local.push_back(cloud.points[j]);
+    };
+    gather();
+    // along one scan line the neighbours lie on a curve, whose jet is no surface's: the nearest
+    // points, doubled, until they reach across (min_surface_spread)
+    for (std::size_t k = 2 * (std::max)(idx.size(), std::size_t(18)); !spans_a_surface(local, min_surface_spread) &&
+                                                                        k <= max_normal_neighbors; k *= 2) {
+      cloud.query->k_nearest(cloud.points[i], k, idx);
+      gather();
+    }
     if (!spans_a_surface(local)) return true;  // keep the default: Eigen's SVD breaks on such input
     Monge monge;
     const Dvector nrm = monge(local.begin(), local.end(), 3, 2).normal_direction();

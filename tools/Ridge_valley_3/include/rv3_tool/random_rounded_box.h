@@ -27,6 +27,13 @@ struct Rounded_box_sample
   std::vector<int> part;  // 0 face, 1 fillet, 2 corner
 };
 
+/// the area of the box [-A, A] grown by a sphere of radius R
+inline double rounded_box_area(const double* A, double R)
+{
+  const double pi = 3.14159265358979323846;
+  return 8. * (A[0] * A[1] + A[1] * A[2] + A[2] * A[0]) + 4. * pi * R * (A[0] + A[1] + A[2]) + 4. * pi * R * R;
+}
+
 inline Rounded_box_sample random_rounded_box(const double* A, double R, std::size_t n, unsigned int seed)
 {
   const double pi = 3.14159265358979323846;
