@@ -179,7 +179,9 @@ FT no_epd_value()
    - the scales finer than the first one whose feature points the next scale confirms (at least 40 %
      with a feature point of the same type within that scale's spacing) are left out: on dense clouds
      the finest scales see the noise only (noisy sine surface at 10^5-10^6 points: precision 0.05-0.31
-     without this rule, 1.00 with it);
+     without this rule, 1.00 with it); a scale whose feature points form lines (at least 85 % of them
+     with two others of their type along their tangent within 3 spacings) is kept all the same, as
+     where the next scale's radius spans several close lines and cannot confirm them;
    - a feature point of the finest scale kept whose place is uncertain (standard error of its
      extremum at least 0.1 spacing) takes the inverse-variance mean of its place across the line and
      that of the nearest feature point of the same type of the next scale (at most 1.5 spacings
