@@ -15,7 +15,8 @@
 //   bench_detection_quality [--surfaces sine,two_ridges,curved_ridge,box] [--noise clean,0.2] [--methods epd,jet,vcm,ridges[,epd_r6,epd_r9]]
 //                           [--seed S] [--threads T] [--epd-custom r,h,nr] [--sine-step S]
 // (more surfaces: random_box:N, the rounded box at N area-uniform random points; scan_box:N[:G], the
-// same box as about N points on scan lines G rho_even apart, default 3; mesh:NAME, a CGAL mesh)
+// same box as about N points on scan lines G rho_even apart, default 3; mesh:NAME, a CGAL mesh
+// (--mesh-points, --blur); scan_mesh:NAME[:G], the same mesh as a scan-line cloud)
 // (--sine-step: grid step of the sine surface, default 0.04 = 23k points; 0.02 = 92k, 0.01 = 370k: the
 // density at which broad lines leave the finest scales to the coarser ones)
 // (epd_r6, epd_r9 and --epd-custom add NON-default EPD runs, radii in rho, for diagnosis only;
@@ -272,14 +273,21 @@ quality::Case scan_box_case(std::size_t N, double G, unsigned int seed)
 // points and blurred by a Gaussian of `blur` rho over its surface (rv3_tool/blurred_surface.h): the
 // samples carry the exact normals of the blurred surface; the true lines are the images of the
 // mesh's sharp edges (dihedral angle above 30 degrees), ridges where convex.
-quality::Case mesh_case(const std::string& name, std::size_t N, double blur, unsigned int seed)
+// scan_gap > 0: a scan-line cloud of about N points instead, planes scan_gap rho_even apart
+// (rv3_tool::scan_line_blurred_sample(); rho_even = sqrt(area / N), the scores' tolerance)
+quality::Case mesh_case(const std::string& name, std::size_t N, double blur, unsigned int seed, double scan_gap = 0.)
 {
   const rv3_tool::Reference_mesh mesh(std::string(RV3_CGAL_DATA_DIR) + "/" + name + ".off");
-  const rv3_tool::Random_blurred_sample sample = rv3_tool::random_blurred_sample(mesh, N, blur, seed);
+  const rv3_tool::Random_blurred_sample sample = scan_gap > 0.
+    ? rv3_tool::scan_line_blurred_sample(mesh, N, scan_gap, blur, seed) : rv3_tool::random_blurred_sample(mesh, N, blur, seed);
   const double rho = sample.spacing;
   const rv3_tool::Gaussian_blur& gb = *sample.blur;
   quality::Case c;
   c.name = name + "_blur" + std::to_string(blur).substr(0, 3);
+  if (scan_gap > 0.) {
+    c.name += "_scan" + std::to_string(scan_gap).substr(0, 3);
+    c.rho = rho;
+  }
   for (std::size_t i = 0; i < sample.points.size(); ++i) {
     bench::Sample x;
     for (int k = 0; k < 3; ++k) { x.p[k] = sample.points[i][std::size_t(k)]; x.n[k] = sample.normals[i][std::size_t(k)]; }
@@ -287,7 +295,9 @@ quality::Case mesh_case(const std::string& name, std::size_t N, double blur, uns
     c.samples.push_back(x);
   }
   // the samples of parts thinner than about 1.35 sigma have no blurred surface to go to: left out
-  if (sample.left_out > 0) std::printf("# %zu of %zu samples did not reach the blurred surface (left out)\n", sample.left_out, N);
+  if (sample.left_out > 0)
+    std::printf("# %zu of %zu samples did not reach the blurred surface (left out)\n", sample.left_out,
+                sample.left_out + sample.points.size());
   std::vector<rv3_tool::Vec3> no_crest;
   const std::vector<rv3_tool::Crest_line> crests = rv3_tool::blurred_crest_lines(mesh, gb, rho, &no_crest);
   if (!no_crest.empty())
@@ -538,7 +548,11 @@ int main(int argc, char** argv)
   std::vector<quality::Row> all;
   for (const std::string& name : surfaces) {
     CGAL::Random rnd(seed);
+    const std::size_t colon = name.find(':', 10);  // scan_mesh:NAME:G
     quality::Case c = name.compare(0, 5, "mesh:") == 0 ? mesh_case(name.substr(5), mesh_points, blur, seed)
+                    : name.compare(0, 10, "scan_mesh:") == 0
+                      ? mesh_case(name.substr(10, colon == std::string::npos ? std::string::npos : colon - 10), mesh_points, blur,
+                                  seed, colon == std::string::npos ? 3. : std::atof(name.substr(colon + 1).c_str()))
                     : name.compare(0, 11, "random_box:") == 0 ? random_box_case(std::size_t(std::atof(name.substr(11).c_str())), seed)
                     : name.compare(0, 9, "scan_box:") == 0 ? scan_box_case(std::size_t(std::atof(name.substr(9).c_str())),
                                                                            name.find(':', 9) == std::string::npos ? 3.

@@ -29,6 +29,7 @@
 #define RV3_TOOL_BLURRED_SURFACE_H
 
 #include <rv3_tool/blurred_mesh_sample.h>
+#include <rv3_tool/scan_lines.h>
 
 #include <CGAL/Random.h>
 #include <CGAL/for_each.h>
@@ -372,15 +373,13 @@ struct Random_blurred_sample
   than about 1.35 sigma have no blurred surface to go to: they are left out and counted. The result
   refers to `mesh`, which must outlive it.
 */
-inline Random_blurred_sample random_blurred_sample(const Reference_mesh& mesh, std::size_t n, double blur_in_spacings,
-                                                   unsigned int seed)
+/// moves the samples `on_mesh` onto the blurred surface of Gaussian_blur(mesh, `sigma`), filling `out`
+/// (out.spacing is left to the caller)
+inline void project_on_blurred_surface(const Reference_mesh& mesh, const std::vector<Surface_point>& on_mesh,
+                                       double sigma, Random_blurred_sample& out)
 {
-  const std::vector<Surface_point> on_mesh = area_uniform_sample(mesh, n, seed);
-  std::vector<Vec3> positions;
-  for (const Surface_point& s : on_mesh) positions.push_back(s.p);
-  Random_blurred_sample out;
-  out.spacing = mean_spacing(positions);
-  out.blur.reset(new Gaussian_blur(mesh, blur_in_spacings * out.spacing));
+  const std::size_t n = on_mesh.size();
+  out.blur.reset(new Gaussian_blur(mesh, sigma));
   std::vector<Vec3> images(n), normals(n);
   std::vector<char> reached(n, 0);
   const Gaussian_blur& gb = *out.blur;
@@ -394,6 +393,39 @@ inline Random_blurred_sample random_blurred_sample(const Reference_mesh& mesh, s
     out.normals.push_back(normals[i]);
     out.face_normals.push_back(mesh.face_normal(on_mesh[i].face));
   }
+}
+
+inline Random_blurred_sample random_blurred_sample(const Reference_mesh& mesh, std::size_t n, double blur_in_spacings,
+                                                   unsigned int seed)
+{
+  const std::vector<Surface_point> on_mesh = area_uniform_sample(mesh, n, seed);
+  std::vector<Vec3> positions;
+  for (const Surface_point& s : on_mesh) positions.push_back(s.p);
+  Random_blurred_sample out;
+  out.spacing = mean_spacing(positions);
+  project_on_blurred_surface(mesh, on_mesh, blur_in_spacings * out.spacing, out);
+  return out;
+}
+
+/*
+  A scan-line cloud of about `n` points of the blurred mesh (scan_lines.h): planes along
+  oblique_scan_direction(), `gap_in_spacings` rho apart, with rho = sqrt(area / n) the spacing of n
+  points spread evenly (out.spacing); the blur is `blur_in_spacings` of that rho. The points along a
+  line are rho / gap_in_spacings apart on average, drawn from a dense area-uniform sample of the mesh
+  (the planes keep those within half of that); only the kept ones are projected.
+*/
+inline Random_blurred_sample scan_line_blurred_sample(const Reference_mesh& mesh, std::size_t n, double gap_in_spacings,
+                                                      double blur_in_spacings, unsigned int seed)
+{
+  Random_blurred_sample out;
+  out.spacing = std::sqrt(mesh.area() / double(n));
+  const double gap = gap_in_spacings * out.spacing, width = 0.5 * out.spacing / gap_in_spacings;
+  const std::vector<Surface_point> dense = area_uniform_sample(mesh, std::size_t(std::ceil(double(n) * gap / width)), seed);
+  std::vector<Vec3> positions;
+  for (const Surface_point& s : dense) positions.push_back(s.p);
+  std::vector<Surface_point> kept;
+  for (std::size_t i : scan_line_indices(positions, oblique_scan_direction(), gap, width)) kept.push_back(dense[i]);
+  project_on_blurred_surface(mesh, kept, blur_in_spacings * out.spacing, out);
   return out;
 }
 
