@@ -248,8 +248,8 @@ FT no_epd_value()
                              coordinates, link length of the screening (\f$ 2\rho \f$) and default of the
                              radii and of `epd_threshold`}
        \cgalParamType{floating scalar value}
-       \cgalParamDefault{the mean distance of a point to its 6 nearest other points (as for
-                         `CGAL::estimate_mls_curvature()`)}
+       \cgalParamDefault{the mean distance of a point to its 6 nearest other points, stray points
+                         left out (as for `CGAL::estimate_mls_curvature()`)}
      \cgalParamNEnd
      \cgalParamNBegin{gaussian_width}
        \cgalParamDescription{(package parameter) the width \f$ h \f$ of the Gaussian weight of the MLS

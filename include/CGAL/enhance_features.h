@@ -239,8 +239,8 @@ template <typename GT> struct Feature_line_traits<Feature_line<GT> > { typedef G
        \cgalParamDescription{(package parameter) the sampling density \f$ \rho \f$ of `points`: unit of the default radii,
                              of the CAD fitting band and of the rotation regularisation}
        \cgalParamType{floating scalar value}
-       \cgalParamDefault{the mean distance of a point to its 6 nearest other points (as for the other functions
-                         of the package); pass the value given to the detection}
+       \cgalParamDefault{the mean distance of a point to its 6 nearest other points, stray points left out
+                         (as for the other functions of the package); pass the value given to the detection}
      \cgalParamNEnd
      \cgalParamNBegin{sparse_linear_solver}
        \cgalParamDescription{an instance of the sparse linear solver used for the normal equations (symmetric
@@ -413,20 +413,20 @@ enhance_features(PointRange& points, const FeatureLineRange& lines,
   const RVI::Neighbor_query query(items.pts, RVI::Coincident_points::ONCE);  // the cloud's repeated points count once
   double rho = user_spacing;
   if (!(rho > 0.)) {
-    double sum = 0.;
-    std::size_t count = 0;
+    std::vector<double> spacings;  // per point, the mean distance to its 6 nearest other input points
     std::vector<std::size_t> nn;
     for (std::size_t i = 0; i < N; ++i) {
       query.k_nearest(items.pts[i], (std::min<std::size_t>)(items.pts.size(), 7 + 6), nn);
       std::size_t found = 0;
+      double sum = 0.;
       for (std::size_t j : nn) {
         if (j >= N || items.pts[j] == items.pts[i] || found == 6) continue;  // itself, or a copy of it
         sum += std::sqrt(CGAL::squared_distance(items.pts[i], items.pts[j]));
         ++found;
-        ++count;
       }
+      if (found > 0) spacings.push_back(sum / double(found));
     }
-    rho = count > 0 ? sum / double(count) : 0.;
+    rho = RVI::trimmed_mean_spacing(spacings);  // stray points left out, as for the detection
     if (!(rho > 0.)) rho = extent > 0. ? 1e-3 * extent : 1.;
   }
 

@@ -147,7 +147,8 @@ Mls_curvature<GeomTraits> to_user_curvature(const Point_curvature& pc)
        \cgalParamType{floating scalar value}
        \cgalParamDefault{the mean distance of a point to its 6 nearest other points (the grid step on
                          a regular grid); `CGAL::compute_average_spacing()` with `k = 6` sums the same
-                         distances but divides by 7, so it returns 6/7 of this value}
+                         distances but divides by 7, so it returns 6/7 of this value; stray points,
+                         whose own mean exceeds 10 times the median, are left out of the mean}
      \cgalParamNEnd
      \cgalParamNBegin{fit_status_map}
        \cgalParamDescription{(package parameter) receives the outcome of the fit at each point}

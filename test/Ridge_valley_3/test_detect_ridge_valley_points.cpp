@@ -542,6 +542,54 @@ bool test_noisy_close_ridges()
   return true;
 }
 
+// Issue 16: stray points far from the cloud change nothing. The sine surface (23k points, about 6
+// units wide) with one point 10^3 diagonals above it, then with three points 10^6 diagonals away in
+// three directions: the feature points' precision and coverage within 0.02 of the clean cloud's, and
+// none of them near a stray point. A plain mean of the spacings let one point 10^4 away raise rho
+// 14 times (not one feature point stayed within 0.04 of its line); the spacing leaves out points
+// whose own spacing exceeds 10 medians (trimmed_mean_spacing()).
+bool test_far_outliers()
+{
+  const std::vector<Sample> clean = sine_surface(0.04, 0.1, 1);
+  const double rho = spacing_of(clean);
+  const std::vector<True_line> lines = sine_surface_lines();
+  double lo[3], hi[3];
+  for (int c = 0; c < 3; ++c) { lo[c] = hi[c] = clean[0].p[c]; }
+  for (const Sample& smp : clean)
+    for (int c = 0; c < 3; ++c) { lo[c] = (std::min)(lo[c], smp.p[c]); hi[c] = (std::max)(hi[c], smp.p[c]); }
+  const double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  auto stray = [&](double x, double y, double z) { Sample smp = {{x, y, z}, {0., 0., 1.}}; return smp; };
+  std::vector<Sample> one = clean, three = clean;
+  one.push_back(stray(PI, PI / 2., 1e3 * diag));
+  three.push_back(stray(1e6 * diag, 0., 0.));
+  three.push_back(stray(0., -1e6 * diag, 0.));
+  three.push_back(stray(0., 0., -1e6 * diag));
+  for (bool with_normals : {true, false}) {
+    double prec[3], cov[3];
+    bool inside = true;
+    const std::vector<Sample>* clouds[3] = {&clean, &one, &three};
+    for (int k = 0; k < 3; ++k) {
+      // average_spacing left to the default: it is what the stray points would spoil
+      const std::vector<Fp> f = run<Sc>(*clouds[k], with_normals).features;
+      prec[k] = precision(f, lines, rho);
+      cov[k] = ridge_valley_coverage(lines, f, rho, 3. * rho, rho / 4.);
+      for (const Fp& x : f)
+        for (int c = 0; c < 3; ++c) inside = inside && x.p[c] >= lo[c] - rho && x.p[c] <= hi[c] + rho;
+    }
+    std::cout << "  far stray points, " << (with_normals ? "normals given" : "normals estimated")
+              << ": precision / coverage clean " << prec[0] << " / " << cov[0] << ", one point 10^3 diagonals away "
+              << prec[1] << " / " << cov[1] << ", three points 10^6 diagonals away " << prec[2] << " / " << cov[2]
+              << std::endl;
+    for (int k = 1; k < 3; ++k) {
+      CHECK(std::abs(prec[k] - prec[0]) <= 0.02);
+      CHECK(std::abs(cov[k] - cov[0]) <= 0.02);
+    }
+    CHECK(inside);
+  }
+  return true;
+}
+
 // ------------------------------------------------------------------------------------------------
 // (3) Constant curvature: no feature point
 
@@ -1174,6 +1222,7 @@ int main()
   ok = test_sine_surface_dense() && ok;
   ok = test_close_ridges() && ok;
   ok = test_noisy_close_ridges() && ok;
+  ok = test_far_outliers() && ok;
   ok = test_constant_curvature() && ok;
   ok = test_random_sphere() && ok;
   ok = test_noise() && ok;

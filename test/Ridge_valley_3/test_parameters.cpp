@@ -22,7 +22,7 @@ using CGAL::parameters::is_default_parameter;
 
 // Reads back every value; the expected values are the ones the chains below set.
 template <typename NP>
-bool read_back(const NP& np, bool expect_cgal_maps)
+bool read_back(const NP& np, bool expect_cgal_maps, bool expect_geom_traits)
 {
   CHECK(choose_parameter(get_parameter(np, RV::internal_np::epd_threshold), 0.) == 0.25);
   CHECK(choose_parameter(get_parameter(np, RV::internal_np::normal_radius), 0.) == 6.);
@@ -46,8 +46,8 @@ bool read_back(const NP& np, bool expect_cgal_maps)
     CHECK((!is_default_parameter<NP, CGAL::internal_np::point_t>::value));
     CHECK((!is_default_parameter<NP, CGAL::internal_np::normal_t>::value));
   }
-  CHECK((is_default_parameter<NP, CGAL::internal_np::geom_traits_t>::value) != expect_cgal_maps ||
-        expect_cgal_maps);
+  // only Point_set_3::parameters() adds a geom_traits
+  CHECK((is_default_parameter<NP, CGAL::internal_np::geom_traits_t>::value) == !expect_geom_traits);
   return true;
 }
 
@@ -63,7 +63,7 @@ bool test_chains()
                     .number_of_scales(3u).enhance_radius(4.).maintain_radius(7.).adaptive_regions(true)
                     .rotation_optimization(false).enhancement_parameterization(RV::Enhancement_parameterization::FREE_3D)
                     .point_map(ps.point_map()).normal_map(ps.normal_map()).callback(cb).neighbor_radius(3.),
-                  true));
+                  true, false));
   // CGAL's names first, then the package's
   CHECK(read_back(RV_np::point_map(ps.point_map()).normal_map(ps.normal_map()).callback(cb).neighbor_radius(3.)
                     .epd_threshold(0.25).normal_radius(6.).gaussian_width(1.5).average_spacing(0.5)
@@ -71,7 +71,7 @@ bool test_chains()
                     .enhancement_mode(RV::Enhancement_mode::CAD)
                     .number_of_scales(3u).enhance_radius(4.).maintain_radius(7.).adaptive_regions(true)
                     .rotation_optimization(false).enhancement_parameterization(RV::Enhancement_parameterization::FREE_3D),
-                  true));
+                  true, false));
   // a pack built by CGAL, combined with package parameters
   CHECK(read_back(RV_np::combine(ps.parameters().callback(cb).neighbor_radius(3.),
                                  RV_np::epd_threshold(0.25).normal_radius(6.).gaussian_width(1.5)
@@ -80,7 +80,7 @@ bool test_chains()
                                    .number_of_scales(3u).enhance_radius(4.).maintain_radius(7.).adaptive_regions(true)
                                    .rotation_optimization(false)
                                    .enhancement_parameterization(RV::Enhancement_parameterization::FREE_3D)),
-                  true));
+                  true, true));
   // in combine(), the second pack wins
   auto both = RV_np::combine(RV_np::epd_threshold(1.), RV_np::epd_threshold(2.));
   CHECK(choose_parameter(get_parameter(both, RV::internal_np::epd_threshold), 0.) == 2.);

@@ -58,12 +58,16 @@ inline unsigned int affordable_scales(std::size_t n)
   return k;
 }
 
+/// the largest cell index of subsample_on_grid(), 2^62
+constexpr double cell_index_bound = 4611686018427387904.;
+
 /*
   Grid subsample of `finer` (the full cloud when `finer_source` is null, else a scale whose points
   have these full-cloud indices): per occupied cube of side `cell`, the point nearest the cube's
   centre (lowest index on ties), listed in increasing index order. Deterministic and independent
   of threads.
 */
+
 inline void subsample_on_grid(const Point_cloud& finer, const std::vector<std::size_t>* finer_source,
                               double cell, Scale_level& level)
 {
@@ -71,7 +75,9 @@ inline void subsample_on_grid(const Point_cloud& finer, const std::vector<std::s
   {
     std::size_t operator()(const std::array<std::int64_t, 3>& k) const
     {
-      return std::size_t(k[0] * 73856093) ^ std::size_t(k[1] * 19349663) ^ std::size_t(k[2] * 83492791);
+      // unsigned: wraps where the signed product would overflow (undefined)
+      return std::size_t(std::uint64_t(k[0]) * 73856093u) ^ std::size_t(std::uint64_t(k[1]) * 19349663u) ^
+             std::size_t(std::uint64_t(k[2]) * 83492791u);
     }
   };
   std::unordered_map<std::array<std::int64_t, 3>, std::pair<double, std::size_t>, Key_hash> best;
@@ -81,7 +87,9 @@ inline void subsample_on_grid(const Point_cloud& finer, const std::vector<std::s
     std::array<std::int64_t, 3> key;
     double d2 = 0.;
     for (int c = 0; c < 3; ++c) {
-      const double q = std::floor(p[c] / cell);
+      // clamped before the conversion, undefined beyond the range of std::int64_t (a tiny cell, a far
+      // point): the cells beyond 2^62 merge, which only thins a subsample there
+      const double q = (std::max)(-cell_index_bound, (std::min)(cell_index_bound, std::floor(p[c] / cell)));
       key[std::size_t(c)] = std::int64_t(q);
       const double off = p[c] - (q + 0.5) * cell;
       d2 += off * off;

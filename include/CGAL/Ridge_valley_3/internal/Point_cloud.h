@@ -15,6 +15,7 @@
 #include <CGAL/Iterator_range.h>
 #include <CGAL/number_utils.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <limits>
@@ -101,8 +102,31 @@ void copy_normals(const PointRange& range, NormalMap normal_map, Point_cloud& cl
   }
 }
 
+/*
+  The mean of the points' spacings (each the mean distance to its nearest neighbours), leaving out
+  those beyond max_spacing_over_median times their median: stray points. A plain mean lets one point
+  10^4 away from a cloud of 12k points 6 units wide raise rho from 0.063 to 0.86 (its own spacing
+  is 10^4); on the package's test and benchmark clouds no point is left out (the largest spacing,
+  at an open corner or a density step, is a few medians).
+*/
+constexpr double max_spacing_over_median = 10.;
+
+inline double trimmed_mean_spacing(std::vector<double> spacings)
+{
+  if (spacings.empty()) return 0.;
+  std::vector<double> sorted(spacings);
+  std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
+  const double bound = max_spacing_over_median * sorted[sorted.size() / 2];
+  double total = 0.;
+  std::size_t count = 0;
+  for (double d : spacings)
+    if (!(d > bound)) { total += d; ++count; }
+  return count > 0 ? total / double(count) : 0.;
+}
+
 /// Builds the shared kd-tree and the average spacing rho: the mean distance to the 6 nearest other
-/// points (CGAL::compute_average_spacing() divides the same sum by k + 1), over the distinct
+/// points (CGAL::compute_average_spacing() divides the same sum by k + 1), stray points left out
+/// (trimmed_mean_spacing()), over the distinct
 /// positions: 10^5 copies of a scanner's (0,0,0) would otherwise drive rho, and every radius, to zero.
 /// From 2 spacing_sample_size distinct positions on, the mean is taken over spacing_sample_size of
 /// them, a systematic sample of the input order (at 10^6 points, all of them took 0.5 s, as long as
@@ -139,9 +163,7 @@ void build_search_structure(Point_cloud& cloud, double user_spacing)
         return true;
       });
   }
-  double total = 0.;
-  for (double d : mean_distance) total += d;
-  cloud.spacing = total / double(m);
+  cloud.spacing = trimmed_mean_spacing(mean_distance);
   cloud.query->build_grid(3. * cloud.spacing);
 }
 
@@ -189,10 +211,13 @@ void estimate_normals(Point_cloud& cloud, double normal_radius)
     thread_local std::vector<Dpoint> local;
     cloud.query->neighborhood(cloud.points[i], normal_radius, 18, idx);
     // Monge_via_jet_fitting expresses the jet at the first point of its range: the query first
+    // relative to the query point: the jet's moments of raw coordinates lose the digits of a
+    // neighbourhood far from the origin (a stray point 10^6 diagonals away moves the bounding box's
+    // centre, the origin, millions of units from the cloud)
     auto gather = [&]() {
-      local.assign(1, cloud.points[i]);
+      local.assign(1, CGAL::ORIGIN);
       for (std::size_t j : idx)
-        if (j != i) local.push_back(cloud.points[j]);
+        if (j != i) local.push_back(CGAL::ORIGIN + (cloud.points[j] - cloud.points[i]));
     };
     gather();
     // along one scan line the neighbours lie on a curve, whose jet is no surface's: the nearest
