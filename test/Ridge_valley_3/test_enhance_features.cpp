@@ -1187,6 +1187,48 @@ bool test_adaptive()
   return true;
 }
 
+// Issue 16: a stray point far from the cloud changes neither the lines nor the enhancement. The
+// rounded box (fillets 3 rho) with one point 10^3 bounding-box diagonals away, defaults throughout
+// (no average_spacing: the one that the stray point would spoil): as many lines as without it, the
+// stray point unchanged bit for bit, and the RMS distance to the sharp box near the edges within
+// 0.01 rho of the run without it (the input's is 0.42 rho; the runs may differ a little: the box's
+// bounding-box centre, the origin of the working copies, moves with the stray point and with it the
+// grid of the coarser scales. Measured: identical).
+bool test_far_stray_point()
+{
+  const double A[3] = {0.6, 0.45, 0.35}, s = 0.03;
+  const double rho = spacing_of(rounded_box(A, 0.05, s, 5).pts);
+  const double R = 3. * rho;
+  const Tagged box = rounded_box(A, R, s, 5);
+  const double diag = 2. * std::sqrt((A[0] + R) * (A[0] + R) + (A[1] + R) * (A[1] + R) + (A[2] + R) * (A[2] + R));
+  const PN stray(Point(0.1, 0.2, 1e3 * diag), Vector(0., 0., 1.));
+  std::size_t line_count[2] = {0, 0};
+  double rms[2] = {0., 0.};
+  bool stray_kept = true;
+  for (int k = 0; k < 2; ++k) {
+    std::vector<PN> pts = box.pts;
+    if (k == 1) pts.push_back(stray);
+    std::vector<RV::Feature_point<Sc> > features;
+    CGAL::detect_ridge_valley_points<CGAL::Parallel_if_available_tag>(
+      pts, std::back_inserter(features), RV_np::point_map(Pmap()).normal_map(Nmap()));
+    std::vector<RV::Feature_line<Sc> > lines;
+    CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines));
+    line_count[k] = lines.size();
+    const auto res = CGAL::enhance_features<CGAL::Parallel_if_available_tag>(
+      pts, lines, RV_np::point_map(Pmap()).normal_map(Nmap()).enhancement_mode(RV::Enhancement_mode::CAD));
+    CHECK_MSG(res.success(), res.message);
+    if (k == 1) stray_kept = pts.back() == stray;
+    rms[k] = measure_box(box, std::vector<PN>(pts.begin(), pts.begin() + std::ptrdiff_t(box.pts.size())), A, R, rho).rms_edges;
+  }
+  std::cout << "  stray point 10^3 diagonals away: lines " << line_count[0] << " -> " << line_count[1]
+            << ", CAD RMS near the edges " << rms[0] / rho << " -> " << rms[1] / rho << " rho, stray point "
+            << (stray_kept ? "unchanged" : "MOVED") << std::endl;
+  CHECK(line_count[1] == line_count[0]);
+  CHECK(stray_kept);
+  CHECK(std::abs(rms[1] - rms[0]) <= 0.01 * rho);
+  return true;
+}
+
 int main(int argc, char** argv)
 {
   // an argument runs only the cases whose name contains it (e.g. "noisy"), for diagnosis
@@ -1200,6 +1242,7 @@ int main(int argc, char** argv)
   if (want("adaptive regions")) ok = test::report("adaptive regions", test_adaptive()) && ok;
   if (want("kernels, solver, callback, bad input")) ok = test::report("kernels, solver, callback, bad input", test_api()) && ok;
   if (want("offset and scale")) ok = test::report("offset and scale", test_offset_and_scale()) && ok;
+  if (want("far stray point")) ok = test::report("far stray point", test_far_stray_point()) && ok;
   if (want("rotation optimisation")) {
     // the fold measure of the noise-free line is the reference: noise adds folds, the rotation
     // optimisation must remove at least three quarters of that excess
