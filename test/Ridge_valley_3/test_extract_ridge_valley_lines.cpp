@@ -479,8 +479,11 @@ bool test_random_rounded_box(std::size_t n)
 // subsamples are isotropic once their spacing exceeds the gap; the lines join the crossings of the
 // scan lines with the fillets. Bounds as for the random box, in rho_even, the resolution across the
 // lines; with normals given and estimated (on a scan line the 18 nearest points lie on one curve:
-// the normal estimation widens its neighbourhood until it spans a surface).
-bool test_scan_line_rounded_box(std::size_t n, double gap, bool with_normals)
+// the normal estimation widens its neighbourhood until it spans a surface), and with Gaussian noise
+// along the normals and estimated normals (the normal and smoothing fits of an anisotropic cloud
+// reach two lines on each side, Point_cloud::surround_radius; without it: 14 lines, valleys among
+// them, nodes 5.3 rho_even off).
+bool test_scan_line_rounded_box(std::size_t n, double gap, bool with_normals, double noise = 0.)
 {
   const double R = 0.1, A[3] = {1. - R, 0.75 - R, 0.5 - R};
   const double rho_even = std::sqrt(rv3_tool::rounded_box_area(A, R) / double(n));
@@ -493,10 +496,19 @@ bool test_scan_line_rounded_box(std::size_t n, double gap, bool with_normals)
     const auto& v = dense.normals[i];
     pts.push_back(PN(Point(p[0], p[1], p[2]), Vector(v[0], v[1], v[2])));
   }
+  CGAL::Random rnd(19);  // Gaussian noise of `noise` rho_even along the normals
+  for (PN& x : pts) {
+    const double u1 = rnd.get_double(1e-12, 1.), u2 = rnd.get_double(0., 1.);
+    x.first = x.first + (noise * rho_even * std::sqrt(-2. * std::log(u1)) * std::cos(2. * CGAL_PI * u2)) * x.second;
+  }
   std::cout << "  scan lines " << gap << " rho_even apart: the mean distance to the 6 nearest points is "
             << spacing_of(pts) / rho_even << " rho_even" << std::endl;
-  return check_rounded_box_lines(pts, A, R, rho_even, Box_line_bounds{rho_even, 2. * R, R / std::sqrt(2.)},
-                                 with_normals ? "scan-line rounded box" : "scan-line rounded box, estimated normals",
+  const std::string label = std::string(with_normals ? "scan-line rounded box" : "scan-line rounded box, estimated normals") +
+                            (noise > 0. ? ", noise " + std::to_string(noise).substr(0, 3) + " rho_even" : std::string());
+  // with noise, nodes within 1.5 rho_even: the noisy detection's points scatter across their line and
+  // the smoothing cuts into the fillet (measured 1.05 at 0.2 rho_even; 0.4-0.55 clean)
+  const double node_bound = (noise > 0. ? 1.5 : 1.) * rho_even;
+  return check_rounded_box_lines(pts, A, R, rho_even, Box_line_bounds{node_bound, 2. * R, R / std::sqrt(2.)}, label,
                                  with_normals);
 }
 
@@ -628,6 +640,7 @@ int main()
   for (double fillet : {1., 1.5, 2., 3.}) ok = test_rounded_box(fillet) && ok;
   for (std::size_t n : {20000, 100000}) ok = test_random_rounded_box(n) && ok;
   for (bool with_normals : {true, false}) ok = test_scan_line_rounded_box(20000, 2.5, with_normals) && ok;
+  ok = test_scan_line_rounded_box(20000, 2., false, 0.2) && ok;
   ok = test_scan_line_normals() && ok;
   ok = test_feature_order() && ok;
   ok = test::report("augmented cloud", test_augmented_cloud()) && ok;

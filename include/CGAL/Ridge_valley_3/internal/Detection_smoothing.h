@@ -163,9 +163,10 @@ void smooth_positions(Point_cloud& cloud, const Smoothing_settings& s)
     thread_local std::vector<std::size_t> idx;
     const Dpoint& p = cloud.points[i];
     const Dvector& nz = cloud.normals[i];
-    cloud.query->neighborhood(p, s.radius * rho, 12, idx);
+    const double radius = (std::max)(s.radius * rho, cloud.surround_radius);
+    cloud.query->neighborhood(p, radius, 12, idx);
     Eigen::Matrix<double, 6, 1> a;
-    if (!fit_height_quadric(cloud.points, p, nz, idx, rho, s.width, a, nullptr)) return true;
+    if (!fit_height_quadric(cloud.points, p, nz, idx, rho, s.width * radius / (s.radius * rho), a, nullptr)) return true;
     if (!(std::abs(a(5)) < s.radius)) return true;  // a wild fit: keep the point
     points[i] = p + (a(5) * rho) * nz;
     if (cloud.normals_estimated) {

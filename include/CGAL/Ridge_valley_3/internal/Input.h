@@ -85,6 +85,7 @@ void prepare_input(const PointRange& points, const NamedParameters& np, const ch
 
   copy_points(points, point_map, in.cloud, caller);
   build_search_structure<ConcurrencyTag>(in.cloud, user_spacing);
+  measure_anisotropy<ConcurrencyTag>(in.cloud);
   const double rho = in.cloud.spacing > 0. ? in.cloud.spacing : 1.;  // all points identical: any unit
   in.mls.radius = user_radius > 0. ? user_radius : 3. * rho;
   in.mls.width = user_width > 0. ? user_width : in.mls.radius / 3.;

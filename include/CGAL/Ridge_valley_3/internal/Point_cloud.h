@@ -39,6 +39,7 @@ struct Point_cloud
   std::vector<Dvector> normals;
   Dvector offset = CGAL::NULL_VECTOR;  // world = local + offset
   double spacing = 0.;
+  double surround_radius = 0.;  // > 0: an anisotropic cloud (scan lines), the least radius of its normal and noise fits
   bool normals_estimated = false;
   // estimated normals only: 1 where no surface spans the point's neighbourhood (collinear or
   // coincident neighbours), whose normal is then a placeholder and no fit may use it as its own
@@ -184,13 +185,6 @@ inline bool spans_a_surface(const std::vector<Dpoint>& pts, double min_ratio = 1
 }
 
 /*
-  Normals for a cloud that has none: a degree-2 jet (CGAL::Monge_via_jet_fitting) fitted within
-  `normal_radius` (at least 18 points), then oriented by propagation along a minimum spanning tree
-  of the 18-nearest-neighbour graph weighted by 1 - |n_i . n_j| (Hoppe et al., as
-  CGAL::mst_orient_normals), seeded at the highest point with its normal turned to +z, per
-  connected component.
-*/
-/*
   A neighbourhood spans a surface for normal estimation when its second extent (eigenvalue of its
   covariance) is at least min_surface_spread of the first: a scan line crossing a fillet of radius
   R over a length of 0.8 R gives about 0.02, a disc 1, a half disc at a border 0.5.
@@ -198,9 +192,93 @@ inline bool spans_a_surface(const std::vector<Dpoint>& pts, double min_ratio = 1
 constexpr double min_surface_spread = 0.05;
 constexpr std::size_t max_normal_neighbors = 576;
 
+/*
+  Anisotropic sampling (scan lines: points dense along parallel lines, the lines far apart). The
+  spacing rho, the mean distance to the 6 nearest points, measures the spacing along the lines, and
+  the local fits of the normal estimation and of the noise handling, a few rho wide, then see one
+  line: a jet or a height quadric through one noisy line is no surface's (scan-line rounded box, 0.2
+  rho_even of noise, planes 2.5 rho_even apart: 69 % of the estimated normals more than 20 degrees
+  off, and no feature point). The coverage radius of a point is the smallest radius within which
+  its neighbours surround it: the largest, over 8 sectors of 45 degrees of the plane of its nearest
+  points, of the distance to its nearest neighbour in the sector. Measured as a multiple of rho
+  (median over 4096 points): 1.2 on a grid, 1.4-1.9 on jittered grids, 2.5 on area-uniform random
+  samples; 4.0 / 5.2 / 8.2 on the scan-line box of the quality benchmark with planes 2 / 2.5 / 3
+  rho_even apart (about the gap between lines). Beyond isotropic_coverage_bound the cloud is
+  anisotropic and those fits take at least surround_radius = surround_over_coverage times the median
+  coverage radius, about two lines on each side (the normals more than 20 degrees off: 0.04 %).
+*/
+constexpr double isotropic_coverage_bound = 3.;
+constexpr double surround_over_coverage = 2.;
+constexpr std::size_t coverage_sample_size = 4096;
+
+/// the coverage radius of `q` among its nearest positions (32 of them, doubled while they lie along one
+/// line or leave a sector empty, up to 512); 0 where they never surround it (a border, a curve)
+inline double coverage_radius(const Point_cloud& cloud, const Dpoint& q, std::vector<std::size_t>& nn)
+{
+  for (std::size_t k = 32; k <= 512; k *= 2) {
+    cloud.query->k_nearest(q, k + 1, nn);
+    if (nn.size() < 9) return 0.;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (std::size_t j : nn) mean += Eigen::Vector3d(cloud.points[j].x(), cloud.points[j].y(), cloud.points[j].z());
+    mean /= double(nn.size());
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (std::size_t j : nn) {
+      const Eigen::Vector3d d = Eigen::Vector3d(cloud.points[j].x(), cloud.points[j].y(), cloud.points[j].z()) - mean;
+      cov += d * d.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    if (eig.info() != Eigen::Success) return 0.;
+    if (!(eig.eigenvalues()(1) > min_surface_spread * eig.eigenvalues()(2))) continue;  // along one line: farther
+    const Eigen::Vector3d e1 = eig.eigenvectors().col(2), e2 = eig.eigenvectors().col(1);
+    double nearest[8];
+    std::fill(nearest, nearest + 8, std::numeric_limits<double>::infinity());
+    for (std::size_t j : nn) {
+      const Dvector d = cloud.points[j] - q;
+      const double len = std::sqrt(d.squared_length());
+      if (!(len > 0.)) continue;
+      const double a = std::atan2(d.x() * e2(0) + d.y() * e2(1) + d.z() * e2(2), d.x() * e1(0) + d.y() * e1(1) + d.z() * e1(2));
+      const int sector = (std::min)(7, int((a + CGAL_PI) / (2. * CGAL_PI) * 8.));
+      nearest[sector] = (std::min)(nearest[sector], len);
+    }
+    const double radius = *std::max_element(nearest, nearest + 8);
+    if (std::isfinite(radius)) return radius;
+  }
+  return 0.;
+}
+
+/// sets cloud.surround_radius: 0 for an isotropic cloud, else surround_over_coverage times its median
+/// coverage radius (over a systematic sample of its distinct positions)
+template <typename ConcurrencyTag>
+void measure_anisotropy(Point_cloud& cloud)
+{
+  cloud.surround_radius = 0.;
+  const std::vector<Dpoint>& distinct = cloud.query->distinct_points();
+  const std::size_t m = (std::min)(coverage_sample_size, distinct.size());
+  std::vector<double> radius(m, 0.);
+  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, m), [&](std::size_t s) -> bool {
+    thread_local std::vector<std::size_t> nn;
+    radius[s] = coverage_radius(cloud, distinct[s * distinct.size() / m], nn);
+    return true;
+  });
+  radius.erase(std::remove(radius.begin(), radius.end(), 0.), radius.end());
+  if (radius.empty() || !(cloud.spacing > 0.)) return;
+  std::nth_element(radius.begin(), radius.begin() + std::ptrdiff_t(radius.size() / 2), radius.end());
+  const double median = radius[radius.size() / 2];
+  if (median > isotropic_coverage_bound * cloud.spacing) cloud.surround_radius = surround_over_coverage * median;
+}
+
+/*
+  Normals for a cloud that has none: a degree-3 jet (CGAL::Monge_via_jet_fitting) fitted within
+  `normal_radius` or the cloud's surround_radius, whichever is larger (at least 18 points, more
+  until they span a surface), then oriented by propagation along a minimum spanning tree
+  of the 18-nearest-neighbour graph weighted by 1 - |n_i . n_j| (Hoppe et al., as
+  CGAL::mst_orient_normals), seeded at the highest point with its normal turned to +z, per
+  connected component.
+*/
 template <typename ConcurrencyTag>
 void estimate_normals(Point_cloud& cloud, double normal_radius)
 {
+  normal_radius = (std::max)(normal_radius, cloud.surround_radius);
   typedef CGAL::Monge_via_jet_fitting<Dk, Dk, CGAL::Eigen_svd> Monge;
   const std::size_t n = cloud.size();
   cloud.normals.assign(n, Dvector(0., 0., 1.));
@@ -210,9 +288,9 @@ void estimate_normals(Point_cloud& cloud, double normal_radius)
     thread_local std::vector<std::size_t> idx;  // reused: no allocation per point
     thread_local std::vector<Dpoint> local;
     cloud.query->neighborhood(cloud.points[i], normal_radius, 18, idx);
-    // Monge_via_jet_fitting expresses the jet at the first point of its range: the query first
-    // relative to the query point: the jet's moments of raw coordinates lose the digits of a
-    // neighbourhood far from the origin (a stray point 10^6 diagonals away moves the bounding box's
+    // Monge_via_jet_fitting expresses the jet at the first point of its range: the query first, and
+    // the neighbours relative to it (the jet's moments of raw coordinates lose the digits of a
+    // neighbourhood far from the origin: a stray point 10^6 diagonals away moves the bounding box's
     // centre, the origin, millions of units from the cloud)
     auto gather = [&]() {
       local.assign(1, CGAL::ORIGIN);
