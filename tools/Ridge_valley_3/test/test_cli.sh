@@ -100,6 +100,11 @@ for i in $(seq 0 99); do echo "$i 0 0"; done > "$work/collinear.xyz"
 expect 3 'span no surface' lines "$work/collinear.xyz" -o "$work/o4" --quiet
 printf '0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n' > "$work/three_normals.xyz"
 expect 0 '' detect "$work/three_normals.xyz" -o "$work/o3n" --quiet
+# nothing to enhance: exit 0, the enhanced cloud written unchanged, the reason on stderr
+expect 0 '' enhance "$work/three_normals.xyz" -o "$work/o3e" --quiet
+if [ ! -s "$work/o3e/three_normals_enhanced.ply" ] || ! grep -q 'warning: .*unchanged' "$work/stderr"; then
+  echo "FAIL: enhance with no feature line: no _enhanced.ply or no warning ($(cat "$work/stderr"))"; failures=$((failures + 1))
+fi
 # 80000 copies of one point beside a surface (a scanner's missing returns): they count once, so the
 # sine surface keeps its features (CGAL's average spacing and kd-tree overflowed the stack on them)
 { cat "$sine"; for i in $(seq 1 80000); do echo "0 0 0"; done; } > "$work/with_zeros.xyz"

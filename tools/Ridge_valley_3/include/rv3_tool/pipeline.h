@@ -248,7 +248,13 @@ public:
           << (amplitude == 0. ? std::string("auto") : std::to_string(amplitude)) << ", mean "
           << CGAL::to_double(result.mean_amplitude) << ", lambda " << o_.position_weight << "): " << result.message
           << "\n";
-    if (result.status == RV::Enhancement_status::NOTHING_TO_ENHANCE) return;  // the cloud is unchanged: not an error
+    if (result.status == RV::Enhancement_status::NOTHING_TO_ENHANCE) {
+      // not an error, but said: the enhanced cloud is written unchanged, so that a script that asked
+      // for it finds it, and stderr and the summary's "status" tell why
+      std::cerr << "ridge_valley_3: warning: " << result.message << ": the enhanced cloud is the input, unchanged\n";
+      r.has_enhanced = true;
+      return;
+    }
     if (!result.success()) throw Processing_error("enhancement failed: " + result.message);
     r.has_enhanced = true;
   }
