@@ -35,7 +35,6 @@
 
 #include "test_utils.h"  // CHECK: a check that survives Release builds
 #include <rv3_tool/random_rounded_box.h>
-#include <rv3_tool/scan_lines.h>
 
 namespace RV = CGAL::Ridge_valley_3;
 namespace RV_np = CGAL::Ridge_valley_3::parameters;
@@ -450,6 +449,18 @@ bool test_rounded_box(double fillet)
   return check_rounded_box_lines(rounded_box(A, R, s, 5), A, R, rho, Box_line_bounds{rho, 0., rho}, "rounded box");
 }
 
+// the points of a rounded-box sample (rv3_tool) with their analytic normals
+std::vector<PN> box_points(const rv3_tool::Rounded_box_sample& sample)
+{
+  std::vector<PN> pts;
+  for (std::size_t i = 0; i < sample.points.size(); ++i) {
+    const auto& p = sample.points[i];
+    const auto& v = sample.normals[i];
+    pts.push_back(PN(Point(p[0], p[1], p[2]), Vector(v[0], v[1], v[2])));
+  }
+  return pts;
+}
+
 // Issue 15: the same object at several densities gives the same lines. The rounded box 2 x 1.5 x 1
 // with fillets of radius 0.1, sampled at random uniformly by area: at 2 10^4 points the fillet is
 // 6.5 rho wide, at 10^5 points 14.5 rho, a plateau of curvature that the finest scale sees as two
@@ -460,13 +471,7 @@ bool test_rounded_box(double fillet)
 bool test_random_rounded_box(std::size_t n)
 {
   const double R = 0.1, A[3] = {1. - R, 0.75 - R, 0.5 - R};
-  const rv3_tool::Rounded_box_sample sample = rv3_tool::random_rounded_box(A, R, n, 3);
-  std::vector<PN> pts;
-  for (std::size_t i = 0; i < sample.points.size(); ++i) {
-    const auto& p = sample.points[i];
-    const auto& v = sample.normals[i];
-    pts.push_back(PN(Point(p[0], p[1], p[2]), Vector(v[0], v[1], v[2])));
-  }
+  const std::vector<PN> pts = box_points(rv3_tool::random_rounded_box(A, R, n, 3));
   const double rho = spacing_of(pts);
   return check_rounded_box_lines(pts, A, R, rho, Box_line_bounds{rho, 2. * R, R / std::sqrt(2.)},
                                  "random rounded box");
@@ -486,16 +491,8 @@ bool test_random_rounded_box(std::size_t n)
 bool test_scan_line_rounded_box(std::size_t n, double gap, bool with_normals, double noise = 0.)
 {
   const double R = 0.1, A[3] = {1. - R, 0.75 - R, 0.5 - R};
-  const double rho_even = std::sqrt(rv3_tool::rounded_box_area(A, R) / double(n));
-  const double width = 0.5 * rho_even / gap;  // the points along a line rho_even / gap apart on average
-  const rv3_tool::Rounded_box_sample dense =
-    rv3_tool::random_rounded_box(A, R, std::size_t(std::ceil(double(n) * gap * rho_even / width)), 3);
-  std::vector<PN> pts;
-  for (std::size_t i : rv3_tool::scan_line_indices(dense.points, rv3_tool::oblique_scan_direction(), gap * rho_even, width)) {
-    const auto& p = dense.points[i];
-    const auto& v = dense.normals[i];
-    pts.push_back(PN(Point(p[0], p[1], p[2]), Vector(v[0], v[1], v[2])));
-  }
+  double rho_even = 0.;
+  std::vector<PN> pts = box_points(rv3_tool::scan_line_rounded_box(A, R, n, gap, 3, rho_even));
   CGAL::Random rnd(19);  // Gaussian noise of `noise` rho_even along the normals
   for (PN& x : pts) {
     const double u1 = rnd.get_double(1e-12, 1.), u2 = rnd.get_double(0., 1.);
@@ -519,24 +516,21 @@ bool test_scan_line_rounded_box(std::size_t n, double gap, bool with_normals, do
 // estimated normals, lines F1 0.88-0.92 -> 0.98-1.00); bound 0.25 %.
 bool test_scan_line_normals()
 {
-  const double R = 0.1, A[3] = {1. - R, 0.75 - R, 0.5 - R}, n = 100000, gap = 2.5;
-  const double rho_even = std::sqrt(rv3_tool::rounded_box_area(A, R) / n), width = 0.5 * rho_even / gap;
-  const rv3_tool::Rounded_box_sample dense =
-    rv3_tool::random_rounded_box(A, R, std::size_t(std::ceil(n * gap * rho_even / width)), 3);
-  const std::vector<std::size_t> kept =
-    rv3_tool::scan_line_indices(dense.points, rv3_tool::oblique_scan_direction(), gap * rho_even, width);
+  const double R = 0.1, A[3] = {1. - R, 0.75 - R, 0.5 - R};
+  double rho_even = 0.;
+  const rv3_tool::Rounded_box_sample sample = rv3_tool::scan_line_rounded_box(A, R, 100000, 2.5, 3, rho_even);
   RV::internal::Point_cloud cloud;
-  for (std::size_t i : kept) cloud.points.push_back(RV::internal::Dpoint(dense.points[i][0], dense.points[i][1], dense.points[i][2]));
+  for (const auto& p : sample.points) cloud.points.push_back(RV::internal::Dpoint(p[0], p[1], p[2]));
   RV::internal::build_search_structure<CGAL::Parallel_if_available_tag>(cloud, 0.);
   RV::internal::estimate_normals<CGAL::Parallel_if_available_tag>(cloud, 3. * cloud.spacing);
   std::size_t off = 0;
-  for (std::size_t k = 0; k < kept.size(); ++k) {
-    const auto& v = dense.normals[kept[k]];
+  for (std::size_t k = 0; k < sample.points.size(); ++k) {
+    const auto& v = sample.normals[k];
     const double c = std::abs(cloud.normals[k].x() * v[0] + cloud.normals[k].y() * v[1] + cloud.normals[k].z() * v[2]);
     off += c < std::cos(5. * CGAL_PI / 180.) ? 1 : 0;
   }
-  const double share = double(off) / double(kept.size());
-  std::cout << "  scan-line box, " << kept.size() << " points: estimated normals off by more than 5 degrees at "
+  const double share = double(off) / double(sample.points.size());
+  std::cout << "  scan-line box, " << sample.points.size() << " points: estimated normals off by more than 5 degrees at "
             << 100. * share << " % of the points" << std::endl;
   CHECK(share < 0.0025);
   return true;

@@ -219,21 +219,28 @@ quality::Case box_case(CGAL::Random& rnd)
   return c;
 }
 
+// the samples of a rounded box of fillet radius R, with their analytic mean curvature
+std::vector<bench::Sample> box_samples(const rv3_tool::Rounded_box_sample& sample, double R)
+{
+  std::vector<bench::Sample> out;
+  for (std::size_t i = 0; i < sample.points.size(); ++i) {
+    bench::Sample x;
+    for (int k = 0; k < 3; ++k) { x.p[k] = sample.points[i][std::size_t(k)]; x.n[k] = sample.normals[i][std::size_t(k)]; }
+    x.H = sample.part[i] == 0 ? 0. : sample.part[i] == 1 ? 0.5 / R : 1. / R;
+    out.push_back(x);
+  }
+  return out;
+}
+
 // The rounded box 2 x 1.5 x 1 with fillets of radius 0.1, N points at random by area
 // (rv3_tool/random_rounded_box.h): the same object at every N, its fillets 6.5 rho wide at 2 10^4
 // points, 14.5 rho at 10^5, 45 rho at 10^6.
 quality::Case random_box_case(std::size_t N, unsigned int seed)
 {
   const double R = 0.1, A[3] = {1. - R, 0.75 - R, 0.5 - R};
-  const rv3_tool::Rounded_box_sample sample = rv3_tool::random_rounded_box(A, R, N, seed);
   quality::Case c;
   c.name = "random_box_" + std::to_string(N);
-  for (std::size_t i = 0; i < sample.points.size(); ++i) {
-    bench::Sample x;
-    for (int k = 0; k < 3; ++k) { x.p[k] = sample.points[i][std::size_t(k)]; x.n[k] = sample.normals[i][std::size_t(k)]; }
-    x.H = sample.part[i] == 0 ? 0. : sample.part[i] == 1 ? 0.5 / R : 1. / R;
-    c.samples.push_back(x);
-  }
+  c.samples = box_samples(rv3_tool::random_rounded_box(A, R, N, seed), R);
   add_box_lines(A, R, c);
   // the corner octants are umbilic (the same curvature in every direction): no crest there, the arcs
   // of add_box_lines() only a convention that the lines' junctions need not follow once R spans many rho
@@ -253,18 +260,11 @@ quality::Case random_box_case(std::size_t N, unsigned int seed)
 quality::Case scan_box_case(std::size_t N, double G, unsigned int seed)
 {
   const double R = 0.1, A[3] = {1. - R, 0.75 - R, 0.5 - R};
-  const double rho_even = std::sqrt(rv3_tool::rounded_box_area(A, R) / double(N)), gap = G * rho_even;
-  const double width = 0.5 * rho_even / G;  // a share width / gap of the dense points is kept
-  const rv3_tool::Rounded_box_sample dense =
-    rv3_tool::random_rounded_box(A, R, std::size_t(std::ceil(double(N) * gap / width)), seed);
+  double rho_even = 0.;
+  const rv3_tool::Rounded_box_sample sample = rv3_tool::scan_line_rounded_box(A, R, N, G, seed, rho_even);
   quality::Case c = random_box_case(0, seed);
   c.name = "scan_box_" + std::to_string(N) + "_gap" + std::to_string(G).substr(0, 3);
-  for (std::size_t i : rv3_tool::scan_line_indices(dense.points, rv3_tool::oblique_scan_direction(), gap, width)) {
-    bench::Sample x;
-    for (int k = 0; k < 3; ++k) { x.p[k] = dense.points[i][std::size_t(k)]; x.n[k] = dense.normals[i][std::size_t(k)]; }
-    x.H = dense.part[i] == 0 ? 0. : dense.part[i] == 1 ? 0.5 / R : 1. / R;
-    c.samples.push_back(x);
-  }
+  c.samples = box_samples(sample, R);
   c.rho = rho_even;
   return c;
 }

@@ -67,7 +67,6 @@ constexpr double cell_index_bound = 4611686018427387904.;
   centre (lowest index on ties), listed in increasing index order. Deterministic and independent
   of threads.
 */
-
 inline void subsample_on_grid(const Point_cloud& finer, const std::vector<std::size_t>* finer_source,
                               double cell, Scale_level& level)
 {

@@ -168,10 +168,9 @@ void build_search_structure(Point_cloud& cloud, double user_spacing)
   cloud.query->build_grid(3. * cloud.spacing);
 }
 
-/// `false` when the points are too few, coincide or are collinear: no surface (and no jet) through them
-inline bool spans_a_surface(const std::vector<Dpoint>& pts, double min_ratio = 1e-12)
+/// the principal axes of `pts`: eigenvalues (ascending) and eigenvectors of their covariance
+inline Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal_axes(const std::vector<Dpoint>& pts)
 {
-  if (pts.size() < 6) return false;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const Dpoint& p : pts) mean += Eigen::Vector3d(p.x(), p.y(), p.z());
   mean /= double(pts.size());
@@ -180,9 +179,22 @@ inline bool spans_a_surface(const std::vector<Dpoint>& pts, double min_ratio = 1
     const Eigen::Vector3d d = Eigen::Vector3d(p.x(), p.y(), p.z()) - mean;
     cov += d * d.transpose();
   }
-  const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov, Eigen::EigenvaluesOnly).eigenvalues();
-  return std::isfinite(ev(2)) && ev(2) > 0. && ev(1) > min_ratio * ev(2);  // two directions of extent
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov);
 }
+
+/// the second extent of `pts` over the first (eigenvalues of their covariance); 0 for fewer than 6
+/// points, coincident ones or a failed decomposition
+inline double surface_spread(const std::vector<Dpoint>& pts)
+{
+  if (pts.size() < 6) return 0.;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig = principal_axes(pts);
+  const Eigen::Vector3d& ev = eig.eigenvalues();
+  if (eig.info() != Eigen::Success || !std::isfinite(ev(2)) || !(ev(2) > 0.)) return 0.;
+  return ev(1) / ev(2);
+}
+
+/// below this surface_spread() the points are collinear or coincide: no surface (and no jet) through them
+constexpr double min_jet_spread = 1e-12;
 
 /*
   A neighbourhood spans a surface for normal estimation when its second extent (eigenvalue of its
@@ -213,20 +225,15 @@ constexpr std::size_t coverage_sample_size = 4096;
 
 /// the coverage radius of `q` among its nearest positions (32 of them, doubled while they lie along one
 /// line or leave a sector empty, up to 512); 0 where they never surround it (a border, a curve)
-inline double coverage_radius(const Point_cloud& cloud, const Dpoint& q, std::vector<std::size_t>& nn)
+inline double coverage_radius(const Point_cloud& cloud, const Dpoint& q, std::vector<std::size_t>& nn,
+                              std::vector<Dpoint>& local)
 {
   for (std::size_t k = 32; k <= 512; k *= 2) {
     cloud.query->k_nearest(q, k + 1, nn);
     if (nn.size() < 9) return 0.;
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (std::size_t j : nn) mean += Eigen::Vector3d(cloud.points[j].x(), cloud.points[j].y(), cloud.points[j].z());
-    mean /= double(nn.size());
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (std::size_t j : nn) {
-      const Eigen::Vector3d d = Eigen::Vector3d(cloud.points[j].x(), cloud.points[j].y(), cloud.points[j].z()) - mean;
-      cov += d * d.transpose();
-    }
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    local.clear();
+    for (std::size_t j : nn) local.push_back(cloud.points[j]);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig = principal_axes(local);
     if (eig.info() != Eigen::Success) return 0.;
     if (!(eig.eigenvalues()(1) > min_surface_spread * eig.eigenvalues()(2))) continue;  // along one line: farther
     const Eigen::Vector3d e1 = eig.eigenvectors().col(2), e2 = eig.eigenvectors().col(1);
@@ -257,7 +264,8 @@ void measure_anisotropy(Point_cloud& cloud)
   std::vector<double> radius(m, 0.);
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, m), [&](std::size_t s) -> bool {
     thread_local std::vector<std::size_t> nn;
-    radius[s] = coverage_radius(cloud, distinct[s * distinct.size() / m], nn);
+    thread_local std::vector<Dpoint> local;
+    radius[s] = coverage_radius(cloud, distinct[s * distinct.size() / m], nn, local);
     return true;
   });
   radius.erase(std::remove(radius.begin(), radius.end(), 0.), radius.end());
@@ -300,12 +308,14 @@ void estimate_normals(Point_cloud& cloud, double normal_radius)
     gather();
     // along one scan line the neighbours lie on a curve, whose jet is no surface's: the nearest
     // points, doubled, until they reach across (min_surface_spread)
-    for (std::size_t k = 2 * (std::max)(idx.size(), std::size_t(18)); !spans_a_surface(local, min_surface_spread) &&
-                                                                        k <= max_normal_neighbors; k *= 2) {
+    double spread = surface_spread(local);
+    for (std::size_t k = 2 * (std::max)(idx.size(), std::size_t(18)); spread < min_surface_spread && k <= max_normal_neighbors;
+         k *= 2) {
       cloud.query->k_nearest(cloud.points[i], k, idx);
       gather();
+      spread = surface_spread(local);
     }
-    if (!spans_a_surface(local)) return true;  // keep the default: Eigen's SVD breaks on such input
+    if (!(spread > min_jet_spread)) return true;  // keep the default: Eigen's SVD breaks on such input
     Monge monge;
     const Dvector nrm = monge(local.begin(), local.end(), 3, 2).normal_direction();
     const double l = std::sqrt(nrm.squared_length());

@@ -417,14 +417,14 @@ inline Random_blurred_sample random_blurred_sample(const Reference_mesh& mesh, s
 inline Random_blurred_sample scan_line_blurred_sample(const Reference_mesh& mesh, std::size_t n, double gap_in_spacings,
                                                       double blur_in_spacings, unsigned int seed)
 {
+  const Scan_line_plan plan = plan_scan_lines(mesh.area(), n, gap_in_spacings);
   Random_blurred_sample out;
-  out.spacing = std::sqrt(mesh.area() / double(n));
-  const double gap = gap_in_spacings * out.spacing, width = 0.5 * out.spacing / gap_in_spacings;
-  const std::vector<Surface_point> dense = area_uniform_sample(mesh, std::size_t(std::ceil(double(n) * gap / width)), seed);
+  out.spacing = plan.rho_even;
+  const std::vector<Surface_point> dense = area_uniform_sample(mesh, plan.dense_points, seed);
   std::vector<Vec3> positions;
   for (const Surface_point& s : dense) positions.push_back(s.p);
   std::vector<Surface_point> kept;
-  for (std::size_t i : scan_line_indices(positions, oblique_scan_direction(), gap, width)) kept.push_back(dense[i]);
+  for (std::size_t i : scan_line_indices(positions, oblique_scan_direction(), plan.gap, plan.width)) kept.push_back(dense[i]);
   project_on_blurred_surface(mesh, kept, blur_in_spacings * out.spacing, out);
   return out;
 }

@@ -11,6 +11,8 @@
 #ifndef RV3_TOOL_RANDOM_ROUNDED_BOX_H
 #define RV3_TOOL_RANDOM_ROUNDED_BOX_H
 
+#include <rv3_tool/scan_lines.h>
+
 #include <CGAL/Random.h>
 
 #include <algorithm>
@@ -79,6 +81,23 @@ inline Rounded_box_sample random_rounded_box(const double* A, double R, std::siz
     }
     out.points.push_back(x);
     out.normals.push_back(nr);
+  }
+  return out;
+}
+
+/// the rounded box as a scan-line cloud of about `n` points (scan_lines.h: planes along
+/// oblique_scan_direction(), `gap_in_spacings` rho_even apart); `rho_even` receives sqrt(area / n)
+inline Rounded_box_sample scan_line_rounded_box(const double* A, double R, std::size_t n, double gap_in_spacings,
+                                                unsigned int seed, double& rho_even)
+{
+  const Scan_line_plan plan = plan_scan_lines(rounded_box_area(A, R), n, gap_in_spacings);
+  rho_even = plan.rho_even;
+  const Rounded_box_sample dense = random_rounded_box(A, R, plan.dense_points, seed);
+  Rounded_box_sample out;
+  for (std::size_t i : scan_line_indices(dense.points, oblique_scan_direction(), plan.gap, plan.width)) {
+    out.points.push_back(dense.points[i]);
+    out.normals.push_back(dense.normals[i]);
+    out.part.push_back(dense.part[i]);
   }
   return out;
 }

@@ -29,6 +29,25 @@ inline std::vector<std::size_t> scan_line_indices(const std::vector<std::array<d
   return kept;
 }
 
+/// the planes of a scan-line cloud of about `n` points on a surface of `area`, `gap_in_spacings` times
+/// rho_even = sqrt(area / n) apart, and the dense area-uniform sample that they cut: a share
+/// width / gap of it is kept, its points rho_even / gap_in_spacings apart along a line on average
+struct Scan_line_plan
+{
+  double rho_even = 0., gap = 0., width = 0.;
+  std::size_t dense_points = 0;
+};
+
+inline Scan_line_plan plan_scan_lines(double area, std::size_t n, double gap_in_spacings)
+{
+  Scan_line_plan plan;
+  plan.rho_even = std::sqrt(area / double(n));
+  plan.gap = gap_in_spacings * plan.rho_even;
+  plan.width = 0.5 * plan.rho_even / gap_in_spacings;
+  plan.dense_points = std::size_t(std::ceil(double(n) * plan.gap / plan.width));
+  return plan;
+}
+
 /// the scan direction of the package's scan-line cases: oblique to the three axes, so that no face of
 /// an axis-aligned part lies in a scan plane
 inline std::array<double, 3> oblique_scan_direction()
