@@ -487,11 +487,18 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   // sequential emission in index order: identical output for every concurrency tag
   const FT no_epd = RVI::no_epd_value<FT>();
   std::size_t i = 0;
+  RVI::Point_curvature stray;
+  stray.status = RV::Fit_status::STRAY_POINT;
   for (const auto& item : points) {
-    const RVI::Epd_point& e = finest[i];
+    const std::size_t k = in.cloud_of(i++);
+    if (k == in.no_cloud_point) {
+      put(epd_map, item, no_epd);
+      put(curvature_map, item, RV::internal::to_user_curvature<Geom_traits>(stray));
+      continue;
+    }
+    const RVI::Epd_point& e = finest[k];
     put(epd_map, item, e.status == RVI::Epd_point::PEAK ? FT(e.epd) : no_epd);
-    put(curvature_map, item, RV::internal::to_user_curvature<Geom_traits>(curvatures[i]));
-    ++i;
+    put(curvature_map, item, RV::internal::to_user_curvature<Geom_traits>(curvatures[k]));
   }
   for (const RVI::Scaled_feature& sf : features) {
     const RVI::Epd_point& e = sf.epd;
@@ -504,7 +511,7 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
     f.strength = FT(e.strength);
     f.epd = FT(e.epd);
     f.spacing = FT(sf.spacing);
-    f.source_index = sf.source;
+    f.source_index = in.input_of(sf.source);
     for (int k = 0; k < 2; ++k)
       f.side_normals[std::size_t(k)] =
         Vector_3(FT(e.side_normals[k].x()), FT(e.side_normals[k].y()), FT(e.side_normals[k].z()));

@@ -410,12 +410,20 @@ enhance_features(PointRange& points, const FeatureLineRange& lines,
   const RVI::Neighbor_query node_query(node_points);
   RVI::Enh_items items;
   RVI::enh_build_items(cloud.points, cloud.normals, nodes, node_query, 1e-9 * (1. + extent), items);
-  const RVI::Neighbor_query query(items.pts, RVI::Coincident_points::ONCE);  // the cloud's repeated points count once
+  // stray points (internal/Stray_points.h): in no neighbourhood, never moved
+  RVI::build_search_structure<ConcurrencyTag>(cloud, user_spacing);
+  RVI::measure_anisotropy<ConcurrencyTag>(cloud);
+  std::vector<char> stray = RVI::find_stray_points<ConcurrencyTag>(cloud.points, *cloud.query, cloud.surround_radius > 0.);
+  cloud.query.reset();
+  if (!stray.empty()) stray.resize(items.pts.size(), 0);  // the nodes' own items are no stray points
+  const RVI::Neighbor_query query(items.pts, RVI::Coincident_points::ONCE, false, &stray);  // the cloud's repeated points count once
+  auto is_stray = [&stray](std::size_t i) { return !stray.empty() && stray[i]; };
   double rho = user_spacing;
   if (!(rho > 0.)) {
     std::vector<double> spacings;  // per point, the mean distance to its 6 nearest other input points
     std::vector<std::size_t> nn;
     for (std::size_t i = 0; i < N; ++i) {
+      if (is_stray(i)) continue;
       query.k_nearest(items.pts[i], (std::min<std::size_t>)(items.pts.size(), 7 + 6), nn);
       std::size_t found = 0;
       double sum = 0.;
@@ -451,6 +459,8 @@ enhance_features(PointRange& points, const FeatureLineRange& lines,
   s.slice = 2. * rho;
   const double limit = (std::max)(R_m, s.mode == 2 ? s.band_max : 0.);
   RVI::enh_affiliate<ConcurrencyTag>(nodes, node_query, limit, items);
+  for (std::size_t i = 0; i < N; ++i)
+    if (is_stray(i)) { items.info[i].node = RVI::enh_none; items.info[i].cap = false; }
   if (adaptive) {
     RVI::enh_adaptive_radii(nodes, items, R_m, delta < 0. ? -1. : 1.);
   } else {

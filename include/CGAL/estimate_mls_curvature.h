@@ -212,9 +212,13 @@ bool estimate_mls_curvature(const PointRange& points, CurvatureMap curvature_map
     return false;
 
   std::size_t i = 0;
+  Ridge_valley_3::internal::Point_curvature stray;
+  stray.status = Fit_status::STRAY_POINT;
   for (const auto& item : points) {
-    put(curvature_map, item, Ridge_valley_3::internal::to_user_curvature<Geom_traits>(result[i]));
-    put(status_map, item, result[i].status);
+    const std::size_t k = in.cloud_of(i);
+    const Ridge_valley_3::internal::Point_curvature& c = k == in.no_cloud_point ? stray : result[k];
+    put(curvature_map, item, Ridge_valley_3::internal::to_user_curvature<Geom_traits>(c));
+    put(status_map, item, c.status);
     ++i;
   }
   return true;

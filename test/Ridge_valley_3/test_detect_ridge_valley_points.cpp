@@ -22,6 +22,7 @@
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/detect_ridge_valley_points.h>
+#include <CGAL/estimate_mls_curvature.h>
 
 #include <algorithm>
 #include <cmath>
@@ -586,6 +587,91 @@ bool test_far_outliers()
       CHECK(std::abs(cov[k] - cov[0]) <= 0.02);
     }
     CHECK(inside);
+  }
+  return true;
+}
+
+/*
+  Uniform outliers (issue 16): 1 % and 5 % of the points of the sine surface, uniform in its bounding
+  box, with random normals. Truth from the clean samples alone: an outlier farther than 3 rho from
+  every clean sample lies at least 2.5 rho from the surface (the samples are at most rho / 2 from
+  any surface point). Asserted: no clean sample is reported stray (Fit_status::STRAY_POINT) and at
+  least 95 % of the far outliers are (the rule of internal/Stray_points.h finds those beyond 1-1.5
+  rho, except where several outliers lie close together); no feature point comes from an outlier;
+  with 1 % of outliers, precision and coverage within 0.02 of the clean cloud's (issue 16's bound).
+  With 5 % the nearer outliers (within about 1.5 rho, on no fit's scale distinguishable from a
+  surface bump) cost the clean cloud's detection some precision: printed, not bounded here (the
+  quality benchmark's sine+outliers0.05 row).
+*/
+bool test_uniform_outliers()
+{
+  const std::vector<Sample> clean = sine_surface(0.04, 0.1, 1);
+  const double rho = spacing_of(clean);
+  const std::vector<True_line> lines = sine_surface_lines();
+  double lo[3], hi[3];
+  for (int c = 0; c < 3; ++c) { lo[c] = hi[c] = clean[0].p[c]; }
+  for (const Sample& smp : clean)
+    for (int c = 0; c < 3; ++c) { lo[c] = (std::min)(lo[c], smp.p[c]); hi[c] = (std::max)(hi[c], smp.p[c]); }
+  double prec0[2], cov0[2];
+  for (int with_normals = 0; with_normals < 2; ++with_normals) {
+    const std::vector<Fp> f = run<Sc>(clean, with_normals == 1).features;
+    prec0[with_normals] = precision(f, lines, rho);
+    cov0[with_normals] = ridge_valley_coverage(lines, f, rho, 3. * rho, rho / 4.);
+  }
+  for (double fraction : {0.01, 0.05}) {
+    std::mt19937 gen(11);
+    std::uniform_real_distribution<double> u(0., 1.);
+    std::normal_distribution<double> g(0., 1.);
+    std::vector<Sample> cloud = clean;
+    const std::size_t count = std::size_t(fraction * double(clean.size()));
+    std::vector<char> far(clean.size(), 0);
+    for (std::size_t k = 0; k < count; ++k) {
+      Sample smp;
+      double l = 0.;
+      for (int c = 0; c < 3; ++c) { smp.p[c] = lo[c] + u(gen) * (hi[c] - lo[c]); smp.n[c] = g(gen); l += smp.n[c] * smp.n[c]; }
+      for (int c = 0; c < 3; ++c) smp.n[c] /= std::sqrt(l);
+      double d2 = std::numeric_limits<double>::infinity();
+      for (const Sample& q : clean) {
+        const double dx = q.p[0] - smp.p[0], dy = q.p[1] - smp.p[1], dz = q.p[2] - smp.p[2];
+        d2 = (std::min)(d2, dx * dx + dy * dy + dz * dz);
+      }
+      far.push_back(d2 > 9. * rho * rho);
+      cloud.push_back(smp);
+    }
+    // the stray flags, through estimate_mls_curvature()'s fit_status_map
+    std::vector<Sc::Point_3> pts;
+    for (const Sample& smp : cloud) pts.push_back(Sc::Point_3(smp.p[0], smp.p[1], smp.p[2]));
+    std::vector<RV::Fit_status> status(pts.size(), RV::Fit_status::SUCCESS);
+    std::vector<std::size_t> index(pts.size());
+    for (std::size_t i = 0; i < index.size(); ++i) index[i] = i;
+    CGAL::estimate_mls_curvature<CGAL::Sequential_tag>(
+      index, CGAL::Constant_property_map<std::size_t, RV::Mls_curvature<Sc> >(),
+      RV_np::point_map(CGAL::make_property_map(pts)).fit_status_map(CGAL::make_property_map(status)));
+    std::size_t clean_stray = 0, far_count = 0, far_stray = 0;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      const bool stray = status[i] == RV::Fit_status::STRAY_POINT;
+      if (i < clean.size()) clean_stray += stray;
+      if (far[i]) { ++far_count; far_stray += stray; }
+    }
+    std::cout << "  uniform outliers " << 100. * fraction << " %: " << count << " points, " << far_count
+              << " farther than 3 rho from the surface, " << far_stray << " of them stray; clean samples stray: "
+              << clean_stray << std::endl;
+    CHECK(clean_stray == 0);
+    CHECK(double(far_stray) >= 0.95 * double(far_count));
+    for (int with_normals = 0; with_normals < 2; ++with_normals) {
+      const std::vector<Fp> f = run<Sc>(cloud, with_normals == 1).features;
+      std::size_t from_outlier = 0;
+      for (const Fp& x : f) from_outlier += x.source >= clean.size();
+      const double prec = precision(f, lines, rho), cov = ridge_valley_coverage(lines, f, rho, 3. * rho, rho / 4.);
+      std::cout << "    " << (with_normals ? "normals given" : "normals estimated") << ": precision / coverage "
+                << prec << " / " << cov << " (without outliers " << prec0[with_normals] << " / " << cov0[with_normals]
+                << "), feature points from outliers " << from_outlier << std::endl;
+      CHECK(from_outlier == 0 || fraction > 0.01);
+      if (fraction <= 0.01) {
+        CHECK(std::abs(prec - prec0[with_normals]) <= 0.02);
+        CHECK(std::abs(cov - cov0[with_normals]) <= 0.02);
+      }
+    }
   }
   return true;
 }
@@ -1223,6 +1309,7 @@ int main()
   ok = test_close_ridges() && ok;
   ok = test_noisy_close_ridges() && ok;
   ok = test_far_outliers() && ok;
+  ok = test_uniform_outliers() && ok;
   ok = test_constant_curvature() && ok;
   ok = test_random_sphere() && ok;
   ok = test_noise() && ok;

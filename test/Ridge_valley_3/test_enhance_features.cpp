@@ -40,6 +40,7 @@
 #include <iostream>
 #include <iterator>
 #include <limits>
+#include <random>
 #include <functional>
 #include <memory>
 #include <map>
@@ -1202,12 +1203,27 @@ bool test_far_stray_point()
   const Tagged box = rounded_box(A, R, s, 5);
   const double diag = 2. * std::sqrt((A[0] + R) * (A[0] + R) + (A[1] + R) * (A[1] + R) + (A[2] + R) * (A[2] + R));
   const PN stray(Point(0.1, 0.2, 1e3 * diag), Vector(0., 0., 1.));
-  std::size_t line_count[2] = {0, 0};
-  double rms[2] = {0., 0.};
+  // 1 % uniform outliers in the bounding box, random normals; "far": farther than 3 rho from every
+  // sample of the box (at least 2.5 rho from its surface), which internal/Stray_points.h leaves out:
+  // they must not move
+  std::vector<PN> outliers;
+  std::vector<char> far;
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> u(-1., 1.);
+  for (std::size_t k = 0; k < box.pts.size() / 100; ++k) {
+    const Point p(u(gen) * (A[0] + R), u(gen) * (A[1] + R), u(gen) * (A[2] + R));
+    double d2 = std::numeric_limits<double>::infinity();
+    for (const PN& q : box.pts) d2 = (std::min)(d2, CGAL::squared_distance(p, q.first));
+    far.push_back(d2 > 9. * rho * rho);
+    outliers.push_back(PN(p, Vector(u(gen), u(gen), 1.)));
+  }
+  std::size_t line_count[3] = {0, 0, 0}, far_moved = 0, far_count = 0;
+  double rms[3] = {0., 0., 0.};
   bool stray_kept = true;
-  for (int k = 0; k < 2; ++k) {
+  for (int k = 0; k < 3; ++k) {
     std::vector<PN> pts = box.pts;
     if (k == 1) pts.push_back(stray);
+    if (k == 2) pts.insert(pts.end(), outliers.begin(), outliers.end());
     std::vector<RV::Feature_point<Sc> > features;
     CGAL::detect_ridge_valley_points<CGAL::Parallel_if_available_tag>(
       pts, std::back_inserter(features), RV_np::point_map(Pmap()).normal_map(Nmap()));
@@ -1218,14 +1234,25 @@ bool test_far_stray_point()
       pts, lines, RV_np::point_map(Pmap()).normal_map(Nmap()).enhancement_mode(RV::Enhancement_mode::CAD));
     CHECK_MSG(res.success(), res.message);
     if (k == 1) stray_kept = pts.back() == stray;
+    if (k == 2)
+      for (std::size_t j = 0; j < outliers.size(); ++j)
+        if (far[j]) { ++far_count; far_moved += pts[box.pts.size() + j] != outliers[j]; }
     rms[k] = measure_box(box, std::vector<PN>(pts.begin(), pts.begin() + std::ptrdiff_t(box.pts.size())), A, R, rho).rms_edges;
   }
   std::cout << "  stray point 10^3 diagonals away: lines " << line_count[0] << " -> " << line_count[1]
             << ", CAD RMS near the edges " << rms[0] / rho << " -> " << rms[1] / rho << " rho, stray point "
             << (stray_kept ? "unchanged" : "MOVED") << std::endl;
+  std::cout << "  1 % uniform outliers (" << outliers.size() << ", " << far_count << " farther than 3 rho): lines "
+            << line_count[0] << " -> " << line_count[2] << ", CAD RMS near the edges " << rms[0] / rho << " -> "
+            << rms[2] / rho << " rho, far outliers moved: " << far_moved << std::endl;
   CHECK(line_count[1] == line_count[0]);
   CHECK(stray_kept);
   CHECK(std::abs(rms[1] - rms[0]) <= 0.01 * rho);
+  CHECK(line_count[2] == line_count[0]);
+  CHECK(far_moved == 0);
+  // the outliers within about 1.5 rho of the surface are not told from noise of that size and enter
+  // the fits: the CAD recovery must still reach the package's goal for the rounded box, 0.1 rho
+  CHECK(rms[2] <= 0.1 * rho);
   return true;
 }
 

@@ -16,7 +16,8 @@
 //                           [--seed S] [--threads T] [--epd-custom r,h,nr] [--sine-step S]
 // (more surfaces: random_box:N, the rounded box at N area-uniform random points; scan_box:N[:G], the
 // same box as about N points on scan lines G rho_even apart, default 3; mesh:NAME, a CGAL mesh
-// (--mesh-points, --blur); scan_mesh:NAME[:G], the same mesh as a scan-line cloud)
+// (--mesh-points, --blur); scan_mesh:NAME[:G], the same mesh as a scan-line cloud; NAME+DEFECT, a case
+// with a scan defect: +outliers0.01, +holes8, +thin4, +density4, +overlap0.3, see cloud_defects.h)
 // (--sine-step: grid step of the sine surface, default 0.04 = 23k points; 0.02 = 92k, 0.01 = 370k: the
 // density at which broad lines leave the finest scales to the coarser ones)
 // (epd_r6, epd_r9 and --epd-custom add NON-default EPD runs, radii in rho, for diagnosis only;
@@ -49,6 +50,7 @@
 #include <utility>
 #include <vector>
 
+#include "cloud_defects.h"
 #include "detection_quality.h"
 #include "detection_quality_baselines.h"
 
@@ -427,17 +429,22 @@ quality::Row run_epd(const quality::Case& c, const quality::Cloud& cl, bool with
       for (std::size_t k = 0; k < c.ignore.size(); ++k)  // the weak creases (kind 7, then the segment index)
         for (const P3& q : c.ignore[k].pts) out << q[0] << ',' << q[1] << ',' << q[2] << ",7," << k << '\n';
     }
-    // feature points on a face: farther than 3 blur widths + 3 rho from every true line and weak crease
-    std::size_t far = 0;
+    // feature points on a face: farther than 3 blur widths + 3 rho from every true line and weak crease;
+    // along a border: within 2 rho of a hole's rim or of an open case's border, farther than rho from the lines
+    std::size_t far = 0, border = 0;
     for (const quality::Detection& d : det) {
       double nearest = 1e300;
       for (const quality::Line& l : c.lines) nearest = (std::min)(nearest, quality::line_distance(d.p, l));
+      const double to_lines = nearest;
       for (const quality::Line& l : c.ignore) nearest = (std::min)(nearest, quality::line_distance(d.p, l));
       far += nearest > (3. * c.blur + 3.) * c.rho;
+      const bool at_border = quality::near_hole(c, d.p, 2. * c.rho) ||
+        (c.open && (d.p[0] < c.x0 + 2. * c.rho || d.p[0] > c.x1 - 2. * c.rho || d.p[1] < c.y0 + 2. * c.rho || d.p[1] > c.y1 - 2. * c.rho));
+      border += at_border && to_lines > c.rho;
     }
     std::printf("lines, %s, %s, %s, polylines %zu, chains %zu, matched %zu, fragments %zu, unmatched %zu, precision %.4f, "
-                "recall %.4f, f1 %.4f, far_points %zu\n", c.name.c_str(), cl.noise.c_str(), method.c_str(), ls.lines,
-                ls.chains, ls.matched_chains, ls.fragments, ls.unmatched, ls.s.precision, ls.s.recall, ls.s.f1, far);
+                "recall %.4f, f1 %.4f, far_points %zu, border_points %zu\n", c.name.c_str(), cl.noise.c_str(), method.c_str(), ls.lines,
+                ls.chains, ls.matched_chains, ls.fragments, ls.unmatched, ls.s.precision, ls.s.recall, ls.s.f1, far, border);
     std::fflush(stdout);
   }
   // RV3_DUMP_DIR=DIR: the cloud (kind 0) and the feature points (1 ridge, 2 valley) as x,y,z,kind per line,
@@ -461,7 +468,8 @@ quality::Row run_epd(const quality::Case& c, const quality::Cloud& cl, bool with
     const P3 p = {cl.samples[i].p[0], cl.samples[i].p[1], cl.samples[i].p[2]};
     if (quality::in_band(c, p)) continue;
     ++interior;
-    const double h = CGAL::to_double(curv[*it].mean_curvature), h0 = c.samples[i].H;
+    const double h = CGAL::to_double(curv[*it].mean_curvature), h0 = cl.samples[i].H;
+    if (std::isnan(h0) && c.blur == 0.) continue;  // an outlier (cloud_defects.h)
     err2 += (h - h0) * (h - h0);
     abs_err.push_back(std::abs(h - h0));
     flipped += h * h0 < 0. && std::abs(h0) > 1e-9;
@@ -546,8 +554,9 @@ int main(int argc, char** argv)
 
   quality::print_header();
   std::vector<quality::Row> all;
-  for (const std::string& name : surfaces) {
+  for (const std::string& surface : surfaces) {
     CGAL::Random rnd(seed);
+    const std::string name = surface.substr(0, surface.find('+'));  // NAME+DEFECT (cloud_defects.h)
     const std::size_t colon = name.find(':', 10);  // scan_mesh:NAME:G
     quality::Case c = name.compare(0, 5, "mesh:") == 0 ? mesh_case(name.substr(5), mesh_points, blur, seed)
                     : name.compare(0, 10, "scan_mesh:") == 0
@@ -560,6 +569,8 @@ int main(int argc, char** argv)
                     : name == "sine" ? sine_case(rnd, sine_step) : name == "two_ridges" ? two_ridges_case(rnd)
                     : name == "curved_ridge" ? curved_ridge_case(rnd) : box_case(rnd);
     if (c.rho == 0.) c.rho = spacing_of(c.samples);  // a scan-line case sets its own (scan_box_case())
+    for (std::size_t at = surface.find('+'); at != std::string::npos; at = surface.find('+', at + 1))
+      quality::apply_defect(c, surface.substr(at + 1, surface.find('+', at + 1) - at - 1), seed);
     c.band = c.open ? 3. * c.rho : 0.;
     quality::prepare_truth(c);
     std::ostringstream note;

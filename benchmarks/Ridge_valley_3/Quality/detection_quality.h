@@ -65,6 +65,10 @@ struct Case
   // edges' bisectors and meet in a rounded cap: truth and detections within corner_radius are not scored
   std::vector<P3> corners;
   double corner_radius = 0.;
+  // holes cut into the samples (cloud_defects.h): centres and radius; the truth within 3 rho of a hole
+  // is not asked for, the detections there are scored
+  std::vector<P3> holes;
+  double hole_radius = 0.;
   std::vector<Detection> truth;   // the lines sampled every rho/4, border band removed (for recall)
 };
 
@@ -105,7 +109,16 @@ inline bool in_band(const Case& c, const P3& p)
          near_corner(c, p);
 }
 
-/// Samples the true lines every rho/4 (recall reference), dropping the border band.
+/// within `margin` of a hole's rim?
+inline bool near_hole(const Case& c, const P3& p, double margin)
+{
+  const double r = c.hole_radius + margin;
+  for (const P3& h : c.holes)
+    if (dist2(p, h) <= r * r) return true;
+  return false;
+}
+
+/// Samples the true lines every rho/4 (recall reference), dropping the border band and the holes' surround.
 inline void prepare_truth(Case& c)
 {
   c.truth.clear();
@@ -121,7 +134,7 @@ inline void prepare_truth(Case& c)
         for (int a = 0; a < 3; ++a) d.p[std::size_t(a)] = (1. - t) * l.pts[k][std::size_t(a)] + t * l.pts[k + 1][std::size_t(a)];
         d.type = l.type;
         d.line = int(li);
-        if (!in_band(c, d.p)) c.truth.push_back(d);
+        if (!in_band(c, d.p) && !near_hole(c, d.p, 3. * c.rho)) c.truth.push_back(d);
       }
     }
 }

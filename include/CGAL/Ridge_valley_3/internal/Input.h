@@ -7,6 +7,7 @@
 #include <CGAL/Ridge_valley_3/parameters.h>
 #include <CGAL/Ridge_valley_3/internal/Mls_curvature.h>
 #include <CGAL/Ridge_valley_3/internal/Point_cloud.h>
+#include <CGAL/Ridge_valley_3/internal/Stray_points.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Kernel_traits.h>
@@ -44,11 +45,36 @@ struct Prepared_input
   Point_cloud cloud;
   Mls_settings mls;
   double normal_radius = 0.;
+  // stray points (internal/Stray_points.h) are not in the cloud: cloud point k is input point
+  // input_index[k], input point i is cloud point cloud_index[i] (no_cloud_point for a stray one);
+  // both empty when the cloud holds every input point
+  std::vector<std::size_t> input_index, cloud_index;
+  static constexpr std::size_t no_cloud_point = std::size_t(-1);
+
+  std::size_t input_of(std::size_t k) const { return input_index.empty() ? k : input_index[k]; }
+  std::size_t cloud_of(std::size_t i) const { return cloud_index.empty() ? i : cloud_index[i]; }
 };
+
+/// leaves the points flagged in `stray` out of `in.cloud` (its points and normals, if any)
+inline void leave_out_stray_points(const std::vector<char>& stray, Prepared_input& in)
+{
+  in.input_index.clear();
+  in.cloud_index.assign(stray.size(), Prepared_input::no_cloud_point);
+  for (std::size_t i = 0; i < stray.size(); ++i)
+    if (!stray[i]) {
+      in.cloud_index[i] = in.input_index.size();
+      in.input_index.push_back(i);
+    }
+  std::vector<Dpoint> kept;
+  kept.reserve(in.input_index.size());
+  for (std::size_t i : in.input_index) kept.push_back(in.cloud.points[i]);
+  in.cloud.points.swap(kept);
+}
 
 /*
   Reads the points (and normals if a normal map is given), builds the shared kd-tree and resolves
   the data-dependent defaults: rho = average spacing, r = 3 rho, h = r / 3 (a Gaussian cut at 2h biases curvature by ~20 %, at 3h by ~1 %), normal radius = r.
+  Stray points (internal/Stray_points.h) are left out of the cloud, and rho is measured without them.
   Normals absent from the input are estimated and oriented. Throws std::invalid_argument on
   an empty range, non-finite coordinates, bad normals or negative/non-finite lengths.
 */
@@ -86,6 +112,13 @@ void prepare_input(const PointRange& points, const NamedParameters& np, const ch
   copy_points(points, point_map, in.cloud, caller);
   build_search_structure<ConcurrencyTag>(in.cloud, user_spacing);
   measure_anisotropy<ConcurrencyTag>(in.cloud);
+  const std::vector<char> stray =
+    find_stray_points<ConcurrencyTag>(in.cloud.points, *in.cloud.query, in.cloud.surround_radius > 0.);
+  if (!stray.empty()) {
+    leave_out_stray_points(stray, in);
+    build_search_structure<ConcurrencyTag>(in.cloud, user_spacing);
+    measure_anisotropy<ConcurrencyTag>(in.cloud);
+  }
   const double rho = in.cloud.spacing > 0. ? in.cloud.spacing : 1.;  // all points identical: any unit
   in.mls.radius = user_radius > 0. ? user_radius : 3. * rho;
   in.mls.width = user_width > 0. ? user_width : in.mls.radius / 3.;
@@ -97,8 +130,15 @@ void prepare_input(const PointRange& points, const NamedParameters& np, const ch
   if constexpr (NP_helper::has_normal_map()) {
     const typename NP_helper::Normal_map normal_map = NP_helper::get_normal_map(points, np);
     has_normals = map_is_valid(normal_map);
-    if (has_normals)
+    if (has_normals) {
       copy_normals(points, normal_map, in.cloud, caller);
+      if (!in.input_index.empty()) {
+        std::vector<Dvector> kept;
+        kept.reserve(in.input_index.size());
+        for (std::size_t i : in.input_index) kept.push_back(in.cloud.normals[i]);
+        in.cloud.normals.swap(kept);
+      }
+    }
   }
   if (!has_normals)
     estimate_normals<ConcurrencyTag>(in.cloud, in.normal_radius);

@@ -26,7 +26,8 @@ enum class Fit_status
 {
   SUCCESS,            ///< curvatures computed
   TOO_FEW_NEIGHBORS,  ///< fewer than three points in the neighbourhood: all curvatures set to 0
-  DEGENERATE          ///< the neighbours coincide, the weighted normals cancel or the MLS gradient vanishes: all curvatures set to 0
+  DEGENERATE,         ///< the neighbours coincide, the weighted normals cancel or the MLS gradient vanishes: all curvatures set to 0
+  STRAY_POINT         ///< an outlier, on no surface of the cloud (far off the layer its neighbours span): left out of every fit, all curvatures set to 0
 };
 
 namespace internal {

@@ -174,15 +174,18 @@ class Neighbor_query
     else m_tree.search(std::back_inserter(keys), Sphere(q, radius, 0., m_tree.traits()));
   }
 
-  /// fills the groups when two points coincide; returns whether it did
-  bool group_coincident_points()
+  /// fills the groups when two points coincide or some are excluded (`excluded[i]` non-zero; null or
+  /// empty: none); returns whether it did
+  bool group_coincident_points(const std::vector<char>* excluded)
   {
-    std::vector<std::size_t> order(m_points.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::vector<std::size_t> order;
+    order.reserve(m_points.size());
+    for (std::size_t i = 0; i < m_points.size(); ++i)
+      if (excluded == nullptr || excluded->empty() || !(*excluded)[i]) order.push_back(i);
     std::sort(order.begin(), order.end(), [this](std::size_t a, std::size_t b) {
       return m_points[a] < m_points[b] || (m_points[a] == m_points[b] && a < b);
     });
-    bool any = false;
+    bool any = order.size() != m_points.size();
     for (std::size_t j = 1; j < order.size() && !any; ++j) any = m_points[order[j]] == m_points[order[j - 1]];
     if (!any) return false;
     for (std::size_t j = 0; j < order.size(); ++j)
@@ -225,12 +228,13 @@ class Neighbor_query
 
 public:
   /// `parallel`: the kd-tree and the grid are built by several threads (same structures: the
-  /// splits and the sorts are deterministic); needs TBB, ignored without it
+  /// splits and the sorts are deterministic); needs TBB, ignored without it. `excluded` (optional,
+  /// one flag per point): the points never returned by any query (stray points)
   explicit Neighbor_query(const std::vector<Dpoint>& points, Coincident_points report = Coincident_points::ALL,
-                          bool parallel = false)
+                          bool parallel = false, const std::vector<char>* excluded = nullptr)
     : m_points(points)
     , m_report(report)
-    , m_grouped(group_coincident_points())
+    , m_grouped(group_coincident_points(excluded))
     , m_map(CGAL::make_property_map(keyed_points()))
     , m_tree(boost::counting_iterator<std::size_t>(0),
              boost::counting_iterator<std::size_t>(keyed_points().size()),
@@ -244,8 +248,17 @@ public:
     m_tree.build();
   }
 
-  /// the distinct positions among the points (the points themselves when none coincide)
+  /// the distinct positions among the points (the points themselves when none coincide), without
+  /// the excluded ones
   const std::vector<Dpoint>& distinct_points() const { return keyed_points(); }
+
+  /// the index in distinct_points() of point `i`'s position (`i` not excluded)
+  std::size_t position_of(std::size_t i) const
+  {
+    if (!m_grouped) return i;
+    // the groups are in the lexicographic order of their positions
+    return std::size_t(std::lower_bound(m_distinct.begin(), m_distinct.end(), m_points[i]) - m_distinct.begin());
+  }
 
   const std::vector<Dpoint>& points() const { return m_points; }
   std::size_t size() const { return m_points.size(); }

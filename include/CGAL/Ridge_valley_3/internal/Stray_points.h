@@ -1,0 +1,214 @@
+// Copyright (c) 2026 The Ridge_valley_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_RIDGE_VALLEY_3_INTERNAL_STRAY_POINTS_H
+#define CGAL_RIDGE_VALLEY_3_INTERNAL_STRAY_POINTS_H
+
+// Stray points (scanner outliers): points that lie on no surface of the cloud. Every function that
+// reads a cloud leaves them out of all neighbourhoods, so that no fit, plane sample or target
+// rests on them, and reports nothing for them.
+
+#include <CGAL/Ridge_valley_3/internal/Neighbor_query.h>
+
+#include <CGAL/for_each.h>
+#include <CGAL/Iterator_range.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+namespace CGAL {
+namespace Ridge_valley_3 {
+namespace internal {
+
+/*
+  A point is stray when
+    (a) it lies off the layer its stray_neighbors nearest other points span: farther from the
+        height quadric fitted to them (quadric_residuals()) than stray_off_layer times their median
+        spacing and than stray_off_thickness times the layer's thickness (the RMS distance of the
+        neighbours to the quadric: their noise). The thickness term keeps the points of noisy,
+        creased or doubly scanned surfaces, whose own distance to the layer is of the order of its
+        thickness; the spacing term the points of clean surfaces, whose layer has no thickness; or
+    (b) its neighbours form no layer (the smallest extent of their covariance above
+        stray_no_layer of the middle one: points in a volume) and its own spacing exceeds
+        stray_sparse times the cloud's median: outliers scattered through a volume, whose nearest
+        points are other outliers. A sparse part of a surface forms a layer and stays.
+  The spacing of a point is the mean distance to its 6 nearest other positions, as for rho.
+  Measured on the quality benchmark's rounded box (20 000 area-uniform points, rho_even =
+  sqrt(area / N)) with 1 % / 5 % of uniform outliers in its bounding box: all outliers found beyond
+  4 rho_even, 100 % / 87-96 % of those 1-4 rho_even from the surface, half of those nearer (which
+  act as noise); no point of the surface. On the test and benchmark surfaces without outliers
+  (grids, random samples, scan lines, fandisk blurred, clean and with 0.2 rho of noise) it finds none.
+*/
+constexpr std::size_t stray_neighbors = 24;  // 16 took a few noisy points (a 6-coefficient quadric fits 16 too closely)
+constexpr double stray_off_layer = 0.5;
+// scan lines (Point_cloud::surround_radius > 0): the 6 nearest points lie along the point's own line,
+// their spacing a fraction of the gap between lines and of the noise of a scan (0.2 rho_even of noise
+// is 0.5 rho on the scan-line box at 2.5 rho_even between lines, where 1 rho took noisy points)
+constexpr double stray_off_layer_anisotropic = 1.5;
+constexpr double stray_off_thickness = 8.;
+constexpr double stray_no_layer = 0.25;
+constexpr double stray_min_spread = 0.05;  // (a) needs neighbours that span a surface: not along one scan line
+constexpr double stray_sparse = 4.;
+
+/// the mean distance from each distinct position of `query` to its 6 nearest others (0 for a lone point)
+template <typename ConcurrencyTag>
+std::vector<double> spacing_of_each(const Neighbor_query& query)
+{
+  const std::vector<Dpoint>& pts = query.distinct_points();
+  std::vector<double> spacing(pts.size(), 0.);
+  const std::size_t k = (std::min<std::size_t>)(6, pts.size() - 1);
+  if (k == 0) return spacing;
+  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, pts.size()), [&](std::size_t i) -> bool {
+    thread_local std::vector<std::size_t> nn;
+    query.k_nearest(pts[i], k + 1, nn);
+    double sum = 0.;
+    for (std::size_t j : nn) sum += std::sqrt(CGAL::squared_distance(pts[i], query.point(j)));
+    spacing[i] = sum / double(k);
+    return true;
+  });
+  return spacing;
+}
+
+/*
+  The layer of (a): a height quadric over the plane of the neighbours `nn` of `p` (their mean and
+  principal axes `axes`, the normal first), fitted to them by least squares. `off`: the distance
+  of `p` from it along the normal; `thickness`: the RMS distance of the neighbours. A quadric, not
+  the plane: on curved parts (fillets a few rho wide) the plane's residuals are the curvature's, and
+  they hid outliers 3 rho away. Returns false when the fit is singular.
+*/
+inline bool quadric_residuals(const Neighbor_query& query, const std::vector<std::size_t>& nn, const Dpoint& p,
+                              const Eigen::Vector3d& mean, const Eigen::Matrix3d& axes, double& off, double& thickness)
+{
+  thread_local Eigen::MatrixXd a;
+  thread_local Eigen::VectorXd w;
+  a.resize(Eigen::Index(nn.size()), 6);
+  w.resize(Eigen::Index(nn.size()));
+  auto local_frame = [&](const Dpoint& q) { return Eigen::Vector3d(axes.transpose() * (Eigen::Vector3d(q.x(), q.y(), q.z()) - mean)); };
+  auto monomials = [](const Eigen::Vector3d& l) {
+    Eigen::Matrix<double, 1, 6> m;
+    m << l(1) * l(1), l(1) * l(2), l(2) * l(2), l(1), l(2), 1.;
+    return m;
+  };
+  double scale = 0.;  // the coordinates in units of the neighbourhood's extent: a well-conditioned system
+  for (std::size_t j : nn) scale = (std::max)(scale, local_frame(query.point(j)).norm());
+  if (!(scale > 0.)) return false;
+  Eigen::Index rows = 0;
+  for (std::size_t j : nn) {
+    const Dpoint& q = query.point(j);
+    if (q == p) continue;
+    const Eigen::Vector3d l = local_frame(q) / scale;
+    a.row(rows) = monomials(l);
+    w(rows++) = l(0);
+  }
+  if (rows < 9) return false;
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a.topRows(rows));
+  if (qr.rank() < 6) return false;
+  const Eigen::VectorXd c = qr.solve(w.head(rows));
+  thickness = scale * std::sqrt((a.topRows(rows) * c - w.head(rows)).squaredNorm() / double(rows));
+  const Eigen::Vector3d l = local_frame(p) / scale;
+  off = scale * std::abs(l(0) - monomials(l).dot(c));
+  return std::isfinite(off) && std::isfinite(thickness);
+}
+
+/*
+  One pass of the rule above over the positions that `query` serves: flags (one per distinct
+  position of `query`) and the median spacing used by (b) (`median` <= 0: measured here).
+*/
+template <typename ConcurrencyTag>
+std::vector<char> stray_pass(const Neighbor_query& query, double off_layer_factor, double& median)
+{
+  const std::vector<Dpoint>& distinct = query.distinct_points();
+  const std::vector<double> spacing = spacing_of_each<ConcurrencyTag>(query);
+  if (!(median > 0.)) {
+    std::vector<double> sorted(spacing);
+    std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
+    median = sorted[sorted.size() / 2];
+  }
+  std::vector<char> flag(distinct.size(), 0);
+  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, distinct.size()), [&](std::size_t g) -> bool {
+    thread_local std::vector<std::size_t> nn;
+    thread_local std::vector<double> local_spacing;
+    const Dpoint& p = distinct[g];
+    query.k_nearest(p, stray_neighbors + 1, nn);
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    local_spacing.clear();
+    for (std::size_t j : nn) {
+      const Dpoint& q = query.point(j);
+      if (q == p) continue;
+      mean += Eigen::Vector3d(q.x(), q.y(), q.z());
+      local_spacing.push_back(spacing[query.position_of(j)]);
+    }
+    if (local_spacing.size() < 3) return true;
+    mean /= double(local_spacing.size());
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (std::size_t j : nn) {
+      const Dpoint& q = query.point(j);
+      if (q == p) continue;
+      const Eigen::Vector3d d = Eigen::Vector3d(q.x(), q.y(), q.z()) - mean;
+      cov += d * d.transpose();
+    }
+    cov /= double(local_spacing.size());
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    if (eig.info() != Eigen::Success) return true;
+    const Eigen::Vector3d ev = eig.eigenvalues().cwiseMax(0.);
+    std::nth_element(local_spacing.begin(), local_spacing.begin() + std::ptrdiff_t(local_spacing.size() / 2),
+                     local_spacing.end());
+    const double local = local_spacing[local_spacing.size() / 2];
+    bool off_layer = false;
+    if (ev(1) > stray_min_spread * ev(2)) {
+      double off = 0., thickness = 0.;
+      if (quadric_residuals(query, nn, p, mean, eig.eigenvectors(), off, thickness))
+        off_layer = off > off_layer_factor * local && off > stray_off_thickness * thickness;
+    }
+    const bool in_volume = ev(0) > stray_no_layer * ev(1) && spacing[g] > stray_sparse * median;
+    flag[g] = off_layer || in_volume;
+    return true;
+  });
+  return flag;
+}
+
+/*
+  Flags the stray points of `points` (see above) with 1 in the returned vector; empty when there are
+  none, or when more than half of the points would be. `query` serves `points` with
+  Coincident_points::ONCE (copies of one position share the verdict); `anisotropic`: a scan-line
+  cloud. Outliers close to one another
+  hide each other (their neighbourhoods are thicker layers): the rule is applied again to the points
+  left, without the stray ones, up to stray_passes times (5 % of uniform outliers in the rounded
+  box's bounding box: 74 % of those 1-4 rho_even from the surface found in one pass, 89 % in three).
+*/
+constexpr int stray_passes = 3;
+
+template <typename ConcurrencyTag>
+std::vector<char> find_stray_points(const std::vector<Dpoint>& points, const Neighbor_query& query, bool anisotropic)
+{
+  const double off_layer_factor = anisotropic ? stray_off_layer_anisotropic : stray_off_layer;
+  if (query.distinct_points().size() <= stray_neighbors) return std::vector<char>();
+  std::vector<char> stray(points.size(), 0);
+  std::size_t count = 0;
+  double median = 0.;
+  std::unique_ptr<Neighbor_query> without;  // the query without the stray points found so far
+  for (int pass = 0; pass < stray_passes; ++pass) {
+    const Neighbor_query& q = pass == 0 ? query : *without;
+    const std::vector<char> flag = stray_pass<ConcurrencyTag>(q, off_layer_factor, median);
+    std::size_t found = 0;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (!stray[i] && flag[q.position_of(i)]) { stray[i] = 1; ++found; }
+    count += found;
+    if (found == 0 || 2 * count > points.size()) break;
+    without.reset(new Neighbor_query(points, Coincident_points::ONCE, is_parallel<ConcurrencyTag>(), &stray));
+  }
+  // outliers are a minority: a cloud that is mostly "stray" is no scanned surface, all of it is data
+  if (count == 0 || 2 * count > points.size()) stray.clear();
+  return stray;
+}
+
+} // namespace internal
+} // namespace Ridge_valley_3
+} // namespace CGAL
+
+#endif // CGAL_RIDGE_VALLEY_3_INTERNAL_STRAY_POINTS_H
