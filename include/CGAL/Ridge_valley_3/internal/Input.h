@@ -113,7 +113,7 @@ void prepare_input(const PointRange& points, const NamedParameters& np, const ch
   build_search_structure<ConcurrencyTag>(in.cloud, user_spacing);
   measure_anisotropy<ConcurrencyTag>(in.cloud);
   const std::vector<char> stray =
-    find_stray_points<ConcurrencyTag>(in.cloud.points, *in.cloud.query, in.cloud.surround_radius > 0.);
+    find_stray_points<ConcurrencyTag>(in.cloud.points, *in.cloud.query, in.cloud.surround_radius > 0., in.cloud.spacing);
   if (!stray.empty()) {
     leave_out_stray_points(stray, in);
     build_search_structure<ConcurrencyTag>(in.cloud, user_spacing);

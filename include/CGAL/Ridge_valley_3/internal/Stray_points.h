@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstddef>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -28,8 +29,9 @@ namespace internal {
 /*
   A point is stray when
     (a) it lies off the layer its stray_neighbors nearest other points span: farther from the
-        height quadric fitted to them (quadric_residuals()) than stray_off_layer times their median
-        spacing and than stray_off_thickness times the layer's thickness (the RMS distance of the
+        height quadric fitted to them (quadric_residuals()) than stray_off_layer times its own
+        spacing (at least its distance to the surface: an outlier farther than about 0.6 of the
+        surface's spacing) and than stray_off_thickness times the layer's thickness (the RMS distance of the
         neighbours to the quadric: their noise). The thickness term keeps the points of noisy,
         creased or doubly scanned surfaces, whose own distance to the layer is of the order of its
         thickness; the spacing term the points of clean surfaces, whose layer has no thickness; or
@@ -44,7 +46,11 @@ namespace internal {
   act as noise); no point of the surface. On the test and benchmark surfaces without outliers
   (grids, random samples, scan lines, fandisk blurred, clean and with 0.2 rho of noise) it finds none.
 */
-constexpr std::size_t stray_neighbors = 24;  // 16 took a few noisy points (a 6-coefficient quadric fits 16 too closely)
+constexpr std::size_t stray_neighbors = 24;
+// the neighbours: those within stray_radius rho (served by the cloud's grid of cells grid_cell rho:
+// five times faster than the 24 nearest from the kd-tree at 10^6 points), at least stray_neighbors
+constexpr double stray_radius = 3.5;  // about 38 points on random samples: the 24 nearest are among them
+constexpr double grid_cell = 3.;  // 16 took a few noisy points (a 6-coefficient quadric fits 16 too closely)
 constexpr double stray_off_layer = 0.5;
 // scan lines (Point_cloud::surround_radius > 0): the 6 nearest points lie along the point's own line,
 // their spacing a fraction of the gap between lines and of the noise of a scan (0.2 rho_even of noise
@@ -55,23 +61,27 @@ constexpr double stray_no_layer = 0.25;
 constexpr double stray_min_spread = 0.05;  // (a) needs neighbours that span a surface: not along one scan line
 constexpr double stray_sparse = 4.;
 
-/// the mean distance from each distinct position of `query` to its 6 nearest others (0 for a lone point)
+/// the median over a systematic sample of the distinct positions of `query` (all of them up to
+/// stray_median_sample) of the mean distance to the 6 nearest others
+constexpr std::size_t stray_median_sample = 8192;
+
 template <typename ConcurrencyTag>
-std::vector<double> spacing_of_each(const Neighbor_query& query)
+double median_spacing(const Neighbor_query& query)
 {
   const std::vector<Dpoint>& pts = query.distinct_points();
-  std::vector<double> spacing(pts.size(), 0.);
-  const std::size_t k = (std::min<std::size_t>)(6, pts.size() - 1);
-  if (k == 0) return spacing;
-  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, pts.size()), [&](std::size_t i) -> bool {
+  const std::size_t m = (std::min)(stray_median_sample, pts.size());
+  std::vector<double> spacing(m, 0.);
+  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, m), [&](std::size_t s) -> bool {
     thread_local std::vector<std::size_t> nn;
-    query.k_nearest(pts[i], k + 1, nn);
+    const Dpoint& p = pts[s * pts.size() / m];
+    query.k_nearest(p, 7, nn);
     double sum = 0.;
-    for (std::size_t j : nn) sum += std::sqrt(CGAL::squared_distance(pts[i], query.point(j)));
-    spacing[i] = sum / double(k);
+    for (std::size_t j : nn) sum += std::sqrt(CGAL::squared_distance(p, query.point(j)));
+    spacing[s] = sum / 6.;
     return true;
   });
-  return spacing;
+  std::nth_element(spacing.begin(), spacing.begin() + std::ptrdiff_t(m / 2), spacing.end());
+  return spacing[m / 2];
 }
 
 /*
@@ -84,67 +94,84 @@ std::vector<double> spacing_of_each(const Neighbor_query& query)
 inline bool quadric_residuals(const Neighbor_query& query, const std::vector<std::size_t>& nn, const Dpoint& p,
                               const Eigen::Vector3d& mean, const Eigen::Matrix3d& axes, double& off, double& thickness)
 {
-  thread_local Eigen::MatrixXd a;
-  thread_local Eigen::VectorXd w;
-  a.resize(Eigen::Index(nn.size()), 6);
-  w.resize(Eigen::Index(nn.size()));
+  typedef Eigen::Matrix<double, 6, 1> Vector6;
   auto local_frame = [&](const Dpoint& q) { return Eigen::Vector3d(axes.transpose() * (Eigen::Vector3d(q.x(), q.y(), q.z()) - mean)); };
   auto monomials = [](const Eigen::Vector3d& l) {
-    Eigen::Matrix<double, 1, 6> m;
+    Vector6 m;
     m << l(1) * l(1), l(1) * l(2), l(2) * l(2), l(1), l(2), 1.;
     return m;
   };
   double scale = 0.;  // the coordinates in units of the neighbourhood's extent: a well-conditioned system
   for (std::size_t j : nn) scale = (std::max)(scale, local_frame(query.point(j)).norm());
   if (!(scale > 0.)) return false;
-  Eigen::Index rows = 0;
+  // normal equations (6 x 6): a few times faster than a QR of the neighbours' rows, and as exact
+  // in these scaled coordinates
+  Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
+  Vector6 rhs = Vector6::Zero();
+  std::size_t rows = 0;
   for (std::size_t j : nn) {
     const Dpoint& q = query.point(j);
     if (q == p) continue;
     const Eigen::Vector3d l = local_frame(q) / scale;
-    a.row(rows) = monomials(l);
-    w(rows++) = l(0);
+    const Vector6 m = monomials(l);
+    normal.selfadjointView<Eigen::Lower>().rankUpdate(m);
+    rhs += l(0) * m;
+    ++rows;
   }
   if (rows < 9) return false;
-  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a.topRows(rows));
-  if (qr.rank() < 6) return false;
-  const Eigen::VectorXd c = qr.solve(w.head(rows));
-  thickness = scale * std::sqrt((a.topRows(rows) * c - w.head(rows)).squaredNorm() / double(rows));
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>, Eigen::Lower> ldlt(normal);
+  const Vector6 d = ldlt.vectorD().cwiseAbs();
+  if (ldlt.info() != Eigen::Success || !(d.minCoeff() > 1e-10 * d.maxCoeff())) return false;
+  const Vector6 c = ldlt.solve(rhs);
+  double sum = 0.;
+  for (std::size_t j : nn) {
+    const Dpoint& q = query.point(j);
+    if (q == p) continue;
+    const Eigen::Vector3d l = local_frame(q) / scale;
+    const double e = l(0) - monomials(l).dot(c);
+    sum += e * e;
+  }
+  thickness = scale * std::sqrt(sum / double(rows));
   const Eigen::Vector3d l = local_frame(p) / scale;
   off = scale * std::abs(l(0) - monomials(l).dot(c));
   return std::isfinite(off) && std::isfinite(thickness);
 }
 
 /*
-  One pass of the rule above over the positions that `query` serves: flags (one per distinct
-  position of `query`) and the median spacing used by (b) (`median` <= 0: measured here).
+  One pass of the rule above over the positions that `query` serves: flags, one per distinct
+  position of `query`; `median`: the cloud's median spacing, for (b).
 */
 template <typename ConcurrencyTag>
-std::vector<char> stray_pass(const Neighbor_query& query, double off_layer_factor, double& median)
+std::vector<char> stray_pass(const Neighbor_query& query, double off_layer_factor, double median, double radius)
 {
   const std::vector<Dpoint>& distinct = query.distinct_points();
-  const std::vector<double> spacing = spacing_of_each<ConcurrencyTag>(query);
-  if (!(median > 0.)) {
-    std::vector<double> sorted(spacing);
-    std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
-    median = sorted[sorted.size() / 2];
-  }
   std::vector<char> flag(distinct.size(), 0);
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, distinct.size()), [&](std::size_t g) -> bool {
     thread_local std::vector<std::size_t> nn;
-    thread_local std::vector<double> local_spacing;
+    thread_local std::vector<std::pair<double, std::size_t> > near;
     const Dpoint& p = distinct[g];
-    query.k_nearest(p, stray_neighbors + 1, nn);
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    local_spacing.clear();
-    for (std::size_t j : nn) {
-      const Dpoint& q = query.point(j);
-      if (q == p) continue;
-      mean += Eigen::Vector3d(q.x(), q.y(), q.z());
-      local_spacing.push_back(spacing[query.position_of(j)]);
+    // the stray_neighbors nearest, taken from the points within `radius` (the grid's fast query)
+    query.neighborhood(p, radius, stray_neighbors + 1, nn);
+    near.clear();
+    for (std::size_t j : nn)
+      if (query.point(j) != p) near.emplace_back(CGAL::squared_distance(p, query.point(j)), j);
+    if (near.size() > stray_neighbors) {
+      std::nth_element(near.begin(), near.begin() + std::ptrdiff_t(stray_neighbors - 1), near.end());
+      near.resize(stray_neighbors);
     }
-    if (local_spacing.size() < 3) return true;
-    mean /= double(local_spacing.size());
+    const std::size_t count = near.size();
+    if (count < 6) return true;
+    std::nth_element(near.begin(), near.begin() + 5, near.end());
+    double spacing = 0.;  // the point's own: the mean distance to its 6 nearest
+    for (std::size_t k = 0; k < 6; ++k) spacing += std::sqrt(near[k].first) / 6.;
+    nn.clear();
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& d : near) {
+      nn.push_back(d.second);
+      const Dpoint& q = query.point(d.second);
+      mean += Eigen::Vector3d(q.x(), q.y(), q.z());
+    }
+    mean /= double(count);
     Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
     for (std::size_t j : nn) {
       const Dpoint& q = query.point(j);
@@ -152,20 +179,21 @@ std::vector<char> stray_pass(const Neighbor_query& query, double off_layer_facto
       const Eigen::Vector3d d = Eigen::Vector3d(q.x(), q.y(), q.z()) - mean;
       cov += d * d.transpose();
     }
-    cov /= double(local_spacing.size());
+    cov /= double(count);
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
     if (eig.info() != Eigen::Success) return true;
     const Eigen::Vector3d ev = eig.eigenvalues().cwiseMax(0.);
-    std::nth_element(local_spacing.begin(), local_spacing.begin() + std::ptrdiff_t(local_spacing.size() / 2),
-                     local_spacing.end());
-    const double local = local_spacing[local_spacing.size() / 2];
     bool off_layer = false;
-    if (ev(1) > stray_min_spread * ev(2)) {
+    // the quadric only where the plane leaves room for it: at most half of the threshold off the
+    // plane, a point is no farther off the quadric unless the curvature of its neighbourhood exactly
+    // hides its offset (most points of a surface end here, the pass twice as fast)
+    const double off_plane = std::abs(eig.eigenvectors().col(0).dot(Eigen::Vector3d(p.x(), p.y(), p.z()) - mean));
+    if (ev(1) > stray_min_spread * ev(2) && off_plane > 0.5 * off_layer_factor * spacing) {
       double off = 0., thickness = 0.;
       if (quadric_residuals(query, nn, p, mean, eig.eigenvectors(), off, thickness))
-        off_layer = off > off_layer_factor * local && off > stray_off_thickness * thickness;
+        off_layer = off > off_layer_factor * spacing && off > stray_off_thickness * thickness;
     }
-    const bool in_volume = ev(0) > stray_no_layer * ev(1) && spacing[g] > stray_sparse * median;
+    const bool in_volume = ev(0) > stray_no_layer * ev(1) && spacing > stray_sparse * median;
     flag[g] = off_layer || in_volume;
     return true;
   });
@@ -175,8 +203,8 @@ std::vector<char> stray_pass(const Neighbor_query& query, double off_layer_facto
 /*
   Flags the stray points of `points` (see above) with 1 in the returned vector; empty when there are
   none, or when more than half of the points would be. `query` serves `points` with
-  Coincident_points::ONCE (copies of one position share the verdict); `anisotropic`: a scan-line
-  cloud. Outliers close to one another
+  Coincident_points::ONCE (copies of one position share the verdict), with a grid of cells
+  grid_cell * `spacing` (rho); `anisotropic`: a scan-line cloud. Outliers close to one another
   hide each other (their neighbourhoods are thicker layers): the rule is applied again to the points
   left, without the stray ones, up to stray_passes times (5 % of uniform outliers in the rounded
   box's bounding box: 74 % of those 1-4 rho_even from the surface found in one pass, 89 % in three).
@@ -184,23 +212,26 @@ std::vector<char> stray_pass(const Neighbor_query& query, double off_layer_facto
 constexpr int stray_passes = 3;
 
 template <typename ConcurrencyTag>
-std::vector<char> find_stray_points(const std::vector<Dpoint>& points, const Neighbor_query& query, bool anisotropic)
+std::vector<char> find_stray_points(const std::vector<Dpoint>& points, const Neighbor_query& query, bool anisotropic,
+                                    double spacing)
 {
+  const double radius = stray_radius * spacing;
   const double off_layer_factor = anisotropic ? stray_off_layer_anisotropic : stray_off_layer;
   if (query.distinct_points().size() <= stray_neighbors) return std::vector<char>();
   std::vector<char> stray(points.size(), 0);
   std::size_t count = 0;
-  double median = 0.;
+  const double median = median_spacing<ConcurrencyTag>(query);
   std::unique_ptr<Neighbor_query> without;  // the query without the stray points found so far
   for (int pass = 0; pass < stray_passes; ++pass) {
     const Neighbor_query& q = pass == 0 ? query : *without;
-    const std::vector<char> flag = stray_pass<ConcurrencyTag>(q, off_layer_factor, median);
+    const std::vector<char> flag = stray_pass<ConcurrencyTag>(q, off_layer_factor, median, radius);
     std::size_t found = 0;
     for (std::size_t i = 0; i < points.size(); ++i)
       if (!stray[i] && flag[q.position_of(i)]) { stray[i] = 1; ++found; }
     count += found;
     if (found == 0 || 2 * count > points.size()) break;
     without.reset(new Neighbor_query(points, Coincident_points::ONCE, is_parallel<ConcurrencyTag>(), &stray));
+    without->build_grid(grid_cell * spacing);
   }
   // outliers are a minority: a cloud that is mostly "stray" is no scanned surface, all of it is data
   if (count == 0 || 2 * count > points.size()) stray.clear();
