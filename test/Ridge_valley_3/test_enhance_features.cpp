@@ -27,6 +27,8 @@
 #include <CGAL/enhance_features.h>
 #include <CGAL/Ridge_valley_3/augment_point_set.h>
 #include <CGAL/Point_set_3.h>
+#include <CGAL/Ridge_valley_3/augment_point_set.h>
+#include <CGAL/Point_set_3.h>
 #include <CGAL/jet_estimate_normals.h>
 #include <CGAL/mst_orient_normals.h>
 #include <CGAL/Eigen_solver_traits.h>
@@ -1195,6 +1197,75 @@ bool test_adaptive()
 // 0.01 rho of the run without it (the input's is 0.42 rho; the runs may differ a little: the box's
 // bounding-box centre, the origin of the working copies, moves with the stray point and with it the
 // grid of the coarser scales. Measured: identical).
+/*
+  Empty and degenerate results through every library entry (issue 16 item 4; the manual's table of
+  bad input): on a plane the detection writes no feature point; the line extraction makes no line from
+  no feature point, from one or from two; the enhancement with no line, or with a line far from the
+  cloud, returns NOTHING_TO_ENHANCE (CAD mode: the default CONFORMAL mode asks for an amplitude
+  first) and leaves the cloud bit for bit as it was; augment_point_set()
+  adds nothing for no feature point and no line.
+*/
+bool test_empty_results()
+{
+  std::vector<PN> plane;
+  for (int i = 0; i < 30; ++i)
+    for (int j = 0; j < 30; ++j) plane.push_back(PN(Point(0.01 * i, 0.01 * j, 0.), Vector(0., 0., 1.)));
+  std::vector<RV::Feature_point<Sc> > features;
+  CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(plane, std::back_inserter(features),
+                                                          RV_np::point_map(Pmap()).normal_map(Nmap()));
+  CHECK(features.empty());
+  RV::Feature_point<Sc> f;
+  f.position = Point(0.1, 0.1, 0.);
+  f.normal = Vector(0., 0., 1.);
+  f.tangent = Vector(1., 0., 0.);
+  std::size_t made[3];
+  for (std::size_t n = 0; n < 3; ++n) {
+    std::vector<RV::Feature_point<Sc> > few;
+    for (std::size_t k = 0; k < n; ++k) {
+      few.push_back(f);
+      few.back().position = Point(0.1 + 0.01 * double(k), 0.1, 0.);
+      few.back().source_index = k;
+    }
+    std::vector<RV::Feature_line<Sc> > lines;
+    CGAL::extract_ridge_valley_lines(few, std::back_inserter(lines));
+    made[n] = lines.size();
+    CHECK(lines.empty());
+  }
+  RV::Feature_line<Sc> far_line;
+  for (int k = 0; k < 2; ++k) {
+    RV::Feature_line_node<Sc> nd;
+    nd.position = Point(0.1 * k, 0., 100.);
+    nd.tangent = Vector(1., 0., 0.);
+    nd.normal = Vector(0., 0., 1.);
+    nd.arc_length = 0.1 * k;
+    far_line.nodes.push_back(nd);
+  }
+  const std::vector<RV::Feature_line<Sc> > no_line, far(1, far_line);
+  RV::Enhancement_status status[2];
+  bool unchanged = true;
+  for (int k = 0; k < 2; ++k) {
+    std::vector<PN> pts = plane;
+    status[k] = CGAL::enhance_features<CGAL::Sequential_tag>(pts, k == 0 ? no_line : far,
+                                                             RV_np::point_map(Pmap()).normal_map(Nmap()).enhancement_mode(RV::Enhancement_mode::CAD)).status;
+    unchanged = unchanged && pts == plane;
+    CHECK(status[k] == RV::Enhancement_status::NOTHING_TO_ENHANCE);
+  }
+  CHECK(unchanged);
+  CGAL::Point_set_3<Point> ps;
+  ps.add_normal_map();
+  for (const PN& p : plane) ps.insert(p.first, p.second);
+  const std::size_t added_points = CGAL::Ridge_valley_3::augment_point_set(ps, std::vector<RV::Feature_point<Sc> >());
+  const std::size_t added_lines = CGAL::Ridge_valley_3::augment_point_set(ps, no_line);
+  CHECK(added_points == 0 && added_lines == 0 && ps.size() == plane.size());
+  std::cout << "  plane: " << features.size() << " feature points; lines from 0 / 1 / 2 feature points: " << made[0]
+            << " / " << made[1] << " / " << made[2] << "; enhancement with no line / a far line: "
+            << (status[0] == RV::Enhancement_status::NOTHING_TO_ENHANCE ? "NOTHING_TO_ENHANCE" : "OTHER") << " / "
+            << (status[1] == RV::Enhancement_status::NOTHING_TO_ENHANCE ? "NOTHING_TO_ENHANCE" : "OTHER")
+            << ", cloud " << (unchanged ? "unchanged" : "CHANGED") << "; augment_point_set() adds " << added_points
+            << " / " << added_lines << " points" << std::endl;
+  return true;
+}
+
 bool test_far_stray_point()
 {
   const double A[3] = {0.6, 0.45, 0.35}, s = 0.03;
@@ -1270,6 +1341,7 @@ int main(int argc, char** argv)
   if (want("kernels, solver, callback, bad input")) ok = test::report("kernels, solver, callback, bad input", test_api()) && ok;
   if (want("offset and scale")) ok = test::report("offset and scale", test_offset_and_scale()) && ok;
   if (want("far stray point")) ok = test::report("far stray point", test_far_stray_point()) && ok;
+  if (want("empty results")) ok = test::report("empty results", test_empty_results()) && ok;
   if (want("rotation optimisation")) {
     // the fold measure of the noise-free line is the reference: noise adds folds, the rotation
     // optimisation must remove at least three quarters of that excess
