@@ -676,6 +676,61 @@ bool test_uniform_outliers()
   return true;
 }
 
+/*
+  Holes (issue 16 item 2): the sine surface with 8 holes of radius 5 rho, two on each line and four
+  between them. Asserted: no feature point within 2 rho of a hole's rim unless within rho of a true
+  line (a rim is no feature); the lines' coverage outside 3 rho of the holes within 0.02 of the
+  cloud without holes, and the precision too. Given and estimated normals.
+*/
+bool test_holes()
+{
+  const std::vector<Sample> full = sine_surface(0.04, 0.1, 1);
+  const double rho = spacing_of(full);
+  const std::vector<True_line> lines = sine_surface_lines();
+  const double radius = 5. * rho;
+  const double centres[8][2] = {{PI / 2., 1.}, {PI / 2., 4.}, {3. * PI / 2., 2.}, {3. * PI / 2., 5.},
+                                {0.5, 3.}, {PI, 1.5}, {PI, 4.5}, {5.7, 3.}};
+  auto to_hole = [&](const double* p) {  // horizontal distance to the nearest hole's rim (< 0: inside)
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& c : centres) d = (std::min)(d, std::hypot(p[0] - c[0], p[1] - c[1]) - radius);
+    return d;
+  };
+  std::vector<Sample> holed;
+  for (const Sample& smp : full)
+    if (to_hole(smp.p) > 0.) holed.push_back(smp);
+  // the coverage of both lines, their samples within 3 rho of a hole (and the 3 rho ends) left out
+  auto covered = [&](const std::vector<Fp>& f) {
+    int hit = 0, total = 0;
+    for (const True_line& line : lines)
+      for (double t = 3. * rho; t <= line.len - 3. * rho; t += rho / 4.) {
+        double q[3];
+        line.point(t, q);
+        if (to_hole(q) < 3. * rho) continue;
+        ++total;
+        for (const Fp& x : f)
+          if (x.type == line.type && std::hypot(std::hypot(x.p[0] - q[0], x.p[1] - q[1]), x.p[2] - q[2]) <= rho) { ++hit; break; }
+      }
+    return total > 0 ? double(hit) / double(total) : 0.;
+  };
+  for (bool with_normals : {true, false}) {
+    const std::vector<Fp> f0 = run<Sc>(full, with_normals).features, f1 = run<Sc>(holed, with_normals).features;
+    std::size_t at_rim = 0;
+    for (const Fp& x : f1) {
+      const double to_line = (std::min)(lines[0].distance(x.p), lines[1].distance(x.p));
+      at_rim += to_hole(x.p) < 2. * rho && to_line > rho;
+    }
+    const double c0 = covered(f0), c1 = covered(f1), p0 = precision(f0, lines, rho), p1 = precision(f1, lines, rho);
+    std::cout << "  8 holes of 5 rho (" << full.size() - holed.size() << " points removed), "
+              << (with_normals ? "normals given" : "normals estimated") << ": feature points along the rims " << at_rim
+              << ", coverage outside 3 rho of the holes " << c1 << " (without holes " << c0 << "), precision " << p1
+              << " (" << p0 << ")" << std::endl;
+    CHECK(at_rim == 0);
+    CHECK(std::abs(c1 - c0) <= 0.02);
+    CHECK(std::abs(p1 - p0) <= 0.02);
+  }
+  return true;
+}
+
 // ------------------------------------------------------------------------------------------------
 // (3) Constant curvature: no feature point
 
@@ -1310,6 +1365,7 @@ int main()
   ok = test_noisy_close_ridges() && ok;
   ok = test_far_outliers() && ok;
   ok = test_uniform_outliers() && ok;
+  ok = test_holes() && ok;
   ok = test_constant_curvature() && ok;
   ok = test_random_sphere() && ok;
   ok = test_noise() && ok;
