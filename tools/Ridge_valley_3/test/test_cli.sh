@@ -206,5 +206,39 @@ printf 'OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n' > "$work/quad.off"
 expect 3 'triangle' sample "$work/quad.off" -o "$work/sample" --quiet
 expect 2 'expected 100 to 1e8' sample "$work/cube.off" --points 5
 
+# --- a 10^5-point scan with every defect at once (issue 16): the blurred cube with 2 % uniform
+# outliers in its bounding box (random normals), 2000 exact copies of one point and 500 of a scanner's
+# (0,0,0), three in four of the points with x < 0.5 dropped (a density step) and one point 10^6 away.
+# `all` must exit 0, write its outputs, find lines and stay below 1 GiB of resident memory (10 kB per
+# point: a leak or a quadratic structure would reach it, the working set of a run does not).
+expect 0 '' sample "$work/cube.off" -o "$work/sweep" --points 100000 --blur 2 --ascii --quiet
+python3 - "$work/sweep/cube_blurred.ply" "$work/sweep/mixed.ply" <<'EOF'
+import random, sys
+random.seed(7)
+lines = open(sys.argv[1]).read().split("\n")
+end = lines.index("end_header")
+pts = [list(map(float, l.split()[:6])) for l in lines[end + 1:] if l.strip()]
+pts = [p for p in pts if p[0] >= 0.5 or random.random() < 0.25]
+n = len(pts)
+for _ in range(n // 50):
+    pts.append([random.uniform(0, 1) for _ in range(3)] + [random.gauss(0, 1) for _ in range(3)])
+pts += [pts[0][:] for _ in range(2000)] + [[0, 0, 0, 0, 0, 1] for _ in range(500)] + [[1e6, 0, 0, 0, 0, 1]]
+with open(sys.argv[2], "w") as f:
+    f.write("ply\nformat ascii 1.0\nelement vertex %d\nproperty double x\nproperty double y\nproperty double z\n"
+            "property double nx\nproperty double ny\nproperty double nz\nend_header\n" % len(pts))
+    for p in pts: f.write(" ".join("%.9g" % c for c in p) + "\n")
+EOF
+python3 - "$tool" "$work/sweep/mixed.ply" "$work/sweep/out" <<'EOF' || failures=$((failures + 1))
+import json, os, resource, subprocess, sys
+rc = subprocess.call([sys.argv[1], "all", sys.argv[2], "-o", sys.argv[3], "--quiet"])
+peak_mib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.
+s = json.load(open(os.path.join(sys.argv[3], "mixed_summary.json")))
+found = s["lines"]["ridge_lines"] + s["lines"]["valley_lines"]
+ok = rc == 0 and found > 0 and peak_mib < 1024 and os.path.exists(os.path.join(sys.argv[3], "mixed_enhanced.ply"))
+print("  defect sweep: exit %d, %d lines, peak %.0f MiB" % (rc, found, peak_mib))
+if not ok: print("FAIL: defect sweep")
+sys.exit(0 if ok else 1)
+EOF
+
 if [ "$failures" -ne 0 ]; then echo "$failures failure(s)"; exit 1; fi
 echo "all command-line checks passed"
