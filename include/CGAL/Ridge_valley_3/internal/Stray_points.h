@@ -41,16 +41,16 @@ namespace internal {
         points are other outliers. A sparse part of a surface forms a layer and stays.
   The spacing of a point is the mean distance to its 6 nearest other positions, as for rho.
   Measured on the quality benchmark's rounded box (20 000 area-uniform points, rho_even =
-  sqrt(area / N)) with 1 % / 5 % of uniform outliers in its bounding box: all outliers found beyond
-  4 rho_even, 100 % / 87-96 % of those 1-4 rho_even from the surface, half of those nearer (which
-  act as noise); no point of the surface. On the test and benchmark surfaces without outliers
+  sqrt(area / N)) with 1 % / 5 % of uniform outliers in its bounding box: 99.5 % of the outliers found
+  beyond 4 rho_even, 100 % / 85-92 % of those 1-4 rho_even from the surface, 30-42 % of those nearer
+  (which act as noise); no point of the surface. On the test and benchmark surfaces without outliers
   (grids, random samples, scan lines, fandisk blurred, clean and with 0.2 rho of noise) it finds none.
 */
-constexpr std::size_t stray_neighbors = 24;
+constexpr std::size_t stray_neighbors = 24;  // 16 took a few noisy points (a 6-coefficient quadric fits 16 too closely)
 // the neighbours: those within stray_radius rho (served by the cloud's grid of cells grid_cell rho:
 // five times faster than the 24 nearest from the kd-tree at 10^6 points), at least stray_neighbors
 constexpr double stray_radius = 3.5;  // about 38 points on random samples: the 24 nearest are among them
-constexpr double grid_cell = 3.;  // 16 took a few noisy points (a 6-coefficient quadric fits 16 too closely)
+constexpr double grid_cell = 3.;  // the cell of the cloud's grid (build_search_structure()), in rho
 constexpr double stray_off_layer = 0.5;
 // scan lines (Point_cloud::surround_radius > 0): the 6 nearest points lie along the point's own line,
 // their spacing a fraction of the gap between lines and of the noise of a scan (0.2 rho_even of noise
