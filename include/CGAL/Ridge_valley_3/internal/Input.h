@@ -55,7 +55,24 @@ struct Prepared_input
   std::size_t cloud_of(std::size_t i) const { return cloud_index.empty() ? i : cloud_index[i]; }
 };
 
-/// leaves the points flagged in `stray` out of `in.cloud` (its points and normals, if any)
+/// the stray points of a cloud whose search structure, spacing and anisotropy are known (find_stray_points())
+template <typename ConcurrencyTag>
+std::vector<char> stray_points_of(const Point_cloud& cloud)
+{
+  return find_stray_points<ConcurrencyTag>(cloud.points, *cloud.query, cloud.surround_radius > 0., cloud.spacing);
+}
+
+/// `values[index[0]], values[index[1]], ...` in place of `values`
+template <typename T>
+void keep_only(const std::vector<std::size_t>& index, std::vector<T>& values)
+{
+  std::vector<T> kept;
+  kept.reserve(index.size());
+  for (std::size_t i : index) kept.push_back(values[i]);
+  values.swap(kept);
+}
+
+/// leaves the points flagged in `stray` out of `in.cloud`'s points
 inline void leave_out_stray_points(const std::vector<char>& stray, Prepared_input& in)
 {
   in.input_index.clear();
@@ -65,10 +82,7 @@ inline void leave_out_stray_points(const std::vector<char>& stray, Prepared_inpu
       in.cloud_index[i] = in.input_index.size();
       in.input_index.push_back(i);
     }
-  std::vector<Dpoint> kept;
-  kept.reserve(in.input_index.size());
-  for (std::size_t i : in.input_index) kept.push_back(in.cloud.points[i]);
-  in.cloud.points.swap(kept);
+  keep_only(in.input_index, in.cloud.points);
 }
 
 /*
@@ -112,8 +126,7 @@ void prepare_input(const PointRange& points, const NamedParameters& np, const ch
   copy_points(points, point_map, in.cloud, caller);
   build_search_structure<ConcurrencyTag>(in.cloud, user_spacing);
   measure_anisotropy<ConcurrencyTag>(in.cloud);
-  const std::vector<char> stray =
-    find_stray_points<ConcurrencyTag>(in.cloud.points, *in.cloud.query, in.cloud.surround_radius > 0., in.cloud.spacing);
+  const std::vector<char> stray = stray_points_of<ConcurrencyTag>(in.cloud);
   if (!stray.empty()) {
     leave_out_stray_points(stray, in);
     build_search_structure<ConcurrencyTag>(in.cloud, user_spacing);
@@ -132,12 +145,7 @@ void prepare_input(const PointRange& points, const NamedParameters& np, const ch
     has_normals = map_is_valid(normal_map);
     if (has_normals) {
       copy_normals(points, normal_map, in.cloud, caller);
-      if (!in.input_index.empty()) {
-        std::vector<Dvector> kept;
-        kept.reserve(in.input_index.size());
-        for (std::size_t i : in.input_index) kept.push_back(in.cloud.normals[i]);
-        in.cloud.normals.swap(kept);
-      }
+      if (!in.input_index.empty()) keep_only(in.input_index, in.cloud.normals);
     }
   }
   if (!has_normals)
