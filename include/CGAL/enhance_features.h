@@ -413,7 +413,7 @@ enhance_features(PointRange& points, const FeatureLineRange& lines,
   // stray points (internal/Stray_points.h): in no neighbourhood, never moved
   RVI::build_search_structure<ConcurrencyTag>(cloud, user_spacing);
   RVI::measure_anisotropy<ConcurrencyTag>(cloud);
-  std::vector<char> stray = RVI::stray_points_of<ConcurrencyTag>(cloud);
+  std::vector<char> stray = RVI::find_stray_points<ConcurrencyTag>(cloud);
   cloud.query.reset();
   if (!stray.empty()) stray.resize(items.pts.size(), 0);  // the nodes' own items are no stray points
   const RVI::Neighbor_query query(items.pts, RVI::Coincident_points::ONCE, false, &stray);  // the cloud's repeated points count once

@@ -55,13 +55,6 @@ struct Prepared_input
   std::size_t cloud_of(std::size_t i) const { return cloud_index.empty() ? i : cloud_index[i]; }
 };
 
-/// the stray points of a cloud whose search structure, spacing and anisotropy are known (find_stray_points())
-template <typename ConcurrencyTag>
-std::vector<char> stray_points_of(const Point_cloud& cloud)
-{
-  return find_stray_points<ConcurrencyTag>(cloud.points, *cloud.query, cloud.surround_radius > 0., cloud.spacing);
-}
-
 /// `values[index[0]], values[index[1]], ...` in place of `values`
 template <typename T>
 void keep_only(const std::vector<std::size_t>& index, std::vector<T>& values)
@@ -126,7 +119,7 @@ void prepare_input(const PointRange& points, const NamedParameters& np, const ch
   copy_points(points, point_map, in.cloud, caller);
   build_search_structure<ConcurrencyTag>(in.cloud, user_spacing);
   measure_anisotropy<ConcurrencyTag>(in.cloud);
-  const std::vector<char> stray = stray_points_of<ConcurrencyTag>(in.cloud);
+  const std::vector<char> stray = find_stray_points<ConcurrencyTag>(in.cloud);
   if (!stray.empty()) {
     leave_out_stray_points(stray, in);
     build_search_structure<ConcurrencyTag>(in.cloud, user_spacing);

@@ -39,6 +39,7 @@ struct Point_cloud
   std::vector<Dvector> normals;
   Dvector offset = CGAL::NULL_VECTOR;  // world = local + offset
   double spacing = 0.;
+  double median_spacing = 0.;   // the median of the sampled spacings whose trimmed mean is `spacing` (the user's spacing if given)
   double surround_radius = 0.;  // > 0: an anisotropic cloud (scan lines), the least radius of its normal and noise fits
   bool normals_estimated = false;
   // estimated normals only: 1 where no surface spans the point's neighbourhood (collinear or
@@ -112,12 +113,17 @@ void copy_normals(const PointRange& range, NormalMap normal_map, Point_cloud& cl
 */
 constexpr double max_spacing_over_median = 10.;
 
-inline double trimmed_mean_spacing(std::vector<double> spacings)
+inline double median_of(std::vector<double> values)
+{
+  if (values.empty()) return 0.;
+  std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(values.size() / 2), values.end());
+  return values[values.size() / 2];
+}
+
+inline double trimmed_mean_spacing(const std::vector<double>& spacings)
 {
   if (spacings.empty()) return 0.;
-  std::vector<double> sorted(spacings);
-  std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
-  const double bound = max_spacing_over_median * sorted[sorted.size() / 2];
+  const double bound = max_spacing_over_median * median_of(spacings);
   double total = 0.;
   std::size_t count = 0;
   for (double d : spacings)
@@ -139,7 +145,11 @@ void build_search_structure(Point_cloud& cloud, double user_spacing)
 {
   cloud.query.reset(new Neighbor_query(cloud.points, Coincident_points::ONCE, is_parallel<ConcurrencyTag>()));
   // grid cells of the default neighbourhood radius 3 rho (the radius of the fits)
-  if (user_spacing > 0.) { cloud.spacing = user_spacing; cloud.query->build_grid(3. * cloud.spacing); return; }
+  if (user_spacing > 0.) {
+    cloud.spacing = cloud.median_spacing = user_spacing;
+    cloud.query->build_grid(3. * cloud.spacing);
+    return;
+  }
   const std::vector<Dpoint>& distinct = cloud.query->distinct_points();
   const std::size_t k = (std::min<std::size_t>)(6, distinct.size() - 1);
   // the sample: all positions, or 8192 runs of 16 consecutive ones spread evenly over the input
@@ -165,15 +175,19 @@ void build_search_structure(Point_cloud& cloud, double user_spacing)
       });
   }
   cloud.spacing = trimmed_mean_spacing(mean_distance);
+  cloud.median_spacing = median_of(mean_distance);
   cloud.query->build_grid(3. * cloud.spacing);
 }
 
-/// the principal axes of `pts`: eigenvalues (ascending) and eigenvectors of their covariance
-inline Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal_axes(const std::vector<Dpoint>& pts)
+/// the principal axes of `pts`: eigenvalues (ascending) and eigenvectors of their covariance (not
+/// divided by the number of points); their centroid in `centroid` if given
+inline Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal_axes(const std::vector<Dpoint>& pts,
+                                                                    Eigen::Vector3d* centroid = nullptr)
 {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const Dpoint& p : pts) mean += Eigen::Vector3d(p.x(), p.y(), p.z());
   mean /= double(pts.size());
+  if (centroid) *centroid = mean;
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   for (const Dpoint& p : pts) {
     const Eigen::Vector3d d = Eigen::Vector3d(p.x(), p.y(), p.z()) - mean;

@@ -8,7 +8,7 @@
 // reads a cloud leaves them out of all neighbourhoods, so that no fit, plane sample or target
 // rests on them, and reports nothing for them.
 
-#include <CGAL/Ridge_valley_3/internal/Neighbor_query.h>
+#include <CGAL/Ridge_valley_3/internal/Point_cloud.h>
 
 #include <CGAL/for_each.h>
 #include <CGAL/Iterator_range.h>
@@ -61,77 +61,49 @@ constexpr double stray_no_layer = 0.25;
 constexpr double stray_min_spread = 0.05;  // (a) needs neighbours that span a surface: not along one scan line
 constexpr double stray_sparse = 4.;
 
-/// the median over a systematic sample of the distinct positions of `query` (all of them up to
-/// stray_median_sample) of the mean distance to the 6 nearest others
-constexpr std::size_t stray_median_sample = 8192;
-
-template <typename ConcurrencyTag>
-double median_spacing(const Neighbor_query& query)
-{
-  const std::vector<Dpoint>& pts = query.distinct_points();
-  const std::size_t m = (std::min)(stray_median_sample, pts.size());
-  std::vector<double> spacing(m, 0.);
-  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, m), [&](std::size_t s) -> bool {
-    thread_local std::vector<std::size_t> nn;
-    const Dpoint& p = pts[s * pts.size() / m];
-    query.k_nearest(p, 7, nn);
-    double sum = 0.;
-    for (std::size_t j : nn) sum += std::sqrt(CGAL::squared_distance(p, query.point(j)));
-    spacing[s] = sum / 6.;
-    return true;
-  });
-  std::nth_element(spacing.begin(), spacing.begin() + std::ptrdiff_t(m / 2), spacing.end());
-  return spacing[m / 2];
-}
-
 /*
-  The layer of (a): a height quadric over the plane of the neighbours `nn` of `p` (their mean and
-  principal axes `axes`, the normal first), fitted to them by least squares. `off`: the distance
-  of `p` from it along the normal; `thickness`: the RMS distance of the neighbours. A quadric, not
-  the plane: on curved parts (fillets a few rho wide) the plane's residuals are the curvature's, and
-  they hid outliers 3 rho away. Returns false when the fit is singular.
+  The layer of (a): a height quadric over the plane of the neighbours `local` of `p` (their centroid
+  `mean` and principal axes `axes`, the normal first), fitted to them by least squares. `off`: the
+  distance of `p` from it along the normal; `thickness`: the RMS distance of the neighbours. A
+  quadric, not the plane: on curved parts (fillets a few rho wide) the plane's residuals are the
+  curvature's, and they hid outliers 3 rho away. Returns false when the fit is singular.
 */
-inline bool quadric_residuals(const Neighbor_query& query, const std::vector<std::size_t>& nn, const Dpoint& p,
-                              const Eigen::Vector3d& mean, const Eigen::Matrix3d& axes, double& off, double& thickness)
+inline bool quadric_residuals(const std::vector<Dpoint>& local, const Dpoint& p, const Eigen::Vector3d& mean,
+                              const Eigen::Matrix3d& axes, double& off, double& thickness)
 {
   typedef Eigen::Matrix<double, 6, 1> Vector6;
-  auto local_frame = [&](const Dpoint& q) { return Eigen::Vector3d(axes.transpose() * (Eigen::Vector3d(q.x(), q.y(), q.z()) - mean)); };
+  double scale = 0.;  // the coordinates in units of the neighbourhood's extent: a well-conditioned system
+  auto local_frame = [&](const Dpoint& q) {
+    return Eigen::Vector3d(axes.transpose() * (Eigen::Vector3d(q.x(), q.y(), q.z()) - mean));
+  };
   auto monomials = [](const Eigen::Vector3d& l) {
     Vector6 m;
     m << l(1) * l(1), l(1) * l(2), l(2) * l(2), l(1), l(2), 1.;
     return m;
   };
-  double scale = 0.;  // the coordinates in units of the neighbourhood's extent: a well-conditioned system
-  for (std::size_t j : nn) scale = (std::max)(scale, local_frame(query.point(j)).norm());
-  if (!(scale > 0.)) return false;
+  for (const Dpoint& q : local) scale = (std::max)(scale, local_frame(q).norm());
+  if (!(scale > 0.) || local.size() < 9) return false;
   // normal equations (6 x 6): a few times faster than a QR of the neighbours' rows, and as exact
   // in these scaled coordinates
   Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
   Vector6 rhs = Vector6::Zero();
-  std::size_t rows = 0;
-  for (std::size_t j : nn) {
-    const Dpoint& q = query.point(j);
-    if (q == p) continue;
+  for (const Dpoint& q : local) {
     const Eigen::Vector3d l = local_frame(q) / scale;
     const Vector6 m = monomials(l);
     normal.selfadjointView<Eigen::Lower>().rankUpdate(m);
     rhs += l(0) * m;
-    ++rows;
   }
-  if (rows < 9) return false;
   const Eigen::LDLT<Eigen::Matrix<double, 6, 6>, Eigen::Lower> ldlt(normal);
   const Vector6 d = ldlt.vectorD().cwiseAbs();
   if (ldlt.info() != Eigen::Success || !(d.minCoeff() > 1e-10 * d.maxCoeff())) return false;
   const Vector6 c = ldlt.solve(rhs);
   double sum = 0.;
-  for (std::size_t j : nn) {
-    const Dpoint& q = query.point(j);
-    if (q == p) continue;
+  for (const Dpoint& q : local) {
     const Eigen::Vector3d l = local_frame(q) / scale;
     const double e = l(0) - monomials(l).dot(c);
     sum += e * e;
   }
-  thickness = scale * std::sqrt(sum / double(rows));
+  thickness = scale * std::sqrt(sum / double(local.size()));
   const Eigen::Vector3d l = local_frame(p) / scale;
   off = scale * std::abs(l(0) - monomials(l).dot(c));
   return std::isfinite(off) && std::isfinite(thickness);
@@ -139,7 +111,7 @@ inline bool quadric_residuals(const Neighbor_query& query, const std::vector<std
 
 /*
   One pass of the rule above over the positions that `query` serves: flags, one per distinct
-  position of `query`; `median`: the cloud's median spacing, for (b).
+  position of `query`; `median`: the cloud's median spacing (Point_cloud::median_spacing), for (b).
 */
 template <typename ConcurrencyTag>
 std::vector<char> stray_pass(const Neighbor_query& query, double off_layer_factor, double median, double radius)
@@ -149,6 +121,7 @@ std::vector<char> stray_pass(const Neighbor_query& query, double off_layer_facto
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, distinct.size()), [&](std::size_t g) -> bool {
     thread_local std::vector<std::size_t> nn;
     thread_local std::vector<std::pair<double, std::size_t> > near;
+    thread_local std::vector<Dpoint> local;
     const Dpoint& p = distinct[g];
     // the stray_neighbors nearest, taken from the points within `radius` (the grid's fast query)
     query.neighborhood(p, radius, stray_neighbors + 1, nn);
@@ -159,28 +132,14 @@ std::vector<char> stray_pass(const Neighbor_query& query, double off_layer_facto
       std::nth_element(near.begin(), near.begin() + std::ptrdiff_t(stray_neighbors - 1), near.end());
       near.resize(stray_neighbors);
     }
-    const std::size_t count = near.size();
-    if (count < 6) return true;
+    if (near.size() < 6) return true;
     std::nth_element(near.begin(), near.begin() + 5, near.end());
     double spacing = 0.;  // the point's own: the mean distance to its 6 nearest
     for (std::size_t k = 0; k < 6; ++k) spacing += std::sqrt(near[k].first) / 6.;
-    nn.clear();
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const auto& d : near) {
-      nn.push_back(d.second);
-      const Dpoint& q = query.point(d.second);
-      mean += Eigen::Vector3d(q.x(), q.y(), q.z());
-    }
-    mean /= double(count);
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (std::size_t j : nn) {
-      const Dpoint& q = query.point(j);
-      if (q == p) continue;
-      const Eigen::Vector3d d = Eigen::Vector3d(q.x(), q.y(), q.z()) - mean;
-      cov += d * d.transpose();
-    }
-    cov /= double(count);
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    local.clear();
+    for (const auto& d : near) local.push_back(query.point(d.second));
+    Eigen::Vector3d mean;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig = principal_axes(local, &mean);
     if (eig.info() != Eigen::Success) return true;
     const Eigen::Vector3d ev = eig.eigenvalues().cwiseMax(0.);
     bool off_layer = false;
@@ -190,7 +149,7 @@ std::vector<char> stray_pass(const Neighbor_query& query, double off_layer_facto
     const double off_plane = std::abs(eig.eigenvectors().col(0).dot(Eigen::Vector3d(p.x(), p.y(), p.z()) - mean));
     if (ev(1) > stray_min_spread * ev(2) && off_plane > 0.5 * off_layer_factor * spacing) {
       double off = 0., thickness = 0.;
-      if (quadric_residuals(query, nn, p, mean, eig.eigenvectors(), off, thickness))
+      if (quadric_residuals(local, p, mean, eig.eigenvectors(), off, thickness))
         off_layer = off > off_layer_factor * spacing && off > stray_off_thickness * thickness;
     }
     const bool in_volume = ev(0) > stray_no_layer * ev(1) && spacing > stray_sparse * median;
@@ -201,10 +160,10 @@ std::vector<char> stray_pass(const Neighbor_query& query, double off_layer_facto
 }
 
 /*
-  Flags the stray points of `points` (see above) with 1 in the returned vector; empty when there are
-  none, or when more than half of the points would be. `query` serves `points` with
-  Coincident_points::ONCE (copies of one position share the verdict), with a grid of cells
-  grid_cell * `spacing` (rho); `anisotropic`: a scan-line cloud. Outliers close to one another
+  Flags the stray points of `cloud` (see above) with 1 in the returned vector, one flag per point;
+  empty when there are none, or when more than half of the points would be. The cloud's search
+  structure, spacing, median spacing and anisotropy must be known (build_search_structure(),
+  measure_anisotropy()); copies of one position share the verdict. Outliers close to one another
   hide each other (their neighbourhoods are thicker layers): the rule is applied again to the points
   left, without the stray ones, up to stray_passes times (5 % of uniform outliers in the rounded
   box's bounding box: 74 % of those 1-4 rho_even from the surface found in one pass, 89 % in three).
@@ -212,15 +171,15 @@ std::vector<char> stray_pass(const Neighbor_query& query, double off_layer_facto
 constexpr int stray_passes = 3;
 
 template <typename ConcurrencyTag>
-std::vector<char> find_stray_points(const std::vector<Dpoint>& points, const Neighbor_query& query, bool anisotropic,
-                                    double spacing)
+std::vector<char> find_stray_points(const Point_cloud& cloud)
 {
-  const double radius = stray_radius * spacing;
-  const double off_layer_factor = anisotropic ? stray_off_layer_anisotropic : stray_off_layer;
+  const std::vector<Dpoint>& points = cloud.points;
+  const Neighbor_query& query = *cloud.query;
+  const double radius = stray_radius * cloud.spacing, median = cloud.median_spacing;
+  const double off_layer_factor = cloud.surround_radius > 0. ? stray_off_layer_anisotropic : stray_off_layer;
   if (query.distinct_points().size() <= stray_neighbors) return std::vector<char>();
   std::vector<char> stray(points.size(), 0);
   std::size_t count = 0;
-  const double median = median_spacing<ConcurrencyTag>(query);
   std::unique_ptr<Neighbor_query> without;  // the query without the stray points found so far
   for (int pass = 0; pass < stray_passes; ++pass) {
     const Neighbor_query& q = pass == 0 ? query : *without;
@@ -231,7 +190,7 @@ std::vector<char> find_stray_points(const std::vector<Dpoint>& points, const Nei
     count += found;
     if (found == 0 || 2 * count > points.size()) break;
     without.reset(new Neighbor_query(points, Coincident_points::ONCE, is_parallel<ConcurrencyTag>(), &stray));
-    without->build_grid(grid_cell * spacing);
+    without->build_grid(grid_cell * cloud.spacing);
   }
   // outliers are a minority: a cloud that is mostly "stray" is no scanned surface, all of it is data
   if (count == 0 || 2 * count > points.size()) stray.clear();
