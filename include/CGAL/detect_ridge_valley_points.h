@@ -10,6 +10,7 @@
 #include <CGAL/disable_warnings.h>
 
 #include <CGAL/Ridge_valley_3/parameters.h>
+#include <CGAL/Ridge_valley_3/internal/Density_levels.h>
 #include <CGAL/Ridge_valley_3/internal/Detection_scales.h>
 #include <CGAL/Ridge_valley_3/internal/Detection_smoothing.h>
 #include <CGAL/Ridge_valley_3/internal/Plateau_centres.h>
@@ -377,33 +378,27 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
 
   RVI::Prepared_input in;
   RVI::prepare_input<ConcurrencyTag>(points, np, "detect_ridge_valley_points()", in);
+  const unsigned int scales = user_scales > 0 ? (std::min)(user_scales, RVI::affordable_scales(in.cloud.size()))
+                                              : RVI::affordable_scales(in.cloud.size());
+  // sparser regions start at a coarser scale, and rho is the densest region's (internal/Density_levels.h)
+  const RVI::Density_levels density = RVI::density_levels<ConcurrencyTag>(in.cloud, scales - 1);
+  if (!density.level.empty() && in.user_spacing == 0.) RVI::use_spacing(density.finest_spacing, in);
+  const std::vector<unsigned char>& density_level = density.level;
   // noisy input (internal/Detection_smoothing.h): smoothed positions, and a larger scale of the
   // finest level unless the user set it
   const RVI::Smoothing_settings smoothing;
   RVI::Raw_positions raw;
-  const double noise = RVI::smooth_if_noisy<ConcurrencyTag>(in.cloud, smoothing, raw);  // in rho
+  const double noise = RVI::smooth_if_noisy<ConcurrencyTag>(in.cloud, smoothing, density_level, raw);  // in rho
   const bool noisy = noise > smoothing.min_noise;
   double epd_radius = in.mls.radius;
   const RVI::Mls_settings narrow_mls = in.mls;  // the scale before any widening
-  if (noisy) {
-    const double user_radius =
-      CGAL::to_double(FT(choose_parameter(get_parameter(np, CGAL::internal_np::neighbor_radius), FT(0))));
-    const double user_width =
-      CGAL::to_double(FT(choose_parameter(get_parameter(np, RV::internal_np::gaussian_width), FT(0))));
-    if (user_radius == 0. && user_width == 0.) {
-      const double rho = in.cloud.spacing > 0. ? in.cloud.spacing : 1.;
-      const double t = RVI::noise_scale_factor(noise, smoothing);
-      in.mls.width = rho * (1. + 0.6 * t);
-      in.mls.radius = 3. * in.mls.width;
-      epd_radius = rho * (3. + 4. * t);
-      in.cloud.query->build_grid(epd_radius);  // the queries' radius (the grid serves radii >= half a cell)
-    }
+  const bool widened = noisy && in.user_radius == 0. && in.user_width == 0.;
+  if (widened) {
+    RVI::widen_for_noise(in.cloud.spacing > 0. ? in.cloud.spacing : 1., noise, smoothing, in.mls, epd_radius);
+    in.cloud.query->build_grid(epd_radius);  // the queries' radius (the grid serves radii >= half a cell)
   }
   const RVI::Point_cloud& cloud = in.cloud;
   const std::size_t n = cloud.size();
-
-  const unsigned int affordable = RVI::affordable_scales(n);
-  const unsigned int scales = user_scales > 0 ? (std::min)(user_scales, affordable) : affordable;
 
   // progress: curvature and EPD of the finest scale, then each coarser scale (about as much work
   // as the finest curvature step: 4^-k points with 4^k neighbours each)
@@ -432,7 +427,8 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   std::vector<RVI::Epd_point> result(n);
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
     thread_local RVI::Epd_buffers buffers;
-    result[i] = RVI::epd_at(cloud, curvatures, i, settings, buffers);
+    if (RVI::undersampled(density_level, i, 0)) result[i].status = RVI::Epd_point::UNDERSAMPLED;
+    else result[i] = RVI::epd_at(cloud, curvatures, i, settings, buffers);
     return progress.step();
   });
   if (progress.interrupted())
@@ -447,7 +443,8 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
     std::unique_ptr<RVI::Scale_level> level(new RVI::Scale_level);
     const RVI::Scale_level* finer = levels.empty() ? nullptr : levels.back().get();
     const RVI::Point_cloud& support = finer ? finer->cloud : cloud;
-    RVI::subsample_on_grid(support, finer ? &finer->source : nullptr, std::ldexp(settings.spacing, int(k)), *level);
+    RVI::subsample_on_grid(support, finer ? &finer->source : nullptr, std::ldexp(settings.spacing, int(k)), density_level, k,
+                           *level);
     if (level->cloud.size() < RVI::min_points_per_scale) break;
     RVI::build_search_structure<ConcurrencyTag>(level->cloud, 0.);
     const double factor =
@@ -460,9 +457,13 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
     // the MLS curvatures of scale k come from the points of scale k - mls_support_lag (see Detection_scales.h)
     const RVI::Scale_level* mls_support =
       k > RVI::mls_support_lag ? levels[k - RVI::mls_support_lag - 1].get() : nullptr;
+    const RVI::Scale_settings lengths{RVI::scaled(in.mls, factor), sr.settings};
+    RVI::Scale_settings native = lengths;  // of the points whose finest scale this is (Density_levels.h)
+    if (widened)  // their noise in units of their own spacing: the widening of a cloud sampled as they are
+      RVI::widen_for_noise(factor * settings.spacing, noise / factor, smoothing, native.mls, native.epd.radius);
     if (!RVI::detect_at_scale<ConcurrencyTag>(mls_support ? mls_support->cloud : cloud,
-                                              mls_support ? &mls_support->source : nullptr, *level,
-                                              RVI::scaled(in.mls, factor), sr.settings, sr.results, progress))
+                                              mls_support ? &mls_support->source : nullptr, *level, lengths,
+                                              native, density_level, k, sr.results, progress))
       return output;
     sr.source = level->source;
     scale_results.push_back(std::move(sr));

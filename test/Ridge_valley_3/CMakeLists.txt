@@ -14,8 +14,9 @@ endforeach()
 # puts the mesh there. Without it the test fails and says so.
 set(RIDGE_VALLEY_3_CGAL_DATA_DIR "${PROJECT_SOURCE_DIR}/data/cgal" CACHE PATH
     "Directory of the meshes of CGAL's data set used by the tests (fandisk.off; see scripts/fetch_cgal_data.sh)")
-# The line tests sample a rounded box at random with rv3_tool/random_rounded_box.h.
-foreach(t test_enhance_features test_extract_ridge_valley_lines)
+# The line tests and the density step of the detection's sample a rounded box at random with
+# rv3_tool/random_rounded_box.h.
+foreach(t test_enhance_features test_extract_ridge_valley_lines test_detect_ridge_valley_points)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tools/Ridge_valley_3/include)
 endforeach()
 target_compile_definitions(test_enhance_features PRIVATE RV3_CGAL_DATA_DIR="${RIDGE_VALLEY_3_CGAL_DATA_DIR}")

@@ -40,6 +40,8 @@
 
 #include "test_utils.h"  // CHECK: a check that survives Release builds
 
+#include <rv3_tool/random_rounded_box.h>
+
 namespace RV = CGAL::Ridge_valley_3;
 namespace RV_np = CGAL::Ridge_valley_3::parameters;
 typedef CGAL::Simple_cartesian<double> Sc;
@@ -731,6 +733,82 @@ bool test_holes()
   return true;
 }
 
+// A density step (issue 16): the rounded box of the line tests, 20 000 area-uniform random points
+// (rv3_tool/random_rounded_box.h), with the half x < 0 thinned 4-fold; the same samples are kept
+// there as in the uniformly thinned reference. Each half must score as the uniform cloud of its
+// density: the sparse half as the thinned cloud alone (tolerance its rho), the dense half as the
+// full cloud (its rho). Truth: the fillets' crests, sampled every tolerance / 4, not asked for
+// within 3 sparse rho of the step or 2 R of a corner (the crests end on the corner's sphere); the
+// feature points within 2 R of a corner are not scored. Bound 0.03 on coverage and precision, the
+// issue's (measured here and on the quality benchmark's random_box_20000+density4, seeds 1 / 2:
+// benchmarks/Ridge_valley_3/README.md "Scan defects").
+bool test_density_step(unsigned int seed)
+{
+  const double R = 0.1, A[3] = {1. - R, 0.75 - R, 0.5 - R};
+  const rv3_tool::Rounded_box_sample box = rv3_tool::random_rounded_box(A, R, 20000, seed);
+  std::vector<Sample> full, stepped, thinned;
+  CGAL::Random rnd(seed + 1);
+  for (std::size_t i = 0; i < box.points.size(); ++i) {
+    Sample smp;
+    for (int c = 0; c < 3; ++c) { smp.p[c] = box.points[i][std::size_t(c)]; smp.n[c] = box.normals[i][std::size_t(c)]; }
+    full.push_back(smp);
+    const bool keep = rnd.get_double() < 0.25;  // one draw per sample: the same sparse half in both clouds
+    if (keep) thinned.push_back(smp);
+    if (keep || smp.p[0] >= 0.) stepped.push_back(smp);
+  }
+  const double rho = spacing_of(full), sparse_rho = spacing_of(thinned), h = R / std::sqrt(2.);
+  std::vector<True_line> crests;  // along axis c at the signs (su, sv) of the two others
+  for (int c = 0; c < 3; ++c)
+    for (double su : {-1., 1.})
+      for (double sv : {-1., 1.}) {
+        True_line l;
+        const int u = (c + 1) % 3, v = (c + 2) % 3;
+        l.a[c] = -A[c]; l.a[u] = su * (A[u] + h); l.a[v] = sv * (A[v] + h);
+        l.u[c] = 1.; l.u[u] = l.u[v] = 0.;
+        l.len = 2. * A[c];
+        l.type = RV::Feature_type::RIDGE;
+        crests.push_back(l);
+      }
+  auto near_corner = [&](const double* q) {
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(q[c]) < A[c] - 2. * R) return false;
+    return true;
+  };
+  auto score = [&](const std::vector<Fp>& f, bool sparse, double tol, double& coverage, double& prec) {
+    int hit = 0, total = 0;
+    for (const True_line& line : crests)
+      for (double t = 0.; t <= line.len; t += tol / 4.) {
+        double q[3];
+        line.point(t, q);
+        if ((q[0] < 0.) != sparse || std::abs(q[0]) < 3. * sparse_rho || near_corner(q)) continue;
+        ++total;
+        for (const Fp& x : f)
+          if (std::hypot(std::hypot(x.p[0] - q[0], x.p[1] - q[1]), x.p[2] - q[2]) <= tol) { ++hit; break; }
+      }
+    std::vector<Fp> half;
+    for (const Fp& x : f)
+      if ((x.p[0] < 0.) == sparse && !near_corner(x.p)) half.push_back(x);
+    coverage = total > 0 ? double(hit) / double(total) : 0.;
+    prec = precision(half, crests, tol);
+  };
+  for (bool with_normals : {true, false}) {
+    const std::vector<Fp> fs = run<Sc>(stepped, with_normals).features, ft = run<Sc>(thinned, with_normals).features,
+                          ff = run<Sc>(full, with_normals).features;
+    double cs, ps, ct, pt, cd, pd, cf, pf;
+    score(fs, true, sparse_rho, cs, ps);
+    score(ft, true, sparse_rho, ct, pt);
+    score(fs, false, rho, cd, pd);
+    score(ff, false, rho, cf, pf);
+    std::cout << "  rounded box, density step 4x (" << stepped.size() << " points, seed " << seed << "), "
+              << (with_normals ? "normals given" : "normals estimated") << ": sparse half coverage " << cs << " precision "
+              << ps << " (thinned cloud alone " << ct << ", " << pt << "), dense half " << cd << ", " << pd
+              << " (full cloud " << cf << ", " << pf << ")" << std::endl;
+    CHECK(cs >= ct - 0.03 && ps >= pt - 0.03);
+    CHECK(cd >= cf - 0.03 && pd >= pf - 0.03);
+  }
+  return true;
+}
+
 // ------------------------------------------------------------------------------------------------
 // (3) Constant curvature: no feature point
 
@@ -1366,6 +1444,7 @@ int main()
   ok = test_far_outliers() && ok;
   ok = test_uniform_outliers() && ok;
   ok = test_holes() && ok;
+  for (unsigned int seed : {1u, 2u}) ok = test_density_step(seed) && ok;
   ok = test_constant_curvature() && ok;
   ok = test_random_sphere() && ok;
   ok = test_noise() && ok;

@@ -407,6 +407,16 @@ quality::Row run_epd(const quality::Case& c, const quality::Cloud& cl, bool with
                  std::to_string(ridges) + " ridge / " + std::to_string(found.size() - ridges) + " valley points"};
   quality::print_row(r);
   {
+    // the two halves of the samples' bounding box in x scored apart (the sparse and the dense half of a
+    // densityF defect, the single and the twice scanned half of overlapD; cloud_defects.h)
+    const quality::Bounds b = quality::bounds_of(cl.samples);
+    const double mid = 0.5 * (b.lo[0] + b.hi[0]);
+    const quality::Score lo = quality::score_in(c, det, true, [mid](const quality::P3& p) { return p[0] < mid; });
+    const quality::Score hi = quality::score_in(c, det, true, [mid](const quality::P3& p) { return p[0] >= mid; });
+    std::printf("halves, %s, %s, %s, x below the centre: precision %.4f, recall %.4f, f1 %.4f; above: precision %.4f, recall %.4f, f1 %.4f\n",
+                c.name.c_str(), cl.noise.c_str(), method.c_str(), lo.precision, lo.recall, lo.f1, hi.precision, hi.recall, hi.f1);
+  }
+  {
     // the polylines of the feature points (default parameters), scored against the true lines
     std::vector<RV::Feature_line<K> > lines;
     CGAL::extract_ridge_valley_lines(found, std::back_inserter(lines));

@@ -7,7 +7,8 @@
 //   outliersF   F (e.g. 0.01) times N points uniform in the samples' bounding box, random normals
 //   holesK      K holes of radius 5 rho around random samples (the samples within removed); the true
 //               lines within 3 rho of a hole are not asked for (recall), a detection there still scored
-//   thinF       every sample kept with probability 1/F (the uniform reference of densityF)
+//   thinF       every sample kept with probability 1/F (the uniform reference of densityF: of one seed,
+//               the same samples as densityF's sparse half there)
 //   densityF    the samples with x below the bounding box's centre kept with probability 1/F: one half
 //               F times denser than the other
 //   overlapD    the samples with x above the centre scanned twice: a copy of each, moved in its tangent
@@ -73,14 +74,17 @@ inline void cut_holes(Case& c, int count, std::mt19937& gen)
   c.samples.swap(kept);
 }
 
-// keeps a sample with probability 1 / factor where `where` holds
+// keeps a sample with probability 1 / factor where `where` holds; one draw per sample wherever it lies,
+// so that thinF and densityF of one seed keep the same samples where both thin
 template <typename Where>
 void thin(Case& c, double factor, std::mt19937& gen, Where where)
 {
   std::uniform_real_distribution<double> u(0., 1.);
   std::vector<bench::Sample> kept;
-  for (const bench::Sample& s : c.samples)
-    if (!where(s) || u(gen) * factor < 1.) kept.push_back(s);
+  for (const bench::Sample& s : c.samples) {
+    const double draw = u(gen);
+    if (!where(s) || draw * factor < 1.) kept.push_back(s);
+  }
   c.samples.swap(kept);
 }
 

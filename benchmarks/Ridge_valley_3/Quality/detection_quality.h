@@ -197,7 +197,9 @@ inline bool near_ignored(const Case& c, const P3& p)
   return false;
 }
 
-inline Score score(const Case& c, const std::vector<Detection>& det, bool typed)
+/// score() of the detections and the truth samples within a region (`inside(p)`) only
+template <typename Inside>
+Score score_in(const Case& c, const std::vector<Detection>& det, bool typed, Inside inside)
 {
   Score s;
   s.detected = det.size();
@@ -205,7 +207,7 @@ inline Score score(const Case& c, const std::vector<Detection>& det, bool typed)
   std::size_t good = 0;
   double sum = 0.;
   for (const Detection& d : det) {
-    if (in_band(c, d.p)) continue;
+    if (in_band(c, d.p) || !inside(d.p)) continue;
     double nearest = std::numeric_limits<double>::infinity(), nearest_typed = nearest;
     for (const Line& l : c.lines) {
       const double e = line_distance(d.p, l);
@@ -222,12 +224,20 @@ inline Score score(const Case& c, const std::vector<Detection>& det, bool typed)
   s.precision = kept.empty() ? 0. : double(good) / double(kept.size());
   s.mean_distance = kept.empty() ? 0. : sum / double(kept.size()) / c.rho;
   const Grid_hash hash(kept, c.rho);
-  std::size_t covered = 0;
-  for (const Detection& t : c.truth)
+  std::size_t covered = 0, asked = 0;
+  for (const Detection& t : c.truth) {
+    if (!inside(t.p)) continue;
+    ++asked;
     if (hash.any_within(t.p, typed ? t.type : ANY_TYPE)) ++covered;
-  s.recall = c.truth.empty() ? 0. : double(covered) / double(c.truth.size());
+  }
+  s.recall = asked == 0 ? 0. : double(covered) / double(asked);
   s.f1 = s.precision + s.recall > 0. ? 2. * s.precision * s.recall / (s.precision + s.recall) : 0.;
   return s;
+}
+
+inline Score score(const Case& c, const std::vector<Detection>& det, bool typed)
+{
+  return score_in(c, det, typed, [](const P3&) { return true; });
 }
 
 /// Recall of each true line separately (same rule as score(), typed).

@@ -64,11 +64,13 @@ constexpr double cell_index_bound = 4611686018427387904.;
 /*
   Grid subsample of `finer` (the full cloud when `finer_source` is null, else a scale whose points
   have these full-cloud indices): per occupied cube of side `cell`, the point nearest the cube's
-  centre (lowest index on ties), listed in increasing index order. Deterministic and independent
-  of threads.
+  centre (lowest index on ties), listed in increasing index order; the points whose density level
+  (`levels`, by full-cloud index; empty: all 0) is at least `keep_level` are all kept: their region is
+  already sampled at this scale's spacing. Deterministic and independent of threads.
 */
 inline void subsample_on_grid(const Point_cloud& finer, const std::vector<std::size_t>* finer_source,
-                              double cell, Scale_level& level)
+                              double cell, const std::vector<unsigned char>& levels, unsigned int keep_level,
+                              Scale_level& level)
 {
   struct Key_hash
   {
@@ -81,7 +83,12 @@ inline void subsample_on_grid(const Point_cloud& finer, const std::vector<std::s
   };
   std::unordered_map<std::array<std::int64_t, 3>, std::pair<double, std::size_t>, Key_hash> best;
   best.reserve(finer.size() / 2);
+  std::vector<std::size_t> kept;
   for (std::size_t i = 0; i < finer.size(); ++i) {
+    if (!levels.empty() && levels[finer_source ? (*finer_source)[i] : i] >= keep_level) {
+      kept.push_back(i);
+      continue;
+    }
     const Dpoint& p = finer.points[i];
     std::array<std::int64_t, 3> key;
     double d2 = 0.;
@@ -97,7 +104,6 @@ inline void subsample_on_grid(const Point_cloud& finer, const std::vector<std::s
     if (it == best.end()) best.emplace(key, std::make_pair(d2, i));
     else if (d2 < it->second.first) it->second = std::make_pair(d2, i);
   }
-  std::vector<std::size_t> kept;
   for (const auto& kv : best) kept.push_back(kv.second.second);
   std::sort(kept.begin(), kept.end());
   level.source.clear();
@@ -112,6 +118,13 @@ inline void subsample_on_grid(const Point_cloud& finer, const std::vector<std::s
   }
   level.cloud.offset = finer.offset;
   level.cloud.normals_estimated = finer.normals_estimated;
+}
+
+/// whether full-cloud point `i` lies in a region too sparse for scale `scale` (its density level,
+/// Density_levels.h, above the scale)
+inline bool undersampled(const std::vector<unsigned char>& levels, std::size_t i, unsigned int scale)
+{
+  return !levels.empty() && levels[i] > scale;
 }
 
 /// settings of scale `factor`: every length of the finest scale multiplied by `factor`
@@ -145,19 +158,32 @@ inline Epd_settings scaled(const Epd_settings& s, double factor)
 */
 constexpr unsigned int mls_support_lag = 2;
 
+/// the lengths of one scale's fits
+struct Scale_settings
+{
+  Mls_settings mls;
+  Epd_settings epd;
+};
+
 /*
   EPD test of every point of a coarser scale: MLS curvature of the subsample's points from the
   points of `support` (the full cloud when `support_source` is null, else a finer scale whose
   points have these full-cloud indices, increasing), then the EPD fits among the subsample's
-  points. `results[i]` belongs to `level.source[i]`. Returns false if the callback interrupted the
-  computation.
+  points. The points whose density level (`levels`, by full-cloud index; empty: all 0) exceeds
+  `scale` are UNDERSAMPLED; those whose level is `scale`, for which it is the finest scale, take the
+  lengths `native` (on a noisy cloud the widening of their own sampling), the others `settings`.
+  `results[i]` belongs to `level.source[i]`. Returns false if the callback interrupted the computation.
 */
 template <typename ConcurrencyTag>
 bool detect_at_scale(const Point_cloud& support, const std::vector<std::size_t>* support_source,
-                     const Scale_level& level, const Mls_settings& mls, const Epd_settings& epd,
+                     const Scale_level& level, const Scale_settings& settings, const Scale_settings& native,
+                     const std::vector<unsigned char>& levels, unsigned int scale,
                      std::vector<Epd_point>& results, Progress& progress)
 {
   const std::size_t n = level.cloud.size();
+  auto lengths_of = [&](std::size_t i) -> const Scale_settings& {
+    return !levels.empty() && levels[level.source[i]] == scale ? native : settings;
+  };
   std::vector<Point_curvature> curvatures(n);
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
     thread_local Curvature_buffers buffers;
@@ -166,14 +192,15 @@ bool detect_at_scale(const Point_cloud& support, const std::vector<std::size_t>*
       ? std::size_t(std::lower_bound(support_source->begin(), support_source->end(), level.source[i]) -
                     support_source->begin())
       : level.source[i];
-    curvatures[i] = mls_curvature_at(support, j, mls, buffers);
+    curvatures[i] = mls_curvature_at(support, j, lengths_of(i).mls, buffers);
     return progress.step();
   });
   if (progress.interrupted()) return false;
   results.assign(n, Epd_point());
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
     thread_local Epd_buffers buffers;
-    results[i] = epd_at(level.cloud, curvatures, i, epd, buffers);
+    if (undersampled(levels, level.source[i], scale)) results[i].status = Epd_point::UNDERSAMPLED;
+    else results[i] = epd_at(level.cloud, curvatures, i, lengths_of(i).epd, buffers);
     return progress.step();
   });
   return !progress.interrupted();
@@ -429,7 +456,7 @@ inline void merge_scales(const std::vector<Dpoint>& points, const std::vector<Sc
           predicted.push_back(e.position);
           predicted_type.push_back(e.type);
         }
-        if (e.status != Epd_point::DEGENERATE && e.status != Epd_point::BORDER)
+        if (e.status != Epd_point::DEGENERATE && e.status != Epd_point::BORDER && e.status != Epd_point::UNDERSAMPLED)
           sound.push_back(points[up.source_of(j)]);
       }
       if (!predicted.empty()) next.reset(new Neighbor_query(predicted));

@@ -62,6 +62,16 @@ inline double noise_scale_factor(double noise, const Smoothing_settings& s)
   return t < 0. ? 0. : (t > 1. ? 1. : t);
 }
 
+/// the lengths of the finest scale of a noisy cloud of spacing `rho` and noise `noise` (in rho):
+/// h = (1 + 0.6 t) rho, MLS radius 3 h, EPD radius (3 + 4 t) rho, t = noise_scale_factor()
+inline void widen_for_noise(double rho, double noise, const Smoothing_settings& s, Mls_settings& mls, double& epd_radius)
+{
+  const double t = noise_scale_factor(noise, s);
+  mls.width = rho * (1. + 0.6 * t);
+  mls.radius = 3. * mls.width;
+  epd_radius = rho * (3. + 4. * t);
+}
+
 /// unit vectors completing unit `n` to an orthonormal frame (the MLS step's tangent_basis())
 inline void frame_of(const Dvector& n, Dvector& ex, Dvector& ey)
 {
@@ -153,14 +163,16 @@ double estimate_noise(const Point_cloud& cloud, const Smoothing_settings& s)
   the side of the old one). Rebuilds the kd-tree (the spacing rho is kept).
 */
 template <typename ConcurrencyTag>
-void smooth_positions(Point_cloud& cloud, const Smoothing_settings& s)
+void smooth_positions(Point_cloud& cloud, const Smoothing_settings& s, const std::vector<unsigned char>& levels)
 {
-  const double rho = cloud.spacing > 0. ? cloud.spacing : 1.;
+  const double cloud_rho = cloud.spacing > 0. ? cloud.spacing : 1.;
   const std::size_t n = cloud.size();
   std::vector<Dpoint> points(cloud.points);
   std::vector<Dvector> normals(cloud.normals);
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
     thread_local std::vector<std::size_t> idx;
+    // the point's own sampling: rho doubled per density level (Density_levels.h)
+    const double rho = levels.empty() ? cloud_rho : std::ldexp(cloud_rho, int(levels[i]));
     const Dpoint& p = cloud.points[i];
     const Dvector& nz = cloud.normals[i];
     const double radius = (std::max)(s.radius * rho, cloud.surround_radius);
@@ -181,7 +193,7 @@ void smooth_positions(Point_cloud& cloud, const Smoothing_settings& s)
   std::copy(points.begin(), points.end(), cloud.points.begin());
   std::copy(normals.begin(), normals.end(), cloud.normals.begin());
   cloud.query.reset(new Neighbor_query(cloud.points, Coincident_points::ONCE, is_parallel<ConcurrencyTag>()));
-  cloud.query->build_grid(s.radius * rho);
+  cloud.query->build_grid(s.radius * cloud_rho);
 }
 
 /// the positions of a noisy cloud before smoothing, kept for the final lift of its feature points
@@ -192,16 +204,18 @@ struct Raw_positions
 };
 
 /// Smooths `cloud` if its estimated noise exceeds `min_noise`, keeping its positions before in `raw`;
-/// returns the estimated noise in rho.
+/// returns the estimated noise in rho. `levels`: the points' density levels (empty: all 0), whose
+/// sampling sets the lengths of their smoothing fits.
 template <typename ConcurrencyTag>
-double smooth_if_noisy(Point_cloud& cloud, const Smoothing_settings& s, Raw_positions& raw)
+double smooth_if_noisy(Point_cloud& cloud, const Smoothing_settings& s, const std::vector<unsigned char>& levels,
+                       Raw_positions& raw)
 {
   if (cloud.size() < 12) return 0.;
   const double noise = estimate_noise<ConcurrencyTag>(cloud, s);
   if (noise > s.min_noise) {
     raw.points = cloud.points;
     raw.query.reset(new Neighbor_query(raw.points, Coincident_points::ONCE, is_parallel<ConcurrencyTag>()));
-    for (unsigned int k = 0; k < s.passes; ++k) smooth_positions<ConcurrencyTag>(cloud, s);
+    for (unsigned int k = 0; k < s.passes; ++k) smooth_positions<ConcurrencyTag>(cloud, s, levels);
   }
   return noise;
 }

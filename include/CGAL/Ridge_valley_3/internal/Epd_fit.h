@@ -49,7 +49,8 @@ struct Epd_settings
 /// Outcome of the EPD test at one point, in the recentred frame of the cloud.
 struct Epd_point
 {
-  enum Status { DEGENERATE, BORDER, NO_PEAK, NOT_SIGNIFICANT, PEAK };
+  // UNDERSAMPLED: not tested, the point's region is sampled too sparsely for the scale (Density_levels.h)
+  enum Status { DEGENERATE, BORDER, NO_PEAK, NOT_SIGNIFICANT, PEAK, UNDERSAMPLED };
   Status status = DEGENERATE;
   double epd = std::numeric_limits<double>::infinity();  // |x_max| in the unit of the coordinates
   double strength = 0.;  // |f(x_max)|

@@ -45,6 +45,8 @@ struct Prepared_input
   Point_cloud cloud;
   Mls_settings mls;
   double normal_radius = 0.;
+  // the lengths the user gave (0: not given)
+  double user_spacing = 0., user_radius = 0., user_width = 0.;
   // stray points (internal/Stray_points.h) are not in the cloud: cloud point k is input point
   // input_index[k], input point i is cloud point cloud_index[i] (no_cloud_point for a stray one);
   // both empty when the cloud holds every input point
@@ -76,6 +78,25 @@ inline void leave_out_stray_points(const std::vector<char>& stray, Prepared_inpu
       in.input_index.push_back(i);
     }
   keep_only(in.input_index, in.cloud.points);
+}
+
+/// the MLS lengths from rho where the user gave none: r = 3 rho, h = r / 3; the grid of the radius
+/// queries for r
+inline void set_default_lengths(Prepared_input& in)
+{
+  const double rho = in.cloud.spacing > 0. ? in.cloud.spacing : 1.;  // all points identical: any unit
+  in.mls.radius = in.user_radius > 0. ? in.user_radius : 3. * rho;
+  in.mls.width = in.user_width > 0. ? in.user_width : in.mls.radius / 3.;
+  // the grid is built for 3 rho (build_search_structure()); a radius given far from it gets its own
+  if (in.user_radius > 0. && std::abs(in.user_radius - 3. * rho) > 0.5 * rho) in.cloud.query->build_grid(in.user_radius);
+}
+
+/// `spacing` as rho in place of the measured one, with the lengths that follow from it
+inline void use_spacing(double spacing, Prepared_input& in)
+{
+  in.cloud.spacing = spacing;
+  in.cloud.query->build_grid(3. * spacing);
+  set_default_lengths(in);
 }
 
 /*
@@ -112,6 +133,9 @@ void prepare_input(const PointRange& points, const NamedParameters& np, const ch
   check_length_parameter(user_radius, "neighbor_radius", caller);
   check_length_parameter(user_width, "gaussian_width", caller);
   check_length_parameter(user_normal_radius, "normal_radius", caller);
+  in.user_spacing = user_spacing;
+  in.user_radius = user_radius;
+  in.user_width = user_width;
 
   in.mls.estimator = choose_parameter(get_parameter(np, Ridge_valley_3::internal_np::curvature_estimator),
                                       Curvature_estimator::SLOPE_FIT);
@@ -125,12 +149,8 @@ void prepare_input(const PointRange& points, const NamedParameters& np, const ch
     build_search_structure<ConcurrencyTag>(in.cloud, user_spacing);
     measure_anisotropy<ConcurrencyTag>(in.cloud);
   }
-  const double rho = in.cloud.spacing > 0. ? in.cloud.spacing : 1.;  // all points identical: any unit
-  in.mls.radius = user_radius > 0. ? user_radius : 3. * rho;
-  in.mls.width = user_width > 0. ? user_width : in.mls.radius / 3.;
+  set_default_lengths(in);
   in.normal_radius = user_normal_radius > 0. ? user_normal_radius : in.mls.radius;
-  // the grid of the radius queries is built for 3 rho; a radius given far from it gets its own
-  if (user_radius > 0. && std::abs(user_radius - 3. * rho) > 0.5 * rho) in.cloud.query->build_grid(user_radius);
 
   bool has_normals = false;
   if constexpr (NP_helper::has_normal_map()) {
