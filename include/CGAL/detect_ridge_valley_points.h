@@ -479,6 +479,9 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
       narrow.radius = narrow_mls.radius;
       RVI::refine_noisy_positions<ConcurrencyTag>(cloud, narrow_mls, narrow, settings.threshold,
                                                   5. * settings.spacing, features);
+      if (!density_level.empty())
+        RVI::refine_sparser_regions<ConcurrencyTag>(levels, scale_results, density_level, narrow_mls, narrow,
+                                                    settings.threshold, 5. * settings.spacing, features);
     }
     RVI::pool_with_next_scale(scale_results, first_scale, features);
     RVI::settle_noisy_features(raw, settings.spacing, features);

@@ -307,6 +307,37 @@ void refine_noisy_positions(const Point_cloud& cloud, const Mls_settings& narrow
 }
 
 /*
+  refine_noisy_positions() for the feature points of the sparser regions (Density_levels.h): those
+  of a level-L region found at scale L, the region's finest, are located by the narrow fits of that
+  scale's subsample (which holds every point of the region), every length multiplied by the scale's
+  factor. Without it they keep the place of the widened fit. Measured on the quality benchmark's
+  density4 cases at 0.2 rho of noise, F1 of the sparse half, estimated / exact normals, seeds 1 and 2:
+  rounded box 0.933 / 0.905 and 0.926 / 0.897 -> 0.943 / 0.913 and 0.934 / 0.905; sine 0.848 / 0.817
+  and 0.632 / 0.884 -> 0.865 / 0.958 and 0.733 / 0.886.
+*/
+template <typename ConcurrencyTag>
+void refine_sparser_regions(const std::vector<std::unique_ptr<Scale_level> >& levels, const std::vector<Scale_result>& scales,
+                            const std::vector<unsigned char>& density_level, const Mls_settings& narrow_mls,
+                            const Epd_settings& narrow, double max_shift, double mean_radius,
+                            std::vector<Scaled_feature>& features)
+{
+  for (std::size_t L = 1; L < scales.size() && L <= levels.size(); ++L) {
+    const double spacing = scales[L].settings.spacing, factor = spacing / scales[0].settings.spacing;
+    std::vector<std::size_t> which;
+    std::vector<Scaled_feature> subset;
+    for (std::size_t f = 0; f < features.size(); ++f)
+      if (density_level[features[f].source] == L && features[f].spacing == spacing) {
+        which.push_back(f);
+        subset.push_back(features[f]);
+      }
+    if (subset.empty()) continue;
+    refine_noisy_positions<ConcurrencyTag>(levels[L - 1]->cloud, scaled(narrow_mls, factor), scaled(narrow, factor),
+                                           factor * max_shift, factor * mean_radius, subset);
+    for (std::size_t k = 0; k < which.size(); ++k) features[which[k]].epd.position = subset[k].epd.position;
+  }
+}
+
+/*
   Dense noisy clouds, between the regimes of scale_agreement(): the finest scale kept finds the
   lines but places them badly, since at a fixed spacing the curvature profile across a broad feature
   flattens as the density grows (x_max = -b3 / (2 b0) with b0 small). The next scale, whose MLS
