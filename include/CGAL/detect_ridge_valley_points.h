@@ -250,7 +250,9 @@ FT no_epd_value()
                              radii and of `epd_threshold`}
        \cgalParamType{floating scalar value}
        \cgalParamDefault{the mean distance of a point to its 6 nearest other points, stray points
-                         left out (as for `CGAL::estimate_mls_curvature()`)}
+                         left out (as for `CGAL::estimate_mls_curvature()`); on a cloud with sparser
+                         regions, that of its densest region, the others starting at coarser scales
+                         (the manual's "Density jumps")}
      \cgalParamNEnd
      \cgalParamNBegin{gaussian_width}
        \cgalParamDescription{(package parameter) the width \f$ h \f$ of the Gaussian weight of the MLS
@@ -300,6 +302,8 @@ FT no_epd_value()
        \cgalParamExtra{points without a curvature peak (degenerate fit, or an extremum that is a
                        minimum of \f$ |c| \f$) receive \f$ +\infty \f$ if `geom_traits::FT` has an infinity
                        (`double`), otherwise the largest finite `double`}
+       \cgalParamExtra{the points of a region sampled much more sparsely than the densest one (the
+                       manual's "Density jumps") receive the same: the finest scale does not test them}
        \cgalParamExtra{it is the finest scale's map also on a dense noisy cloud whose finest scale sees
                        noise only and gives no feature point (see the manual's section on noisy input):
                        there it shows the noise, and the feature points come from coarser scales}
@@ -377,12 +381,13 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   RVI::check_length_parameter(threshold, "epd_threshold", "detect_ridge_valley_points()");
 
   RVI::Prepared_input in;
-  RVI::prepare_input<ConcurrencyTag>(points, np, "detect_ridge_valley_points()", in);
+  // sparser regions start at a coarser scale, and rho is the densest region's (internal/Density_levels.h)
+  RVI::prepare_input<ConcurrencyTag>(points, np, "detect_ridge_valley_points()", in,
+                                     (user_scales > 0 ? user_scales : RVI::max_number_of_scales) - 1);
   const unsigned int scales = user_scales > 0 ? (std::min)(user_scales, RVI::affordable_scales(in.cloud.size()))
                                               : RVI::affordable_scales(in.cloud.size());
-  // sparser regions start at a coarser scale, and rho is the densest region's (internal/Density_levels.h)
-  const RVI::Density_levels density = RVI::density_levels<ConcurrencyTag>(in.cloud, scales - 1);
-  if (!density.level.empty() && in.user_spacing == 0.) RVI::use_spacing(density.finest_spacing, in);
+  const RVI::Density_levels& density = in.density;
+  RVI::limit_levels(scales - 1, in.density.level);
   const std::vector<unsigned char>& density_level = density.level;
   // noisy input (internal/Detection_smoothing.h): smoothed positions, and a larger scale of the
   // finest level unless the user set it
@@ -458,9 +463,11 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
     const RVI::Scale_level* mls_support =
       k > RVI::mls_support_lag ? levels[k - RVI::mls_support_lag - 1].get() : nullptr;
     const RVI::Scale_settings lengths{RVI::scaled(in.mls, factor), sr.settings};
-    RVI::Scale_settings native = lengths;  // of the points whose finest scale this is (Density_levels.h)
-    if (widened)  // their noise in units of their own spacing: the widening of a cloud sampled as they are
-      RVI::widen_for_noise(factor * settings.spacing, noise / factor, smoothing, native.mls, native.epd.radius);
+    // of the points whose finest scale this is: the lengths of a cloud sampled as their region (Density_levels.h)
+    const double own = k < density.spacing.size() && density.spacing[k] > 0. ? density.spacing[k] / settings.spacing : factor;
+    RVI::Scale_settings native{RVI::scaled(narrow_mls, own), RVI::scaled(settings, own)};
+    if (widened)  // their noise in units of their own spacing
+      RVI::widen_for_noise(own * settings.spacing, noise / own, smoothing, native.mls, native.epd.radius);
     if (!RVI::detect_at_scale<ConcurrencyTag>(mls_support ? mls_support->cloud : cloud,
                                               mls_support ? &mls_support->source : nullptr, *level, lengths,
                                               native, density_level, k, sr.results, progress))
@@ -472,6 +479,7 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   std::vector<RVI::Scaled_feature> features;
   const std::size_t first_scale = RVI::first_kept_scale(scale_results, noisy);
   RVI::merge_scales(cloud.points, scale_results, first_scale, features);
+  if (!density_level.empty()) RVI::no_plateaus_at_finest_scale(scale_results, density_level, features);
   RVI::centre_on_plateaus<ConcurrencyTag>(cloud, curvatures, settings.radius / settings.spacing, features);
   if (noisy) {
     if (epd_radius != narrow_mls.radius) {  // widened: the clean scale locates what the widened one found

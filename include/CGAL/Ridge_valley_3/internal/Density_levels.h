@@ -38,6 +38,7 @@ namespace internal {
   shorter than its spacing, report nothing there.
 */
 constexpr int density_smoothing_rounds = 3;
+constexpr int density_mean_rounds = 8;
 constexpr std::size_t min_density_region_points = 200;
 constexpr int density_dilation_rounds = 2;
 constexpr double density_level_bound = 0.75;
@@ -45,7 +46,9 @@ constexpr double density_level_bound = 0.75;
 struct Density_levels
 {
   std::vector<unsigned char> level;  // per point; empty when all are level 0
-  double finest_spacing = 0.;        // the mean own spacing of the level-0 points (trimmed_mean_spacing())
+  // per level, the mean own spacing of its points (trimmed_mean_spacing(); 0 for a level without point):
+  // the spacing of the region as a cloud of its own
+  std::vector<double> spacing;
 };
 
 /// the median of `v` (modified)
@@ -95,7 +98,7 @@ Density_levels density_levels(const Point_cloud& cloud, unsigned int max_level)
   if (!(cloud.spacing > 0.) || max_level == 0 || n < 2 * min_density_region_points || n >= (std::size_t(1) << 32))
     return out;
   const Neighbor_query& query = *cloud.query;
-  std::vector<float> own(n, 0.f);
+  std::vector<float> own(n, 0.f), radius(n, 0.f);
   std::vector<std::uint32_t> nearest(k * n);  // the k nearest other positions of each point
   std::vector<unsigned char> count(n, 0);
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
@@ -117,9 +120,10 @@ Density_levels density_levels(const Point_cloud& cloud, unsigned int max_level)
     }
     count[i] = (unsigned char)m;
     own[i] = m > 0 ? float(sum / double(m)) : 0.f;
+    radius[i] = m > 0 ? float(std::sqrt(d[m - 1].first)) : 0.f;
     return true;
   });
-  std::vector<float> spacing(own), smoothed(n);
+  std::vector<float> spacing(radius), smoothed(n);
   for (int round = 0; round < density_smoothing_rounds; ++round) {
     CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
       thread_local std::vector<float> v;
@@ -130,6 +134,17 @@ Density_levels density_levels(const Point_cloud& cloud, unsigned int max_level)
     });
     spacing.swap(smoothed);
   }
+  for (float& x : spacing) x = std::log2((std::max)(x, 1e-30f));
+  for (int round = 0; round < density_mean_rounds; ++round) {
+    CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
+      double sum = spacing[i];
+      for (std::size_t a = 0; a < count[i]; ++a) sum += spacing[nearest[k * i + a]];
+      smoothed[i] = float(sum / double(count[i] + 1));
+      return true;
+    });
+    spacing.swap(smoothed);
+  }
+  for (float& x : spacing) x = std::exp2(x);
   smoothed = spacing;
   const double reference = median_in_place(smoothed);
   if (!(reference > 0.)) return out;
@@ -147,12 +162,25 @@ Density_levels density_levels(const Point_cloud& cloud, unsigned int max_level)
       for (std::size_t a = 0; a < count[i]; ++a) dilated[i] = (std::max)(dilated[i], out.level[nearest[k * i + a]]);
     out.level.swap(dilated);
   }
-  std::vector<double> finest;
-  for (std::size_t i = 0; i < n; ++i)
-    if (out.level[i] == 0) finest.push_back(double(own[i]));
-  if (finest.size() == n) out.level.clear();
-  else out.finest_spacing = trimmed_mean_spacing(finest);
+  std::vector<std::vector<double> > of_level(max_level + 1);
+  for (std::size_t i = 0; i < n; ++i) of_level[out.level[i]].push_back(double(own[i]));
+  if (of_level[0].size() == n) {
+    out.level.clear();
+    return out;
+  }
+  for (const std::vector<double>& v : of_level) out.spacing.push_back(trimmed_mean_spacing(v));
   return out;
+}
+
+/// the levels above `max_level` (the coarsest scale tested) lowered to it; all cleared if none remains above 0
+inline void limit_levels(unsigned int max_level, std::vector<unsigned char>& level)
+{
+  bool any = false;
+  for (unsigned char& l : level) {
+    l = (unsigned char)((std::min)(unsigned(l), max_level));
+    any = any || l > 0;
+  }
+  if (!any) level.clear();
 }
 
 } // namespace internal

@@ -506,6 +506,23 @@ inline void merge_scales(const std::vector<Dpoint>& points, const std::vector<Sc
                    [](const Scaled_feature& a, const Scaled_feature& b) { return a.source < b.source; });
 }
 
+/*
+  A feature point of a sparser region (Density_levels.h) found at the region's finest scale is no
+  plateau: claim_plateaus() takes a resolved point with no finer point of its type around it for a
+  plateau that the finer scales miss, but there the finer scales report nothing at all, and
+  centre_on_plateaus() would move the point by the finest scale's curvatures, too narrow for the
+  region (the clean sine with one half 4 times sparser: the ridge's points 1-1.7 rho off toward the
+  dense half, none in the sparse half alone).
+*/
+inline void no_plateaus_at_finest_scale(const std::vector<Scale_result>& scales, const std::vector<unsigned char>& levels,
+                                        std::vector<Scaled_feature>& features)
+{
+  for (Scaled_feature& f : features) {
+    const std::size_t L = levels[f.source];
+    if (L > 0 && L < scales.size() && f.spacing == scales[L].settings.spacing) f.plateau = false;
+  }
+}
+
 } // namespace internal
 } // namespace Ridge_valley_3
 } // namespace CGAL

@@ -5,6 +5,7 @@
 #define CGAL_RIDGE_VALLEY_3_INTERNAL_INPUT_H
 
 #include <CGAL/Ridge_valley_3/parameters.h>
+#include <CGAL/Ridge_valley_3/internal/Density_levels.h>
 #include <CGAL/Ridge_valley_3/internal/Mls_curvature.h>
 #include <CGAL/Ridge_valley_3/internal/Point_cloud.h>
 #include <CGAL/Ridge_valley_3/internal/Stray_points.h>
@@ -47,6 +48,7 @@ struct Prepared_input
   double normal_radius = 0.;
   // the lengths the user gave (0: not given)
   double user_spacing = 0., user_radius = 0., user_width = 0.;
+  Density_levels density;  // asked for by the detection only (empty levels: none, or a uniform cloud)
   // stray points (internal/Stray_points.h) are not in the cloud: cloud point k is input point
   // input_index[k], input point i is cloud point cloud_index[i] (no_cloud_point for a stray one);
   // both empty when the cloud holds every input point
@@ -91,24 +93,19 @@ inline void set_default_lengths(Prepared_input& in)
   if (in.user_radius > 0. && std::abs(in.user_radius - 3. * rho) > 0.5 * rho) in.cloud.query->build_grid(in.user_radius);
 }
 
-/// `spacing` as rho in place of the measured one, with the lengths that follow from it
-inline void use_spacing(double spacing, Prepared_input& in)
-{
-  in.cloud.spacing = spacing;
-  in.cloud.query->build_grid(3. * spacing);
-  set_default_lengths(in);
-}
-
 /*
   Reads the points (and normals if a normal map is given), builds the shared kd-tree and resolves
   the data-dependent defaults: rho = average spacing, r = 3 rho, h = r / 3 (a Gaussian cut at 2h biases curvature by ~20 %, at 3h by ~1 %), normal radius = r.
   Stray points (internal/Stray_points.h) are left out of the cloud, and rho is measured without them.
+  With `max_density_level` > 0 (the detection) the points' density levels are measured
+  (internal/Density_levels.h); where some point is above level 0, rho is the level-0 points' spacing
+  (unless given) and an estimated normal takes the default radius times its region's spacing over rho.
   Normals absent from the input are estimated and oriented. Throws std::invalid_argument on
   an empty range, non-finite coordinates, bad normals or negative/non-finite lengths.
 */
 template <typename ConcurrencyTag, typename PointRange, typename NamedParameters>
 void prepare_input(const PointRange& points, const NamedParameters& np, const char* caller,
-                   Prepared_input& in)
+                   Prepared_input& in, unsigned int max_density_level = 0)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
@@ -149,8 +146,18 @@ void prepare_input(const PointRange& points, const NamedParameters& np, const ch
     build_search_structure<ConcurrencyTag>(in.cloud, user_spacing);
     measure_anisotropy<ConcurrencyTag>(in.cloud);
   }
+  if (max_density_level > 0) {
+    in.density = density_levels<ConcurrencyTag>(in.cloud, max_density_level);
+    if (!in.density.level.empty() && user_spacing == 0.) {
+      in.cloud.spacing = in.density.spacing[0];
+      in.cloud.query->build_grid(3. * in.cloud.spacing);
+    }
+  }
   set_default_lengths(in);
   in.normal_radius = user_normal_radius > 0. ? user_normal_radius : in.mls.radius;
+  std::vector<double> radius_of_level;  // empty: in.normal_radius for all
+  if (!in.density.level.empty() && user_normal_radius == 0.)
+    for (double sp : in.density.spacing) radius_of_level.push_back(sp > 0. ? in.normal_radius * sp / in.cloud.spacing : 0.);
 
   bool has_normals = false;
   if constexpr (NP_helper::has_normal_map()) {
@@ -162,7 +169,7 @@ void prepare_input(const PointRange& points, const NamedParameters& np, const ch
     }
   }
   if (!has_normals)
-    estimate_normals<ConcurrencyTag>(in.cloud, in.normal_radius);
+    estimate_normals<ConcurrencyTag>(in.cloud, in.normal_radius, in.density.level, radius_of_level);
 }
 
 } // namespace internal

@@ -298,7 +298,8 @@ void measure_anisotropy(Point_cloud& cloud)
   connected component.
 */
 template <typename ConcurrencyTag>
-void estimate_normals(Point_cloud& cloud, double normal_radius)
+void estimate_normals(Point_cloud& cloud, double normal_radius, const std::vector<unsigned char>& levels = {},
+                      const std::vector<double>& radius_of_level = {})
 {
   normal_radius = (std::max)(normal_radius, cloud.surround_radius);
   typedef CGAL::Monge_via_jet_fitting<Dk, Dk, CGAL::Eigen_svd> Monge;
@@ -309,7 +310,10 @@ void estimate_normals(Point_cloud& cloud, double normal_radius)
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
     thread_local std::vector<std::size_t> idx;  // reused: no allocation per point
     thread_local std::vector<Dpoint> local;
-    cloud.query->neighborhood(cloud.points[i], normal_radius, 18, idx);
+    // a point of a sparser region (Density_levels.h): the radius of a cloud sampled as its region
+    const double radius = levels.empty() || radius_of_level.empty() || !(radius_of_level[levels[i]] > 0.)
+                          ? normal_radius : (std::max)(radius_of_level[levels[i]], cloud.surround_radius);
+    cloud.query->neighborhood(cloud.points[i], radius, 18, idx);
     // Monge_via_jet_fitting expresses the jet at the first point of its range: the query first, and
     // the neighbours relative to it (the jet's moments of raw coordinates lose the digits of a
     // neighbourhood far from the origin: a stray point 10^6 diagonals away moves the bounding box's
