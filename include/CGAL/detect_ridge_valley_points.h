@@ -492,7 +492,7 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
                                                     settings.threshold, 5. * settings.spacing, features);
     }
     RVI::pool_with_next_scale(scale_results, first_scale, features);
-    RVI::settle_noisy_features(raw, settings.spacing, features);
+    RVI::settle_noisy_features(raw, settings.spacing, features, density_level);
   }
   const std::vector<RVI::Epd_point>& finest = scale_results[0].results;
 

@@ -422,8 +422,8 @@ struct Settling_settings
   double lift_width = 1.5;     // Gaussian width of the lift's weights, in rho
 };
 
-inline void settle_noisy_features(const Raw_positions& raw, double rho, std::vector<Scaled_feature>& features,
-                                  const Settling_settings& s = Settling_settings())
+inline void settle_noisy_features(const Raw_positions& raw, double cloud_rho, std::vector<Scaled_feature>& features,
+                                  const std::vector<unsigned char>& levels, const Settling_settings& s = Settling_settings())
 {
   if (features.empty()) return;  // (a kd-tree over no point is not defined: fuzz_pipeline found it)
   std::vector<Dpoint> positions(features.size());
@@ -448,6 +448,8 @@ inline void settle_noisy_features(const Raw_positions& raw, double rho, std::vec
   }
   for (Scaled_feature& f : features) {
     Epd_point& e = f.epd;
+    // a point of a sparser region (Density_levels.h): the lift of a cloud sampled as its region
+    const double rho = levels.empty() ? cloud_rho : std::ldexp(cloud_rho, int(levels[f.source]));
     raw.query->neighborhood(e.position, s.lift_radius * rho, 12, idx);
     Eigen::Matrix<double, 6, 1> a;
     if (fit_height_quadric(raw.points, e.position, e.normal, idx, rho, s.lift_width, a, nullptr) &&
