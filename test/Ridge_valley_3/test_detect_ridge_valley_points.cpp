@@ -22,6 +22,7 @@
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/detect_ridge_valley_points.h>
+#include <CGAL/extract_ridge_valley_lines.h>
 #include <CGAL/estimate_mls_curvature.h>
 
 #include <algorithm>
@@ -191,6 +192,7 @@ struct Run
   std::vector<Fp> features;
   std::vector<double> epd;   // per input point
   std::vector<double> mean;  // MLS mean curvature per input point (curvature_map)
+  std::vector<std::vector<Fp> > lines;  // the nodes of the feature lines (extract_ridge_valley_lines(), defaults)
 };
 
 template <typename Kernel>
@@ -233,6 +235,16 @@ Run run(const std::vector<Sample>& samples, bool with_normals, const ExtraNP& ex
     RV_np::combine(RV_np::combine(ps.parameters(), extra), RV_np::epd_map(epd).curvature_map(curv)));
   Run r;
   for (const auto& f : found) r.features.push_back(to_fp(f));
+  std::vector<RV::Feature_line<Kernel> > lines;
+  CGAL::extract_ridge_valley_lines(found, std::back_inserter(lines));
+  for (const auto& l : lines) {
+    r.lines.emplace_back();
+    for (const auto& nd : l.nodes) {
+      Fp x;
+      x.p[0] = CGAL::to_double(nd.position.x()); x.p[1] = CGAL::to_double(nd.position.y()); x.p[2] = CGAL::to_double(nd.position.z());
+      r.lines.back().push_back(x);
+    }
+  }
   for (auto i : ps) {
     r.epd.push_back(CGAL::to_double(epd[i]));
     r.mean.push_back(CGAL::to_double(curv[i].mean_curvature));
@@ -733,63 +745,88 @@ bool test_holes()
   return true;
 }
 
-// A density step (issue 16): the rounded box of the line tests, 20 000 area-uniform random points
-// (rv3_tool/random_rounded_box.h), with the half x < 0 thinned 4-fold; the same samples are kept
-// there as in the uniformly thinned reference. Each half must score as the uniform cloud of its
-// density: the sparse half as the thinned cloud alone (tolerance its rho), the dense half as the
-// full cloud (its rho). Truth: the fillets' crests, sampled every tolerance / 4, not asked for
-// within 3 sparse rho of the step or 2 R of a corner (the crests end on the corner's sphere); the
-// feature points within 2 R of a corner are not scored. Bound 0.03 on coverage and precision, the
-// issue's (measured here and on the quality benchmark's random_box_20000+density4, seeds 1 / 2:
-// benchmarks/Ridge_valley_3/README.md "Scan defects").
-bool test_density_step(unsigned int seed)
+// The rounded box of the line tests (rv3_tool/random_rounded_box.h): box [-A, A] grown by R. Its true
+// lines are the fillets' crests; feature points and truth within 2 R of a corner are not scored (the
+// crests end on the corner's sphere).
+struct Scored_box
 {
-  const double R = 0.1, A[3] = {1. - R, 0.75 - R, 0.5 - R};
-  const rv3_tool::Rounded_box_sample box = rv3_tool::random_rounded_box(A, R, 20000, seed);
-  std::vector<Sample> full, stepped, thinned;
-  CGAL::Random rnd(seed + 1);
-  for (std::size_t i = 0; i < box.points.size(); ++i) {
-    Sample smp;
-    for (int c = 0; c < 3; ++c) { smp.p[c] = box.points[i][std::size_t(c)]; smp.n[c] = box.normals[i][std::size_t(c)]; }
-    full.push_back(smp);
-    const bool keep = rnd.get_double() < 0.25;  // one draw per sample: the same sparse half in both clouds
-    if (keep) thinned.push_back(smp);
-    if (keep || smp.p[0] >= 0.) stepped.push_back(smp);
-  }
-  const double rho = spacing_of(full), sparse_rho = spacing_of(thinned), h = R / std::sqrt(2.);
+  double R = 0.1, A[3] = {1. - 0.1, 0.75 - 0.1, 0.5 - 0.1};
   std::vector<True_line> crests;  // along axis c at the signs (su, sv) of the two others
-  for (int c = 0; c < 3; ++c)
-    for (double su : {-1., 1.})
-      for (double sv : {-1., 1.}) {
-        True_line l;
-        const int u = (c + 1) % 3, v = (c + 2) % 3;
-        l.a[c] = -A[c]; l.a[u] = su * (A[u] + h); l.a[v] = sv * (A[v] + h);
-        l.u[c] = 1.; l.u[u] = l.u[v] = 0.;
-        l.len = 2. * A[c];
-        l.type = RV::Feature_type::RIDGE;
-        crests.push_back(l);
-      }
-  auto near_corner = [&](const double* q) {
+
+  Scored_box()
+  {
+    const double h = R / std::sqrt(2.);
+    for (int c = 0; c < 3; ++c)
+      for (double su : {-1., 1.})
+        for (double sv : {-1., 1.}) {
+          True_line l;
+          const int u = (c + 1) % 3, v = (c + 2) % 3;
+          l.a[c] = -A[c]; l.a[u] = su * (A[u] + h); l.a[v] = sv * (A[v] + h);
+          l.u[c] = 1.; l.u[u] = l.u[v] = 0.;
+          l.len = 2. * A[c];
+          l.type = RV::Feature_type::RIDGE;
+          crests.push_back(l);
+        }
+  }
+  std::vector<Sample> samples(std::size_t n, unsigned int seed) const
+  {
+    const rv3_tool::Rounded_box_sample box = rv3_tool::random_rounded_box(A, R, n, seed);
+    std::vector<Sample> out(box.points.size());
+    for (std::size_t i = 0; i < out.size(); ++i)
+      for (int c = 0; c < 3; ++c) { out[i].p[c] = box.points[i][std::size_t(c)]; out[i].n[c] = box.normals[i][std::size_t(c)]; }
+    return out;
+  }
+  bool near_corner(const double* q) const
+  {
     for (int c = 0; c < 3; ++c)
       if (std::abs(q[c]) < A[c] - 2. * R) return false;
     return true;
-  };
-  auto score = [&](const std::vector<Fp>& f, bool sparse, double tol, double& coverage, double& prec) {
+  }
+  // coverage of the crests (sampled every tol / 4, where `asked(q)`) and precision of the feature
+  // points (where `scored(p)`), at tolerance `tol`
+  template <typename Asked, typename Scored>
+  void score(const std::vector<Fp>& f, double tol, Asked asked, Scored scored, double& coverage, double& prec) const
+  {
     int hit = 0, total = 0;
     for (const True_line& line : crests)
       for (double t = 0.; t <= line.len; t += tol / 4.) {
         double q[3];
         line.point(t, q);
-        if ((q[0] < 0.) != sparse || std::abs(q[0]) < 3. * sparse_rho || near_corner(q)) continue;
+        if (near_corner(q) || !asked(q)) continue;
         ++total;
         for (const Fp& x : f)
           if (std::hypot(std::hypot(x.p[0] - q[0], x.p[1] - q[1]), x.p[2] - q[2]) <= tol) { ++hit; break; }
       }
-    std::vector<Fp> half;
+    std::vector<Fp> kept;
     for (const Fp& x : f)
-      if ((x.p[0] < 0.) == sparse && !near_corner(x.p)) half.push_back(x);
+      if (!near_corner(x.p) && scored(x.p)) kept.push_back(x);
     coverage = total > 0 ? double(hit) / double(total) : 0.;
-    prec = precision(half, crests, tol);
+    prec = precision(kept, crests, tol);
+  }
+};
+
+// A density step (issue 16): the rounded box at 20 000 area-uniform random points with the half
+// x < 0 thinned 4-fold; the same samples are kept there as in the uniformly thinned reference. Each
+// half must score as the uniform cloud of its density: the sparse half as the thinned cloud alone
+// (tolerance its rho), the dense half as the full cloud (its rho); the truth within 3 sparse rho of
+// the step is not asked for. Bound 0.03 on coverage and precision, the issue's (measured here and
+// on the quality benchmark's random_box_20000+density4, seeds 1 / 2: benchmarks/Ridge_valley_3/README.md
+// "Scan defects").
+bool test_density_step(unsigned int seed)
+{
+  const Scored_box box;
+  const std::vector<Sample> full = box.samples(20000, seed);
+  std::vector<Sample> stepped, thinned;
+  CGAL::Random rnd(seed + 1);
+  for (const Sample& smp : full) {
+    const bool keep = rnd.get_double() < 0.25;  // one draw per sample: the same sparse half in both clouds
+    if (keep) thinned.push_back(smp);
+    if (keep || smp.p[0] >= 0.) stepped.push_back(smp);
+  }
+  const double rho = spacing_of(full), sparse_rho = spacing_of(thinned);
+  auto score = [&](const std::vector<Fp>& f, bool sparse, double tol, double& coverage, double& prec) {
+    box.score(f, tol, [&](const double* q) { return (q[0] < 0.) == sparse && std::abs(q[0]) >= 3. * sparse_rho; },
+              [&](const double* p) { return (p[0] < 0.) == sparse; }, coverage, prec);
   };
   for (bool with_normals : {true, false}) {
     const std::vector<Fp> fs = run<Sc>(stepped, with_normals).features, ft = run<Sc>(thinned, with_normals).features,
@@ -806,6 +843,58 @@ bool test_density_step(unsigned int seed)
     CHECK(cs >= ct - 0.03 && ps >= pt - 0.03);
     CHECK(cd >= cf - 0.03 && pd >= pf - 0.03);
   }
+  return true;
+}
+
+// A region scanned twice (issue 16): the half x >= 0 of the rounded box (20 000 random points)
+// doubled, each copy moved in its tangent plane by up to rho / 2 and then by `offset` rho along
+// (1, 1, 1) / sqrt(3), one rigid misregistration of the second scan. Estimated normals (a second
+// scan comes with its own; the exact normals of one layer given to both do not fit the doubled layer:
+// 0.93 against 0.97 on the quality benchmark, a known limit). Coverage and precision within 0.03 of
+// the single scan, the issue's bound, at the single scan's rho; no false line along the overlap
+// (a feature line with half of its nodes or more farther than 3 rho from every crest).
+bool test_overlapping_scans(double offset)
+{
+  const Scored_box box;
+  const std::vector<Sample> single = box.samples(20000, 1);
+  const double rho = spacing_of(single), shift = offset * rho / std::sqrt(3.);
+  CGAL::Random rnd(7);
+  std::vector<Sample> twice(single);
+  for (const Sample& smp : single) {
+    if (smp.p[0] < 0.) continue;
+    Sample copy = smp;
+    const Sc::Vector_3 n(smp.n[0], smp.n[1], smp.n[2]);
+    Sc::Vector_3 t1 = CGAL::cross_product(n, std::abs(smp.n[0]) < 0.6 ? Sc::Vector_3(1., 0., 0.) : Sc::Vector_3(0., 1., 0.));
+    t1 = t1 / std::sqrt(t1.squared_length());
+    const Sc::Vector_3 t2 = CGAL::cross_product(n, t1);
+    const Sc::Vector_3 move = rnd.get_double(-0.5, 0.5) * rho * t1 + rnd.get_double(-0.5, 0.5) * rho * t2;
+    for (int c = 0; c < 3; ++c) copy.p[c] += move[c] + shift;
+    twice.push_back(copy);
+  }
+  const Run r2 = run<Sc>(twice, false);
+  const std::vector<Fp> f1 = run<Sc>(single, false).features, &f2 = r2.features;
+  auto all = [](const double*) { return true; };
+  double c1, p1, c2, p2;
+  box.score(f1, rho, all, all, c1, p1);
+  box.score(f2, rho, all, all, c2, p2);
+  auto to_crests = [&](const Fp& x) {
+    double d = std::numeric_limits<double>::infinity();
+    for (const True_line& l : box.crests) d = (std::min)(d, l.distance(x.p));
+    return d;
+  };
+  std::size_t far = 0, false_lines = 0;  // a false line: half of its nodes or more farther than 3 rho
+  for (const Fp& x : f2) far += !box.near_corner(x.p) && to_crests(x) > 3. * rho;
+  for (const std::vector<Fp>& line : r2.lines) {
+    std::size_t off = 0;
+    for (const Fp& x : line) off += to_crests(x) > 3. * rho;
+    false_lines += 2 * off >= line.size();
+  }
+  std::cout << "  rounded box, half scanned twice " << offset << " rho apart (" << twice.size()
+            << " points), normals estimated: coverage " << c2 << " precision " << p2 << " (single scan " << c1 << ", "
+            << p1 << "), feature points farther than 3 rho from the crests " << far << ", " << r2.lines.size()
+            << " lines, " << false_lines << " of them off the crests" << std::endl;
+  CHECK(c2 >= c1 - 0.03 && p2 >= p1 - 0.03);
+  CHECK(false_lines == 0);
   return true;
 }
 
@@ -1445,6 +1534,7 @@ int main()
   ok = test_uniform_outliers() && ok;
   ok = test_holes() && ok;
   for (unsigned int seed : {1u, 2u}) ok = test_density_step(seed) && ok;
+  for (double offset : {0.2, 0.5}) ok = test_overlapping_scans(offset) && ok;
   ok = test_constant_curvature() && ok;
   ok = test_random_sphere() && ok;
   ok = test_noise() && ok;
