@@ -478,8 +478,7 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   }
   std::vector<RVI::Scaled_feature> features;
   const std::size_t first_scale = RVI::first_kept_scale(scale_results, noisy);
-  RVI::merge_scales(cloud.points, scale_results, first_scale, features);
-  if (!density_level.empty()) RVI::no_plateaus_at_finest_scale(scale_results, density_level, features);
+  RVI::merge_scales(cloud.points, scale_results, first_scale, density_level, features);
   RVI::centre_on_plateaus<ConcurrencyTag>(cloud, curvatures, settings.radius / settings.spacing, features);
   if (noisy) {
     if (epd_radius != narrow_mls.radius) {  // widened: the clean scale locates what the widened one found

@@ -61,19 +61,7 @@ struct Density_levels
   std::vector<double> spacing;
 };
 
-/// the median of `v` (modified)
-inline float median_in_place(std::vector<float>& v)
-{
-  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
 
-/// the root of `i` in the union-find forest `parent` (paths halved on the way)
-inline std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t i)
-{
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
 
 /// each point's 6 nearest other positions, with its own spacing (their mean distance, as for rho)
 /// and the distance to the 6th
@@ -168,7 +156,7 @@ inline void drop_small_regions(const Nearest_six& near, std::vector<unsigned cha
     for (std::size_t i = 0; i < n; ++i)
       if (level[i] >= L)
         near.for_each_neighbour(i, [&](std::uint32_t j) {
-          if (level[j] >= L) parent[find_root(parent, std::uint32_t(i))] = find_root(parent, j);
+          if (level[j] >= L) parent[find_root(parent, std::uint32_t(i))] = find_root(parent, std::uint32_t(j));
         });
     std::fill(size.begin(), size.end(), 0u);
     for (std::size_t i = 0; i < n; ++i)
@@ -211,6 +199,12 @@ Density_levels density_levels(const Point_cloud& cloud, unsigned int max_level)
   }
   for (const std::vector<double>& v : of_level) out.spacing.push_back(trimmed_mean_spacing(v));
   return out;
+}
+
+/// the spacing of point `i`'s region: `rho` doubled per density level (`levels` empty: all 0)
+inline double region_spacing(double rho, const std::vector<unsigned char>& levels, std::size_t i)
+{
+  return levels.empty() ? rho : std::ldexp(rho, int(levels[i]));
 }
 
 /// the levels above `max_level` (the coarsest scale tested) lowered to it; all cleared if none remains above 0

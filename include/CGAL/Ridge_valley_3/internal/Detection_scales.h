@@ -363,9 +363,15 @@ enum class Plateau_role : char
   ALONE     // a resolved peak with no finer point of its type in its window: judged by the other rules, centred
 };
 
-/// role[k][i]: the role of point i of scale k
+/*
+  role[k][i]: the role of point i of scale k. `levels`: the density levels (Density_levels.h; empty:
+  all 0). A point of a sparser region at the region's finest scale is never ALONE: the finer scales
+  report nothing there, and centre_on_plateaus() would move it by the finest scale's curvatures, too
+  narrow for the region (the clean sine with one half 4 times sparser: the ridge's points 1-1.7 rho off
+  toward the dense half, none in the sparse half alone).
+*/
 inline void claim_plateaus(const std::vector<Scale_result>& scales, std::size_t first,
-                           std::vector<std::vector<Plateau_role> >& role)
+                           const std::vector<unsigned char>& levels, std::vector<std::vector<Plateau_role> >& role)
 {
   role.assign(scales.size(), std::vector<Plateau_role>());
   for (std::size_t k = 0; k < scales.size(); ++k) role[k].assign(scales[k].results.size(), Plateau_role::NONE);
@@ -397,7 +403,7 @@ inline void claim_plateaus(const std::vector<Scale_result>& scales, std::size_t 
         taken.push_back(ids[m]);
       }
       if (drops.empty()) {
-        role[k][i] = Plateau_role::ALONE;
+        if (!undersampled(levels, sc.source_of(i), unsigned(k - 1))) role[k][i] = Plateau_role::ALONE;
         continue;
       }
       std::nth_element(drops.begin(), drops.begin() + std::ptrdiff_t(drops.size() / 2), drops.end());
@@ -432,12 +438,13 @@ inline void claim_plateaus(const std::vector<Scale_result>& scales, std::size_t 
     the coarser scale.
 */
 inline void merge_scales(const std::vector<Dpoint>& points, const std::vector<Scale_result>& scales,
-                         std::size_t first, std::vector<Scaled_feature>& features)
+                         std::size_t first, const std::vector<unsigned char>& levels,
+                         std::vector<Scaled_feature>& features)
 {
   constexpr std::size_t min_support = 3;
   features.clear();
   std::vector<std::vector<Plateau_role> > role;
-  claim_plateaus(scales, first, role);
+  claim_plateaus(scales, first, levels, role);
   std::vector<std::size_t> near;
   // `first`: first_kept_scale() (noisy: the finer scales, which do not agree with the next one, see noise only)
   for (std::size_t k = first; k < scales.size(); ++k) {
@@ -504,23 +511,6 @@ inline void merge_scales(const std::vector<Dpoint>& points, const std::vector<Sc
   }
   std::stable_sort(features.begin(), features.end(),
                    [](const Scaled_feature& a, const Scaled_feature& b) { return a.source < b.source; });
-}
-
-/*
-  A feature point of a sparser region (Density_levels.h) found at the region's finest scale is no
-  plateau: claim_plateaus() takes a resolved point with no finer point of its type around it for a
-  plateau that the finer scales miss, but there the finer scales report nothing at all, and
-  centre_on_plateaus() would move the point by the finest scale's curvatures, too narrow for the
-  region (the clean sine with one half 4 times sparser: the ridge's points 1-1.7 rho off toward the
-  dense half, none in the sparse half alone).
-*/
-inline void no_plateaus_at_finest_scale(const std::vector<Scale_result>& scales, const std::vector<unsigned char>& levels,
-                                        std::vector<Scaled_feature>& features)
-{
-  for (Scaled_feature& f : features) {
-    const std::size_t L = levels[f.source];
-    if (L > 0 && L < scales.size() && f.spacing == scales[L].settings.spacing) f.plateau = false;
-  }
 }
 
 } // namespace internal

@@ -172,7 +172,7 @@ void smooth_positions(Point_cloud& cloud, const Smoothing_settings& s, const std
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
     thread_local std::vector<std::size_t> idx;
     // the point's own sampling: rho doubled per density level (Density_levels.h)
-    const double rho = levels.empty() ? cloud_rho : std::ldexp(cloud_rho, int(levels[i]));
+    const double rho = region_spacing(cloud_rho, levels, i);
     const Dpoint& p = cloud.points[i];
     const Dvector& nz = cloud.normals[i];
     const double radius = (std::max)(s.radius * rho, cloud.surround_radius);
@@ -449,7 +449,7 @@ inline void settle_noisy_features(const Raw_positions& raw, double cloud_rho, st
   for (Scaled_feature& f : features) {
     Epd_point& e = f.epd;
     // a point of a sparser region (Density_levels.h): the lift of a cloud sampled as its region
-    const double rho = levels.empty() ? cloud_rho : std::ldexp(cloud_rho, int(levels[f.source]));
+    const double rho = region_spacing(cloud_rho, levels, f.source);
     raw.query->neighborhood(e.position, s.lift_radius * rho, 12, idx);
     Eigen::Matrix<double, 6, 1> a;
     if (fit_height_quadric(raw.points, e.position, e.normal, idx, rho, s.lift_width, a, nullptr) &&

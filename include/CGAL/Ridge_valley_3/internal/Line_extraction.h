@@ -225,12 +225,8 @@ class Feature_graph
     std::sort(edges.begin(), edges.end());
     std::vector<std::size_t> parent(m_nodes.size());
     std::iota(parent.begin(), parent.end(), std::size_t(0));
-    auto find = [&](std::size_t x) {
-      while (parent[x] != x) { parent[x] = parent[parent[x]]; x = parent[x]; }
-      return x;
-    };
     for (const Edge& e : edges) {
-      const std::size_t a = find(std::get<1>(e)), b = find(std::get<2>(e));
+      const std::size_t a = find_root(parent, std::get<1>(e)), b = find_root(parent, std::get<2>(e));
       if (a == b) continue;
       parent[a] = b;
       m_nodes[std::get<1>(e)].adj.push_back(std::get<2>(e));

@@ -47,6 +47,14 @@ void sort_maybe_parallel(bool parallel, Iterator begin, Iterator end, const Less
   std::sort(begin, end, less);
 }
 
+/// the root of `i` in the union-find forest `parent` (paths halved on the way)
+template <typename Index>
+Index find_root(std::vector<Index>& parent, Index i)
+{
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
 typedef CGAL::Simple_cartesian<double> Dk;   // all numerics of the package run in double
 typedef Dk::Point_3 Dpoint;
 typedef Dk::Vector_3 Dvector;

@@ -113,11 +113,17 @@ void copy_normals(const PointRange& range, NormalMap normal_map, Point_cloud& cl
 */
 constexpr double max_spacing_over_median = 10.;
 
+/// the median of non-empty `v` (reordered)
+template <typename T>
+T median_in_place(std::vector<T>& v)
+{
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
 inline double median_of(std::vector<double> values)
 {
-  if (values.empty()) return 0.;
-  std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(values.size() / 2), values.end());
-  return values[values.size() / 2];
+  return values.empty() ? 0. : median_in_place(values);
 }
 
 inline double trimmed_mean_spacing(const std::vector<double>& spacings)
