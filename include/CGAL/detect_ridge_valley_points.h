@@ -384,8 +384,8 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   // sparser regions start at a coarser scale, and rho is the densest region's (internal/Density_levels.h)
   RVI::prepare_input<ConcurrencyTag>(points, np, "detect_ridge_valley_points()", in,
                                      (user_scales > 0 ? user_scales : RVI::max_number_of_scales) - 1);
-  const unsigned int scales = user_scales > 0 ? (std::min)(user_scales, RVI::affordable_scales(in.cloud.size()))
-                                              : RVI::affordable_scales(in.cloud.size());
+  const unsigned int affordable = RVI::affordable_scales(in.cloud.size(), in.density.level);
+  const unsigned int scales = user_scales > 0 ? (std::min)(user_scales, affordable) : affordable;
   const RVI::Density_levels& density = in.density;
   RVI::limit_levels(scales - 1, in.density.level);
   const std::vector<unsigned char>& density_level = density.level;
@@ -462,15 +462,12 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
     // the MLS curvatures of scale k come from the points of scale k - mls_support_lag (see Detection_scales.h)
     const RVI::Scale_level* mls_support =
       k > RVI::mls_support_lag ? levels[k - RVI::mls_support_lag - 1].get() : nullptr;
-    const RVI::Scale_settings lengths{RVI::scaled(in.mls, factor), sr.settings};
-    // of the points whose finest scale this is: the lengths of a cloud sampled as their region (Density_levels.h)
-    const double own = k < density.spacing.size() && density.spacing[k] > 0. ? density.spacing[k] / settings.spacing : factor;
-    RVI::Scale_settings native{RVI::scaled(narrow_mls, own), RVI::scaled(settings, own)};
-    if (widened)  // their noise in units of their own spacing
-      RVI::widen_for_noise(own * settings.spacing, noise / own, smoothing, native.mls, native.epd.radius);
+    const std::vector<RVI::Scale_settings> by_level =
+      RVI::lengths_by_level(RVI::Scale_settings{RVI::scaled(in.mls, factor), sr.settings},
+                            RVI::Scale_settings{narrow_mls, settings}, density.spacing, k, widened ? noise : 0., smoothing);
     if (!RVI::detect_at_scale<ConcurrencyTag>(mls_support ? mls_support->cloud : cloud,
-                                              mls_support ? &mls_support->source : nullptr, *level, lengths,
-                                              native, density_level, k, sr.results, progress))
+                                              mls_support ? &mls_support->source : nullptr, *level, by_level,
+                                              density_level, k, sr.results, progress))
       return output;
     sr.source = level->source;
     scale_results.push_back(std::move(sr));

@@ -49,12 +49,23 @@ constexpr std::size_t min_points_per_scale = 1000;
 /// most scales tested (2^7 rho covers any cloud that has min_points_per_scale points at that scale)
 constexpr unsigned int max_number_of_scales = 8;
 
-/// number of scales that a cloud of `n` points can afford: scale k keeps about n / 4^k points
-inline unsigned int affordable_scales(std::size_t n)
+/*
+  Number of scales that a cloud of `n` points can afford: scale k keeps about n / 4^k points, and
+  all the points of a sparser region (`levels`, Density_levels.h; empty: none) up to its level L,
+  then a quarter per scale, so that such a region gets as many scales as a cloud of its density alone.
+*/
+inline unsigned int affordable_scales(std::size_t n, const std::vector<unsigned char>& levels = {})
 {
+  std::vector<double> at_level(max_number_of_scales, 0.);
+  if (levels.empty()) at_level[0] = double(n);
+  for (unsigned char l : levels) at_level[(std::min)(std::size_t(l), at_level.size() - 1)] += 1.;
   unsigned int k = 1;
-  double kept = double(n) / 4.;
-  while (k < max_number_of_scales && kept >= double(min_points_per_scale)) { ++k; kept /= 4.; }
+  auto kept_at = [&](unsigned int scale) {
+    double kept = 0.;
+    for (unsigned int l = 0; l < at_level.size(); ++l) kept += std::ldexp(at_level[l], -2 * int(scale > l ? scale - l : 0));
+    return kept;
+  };
+  while (k < max_number_of_scales && kept_at(k) >= double(min_points_per_scale)) ++k;
   return k;
 }
 
@@ -170,19 +181,19 @@ struct Scale_settings
   points of `support` (the full cloud when `support_source` is null, else a finer scale whose
   points have these full-cloud indices, increasing), then the EPD fits among the subsample's
   points. The points whose density level (`levels`, by full-cloud index; empty: all 0) exceeds
-  `scale` are UNDERSAMPLED; those whose level is `scale`, for which it is the finest scale, take the
-  lengths `native` (on a noisy cloud the widening of their own sampling), the others `settings`.
+  `scale` are UNDERSAMPLED; the others take the lengths of their level, `by_level[level]`
+  (lengths_by_level() in Detection_smoothing.h; a single entry: the same for all).
   `results[i]` belongs to `level.source[i]`. Returns false if the callback interrupted the computation.
 */
 template <typename ConcurrencyTag>
 bool detect_at_scale(const Point_cloud& support, const std::vector<std::size_t>* support_source,
-                     const Scale_level& level, const Scale_settings& settings, const Scale_settings& native,
+                     const Scale_level& level, const std::vector<Scale_settings>& by_level,
                      const std::vector<unsigned char>& levels, unsigned int scale,
                      std::vector<Epd_point>& results, Progress& progress)
 {
   const std::size_t n = level.cloud.size();
   auto lengths_of = [&](std::size_t i) -> const Scale_settings& {
-    return !levels.empty() && levels[level.source[i]] == scale ? native : settings;
+    return by_level[levels.empty() ? 0 : (std::min)(std::size_t(levels[level.source[i]]), by_level.size() - 1)];
   };
   std::vector<Point_curvature> curvatures(n);
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {

@@ -72,6 +72,31 @@ inline void widen_for_noise(double rho, double noise, const Smoothing_settings& 
   epd_radius = rho * (3. + 4. * t);
 }
 
+/*
+  The lengths of scale k for each density level (Density_levels.h): entry 0 `scale_lengths`, those
+  of the densest region; entry L (1 <= L <= k) those of a cloud sampled as region L alone (spacing
+  `region_spacing[L]`; `noise` > 0, in units of `base`'s spacing: widened for that noise in units of
+  its own), doubled for each scale above its finest, L. `base`: the lengths of scale 0 before any
+  widening. So a sparser region meets the lengths of its own density at every scale, its coarser
+  ones included, which judge the persistence of its features.
+*/
+inline std::vector<Scale_settings> lengths_by_level(const Scale_settings& scale_lengths, const Scale_settings& base,
+                                                   const std::vector<double>& region_spacing, unsigned int k,
+                                                   double noise, const Smoothing_settings& s)
+{
+  std::vector<Scale_settings> by_level(1, scale_lengths);
+  const double rho = base.epd.spacing;
+  for (unsigned int level = 1; level <= k && level < region_spacing.size(); ++level) {
+    if (!(region_spacing[level] > 0.)) { by_level.push_back(scale_lengths); continue; }
+    const double own = region_spacing[level] / rho;
+    Scale_settings region{scaled(base.mls, own), scaled(base.epd, own)};
+    if (noise > 0.) widen_for_noise(own * rho, noise / own, s, region.mls, region.epd.radius);
+    const double up = std::ldexp(1., int(k - level));
+    by_level.push_back(Scale_settings{scaled(region.mls, up), scaled(region.epd, up)});
+  }
+  return by_level;
+}
+
 /// unit vectors completing unit `n` to an orthonormal frame (the MLS step's tangent_basis())
 inline void frame_of(const Dvector& n, Dvector& ex, Dvector& ey)
 {
