@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Fetches meshes of CGAL's data set (Debian package libcgal-demo, data/meshes/) into data/cgal/:
 # the CAD parts fandisk (the blurred input of the enhancement tests and of the demo), joint, rotor,
-# couplingdown, anchor and part (the detection tests and benchmarks). Does nothing if they
+# couplingdown, anchor and part (the detection tests and benchmarks), and elephant with and without
+# holes (the detection test of open rims). Does nothing if they
 # are already there (safe to re-run). Needs apt-get (Debian 12) and dpkg-deb; no root needed unless
 # the package lists must be updated.
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 dest="$top/data/cgal"
-meshes=(fandisk.off joint.off rotor.off couplingdown.off anchor.off part.off)
+meshes=(fandisk.off joint.off rotor.off couplingdown.off anchor.off part.off elephant.off elephant-with-holes.off)
 
 missing=()
 for m in "${meshes[@]}"; do

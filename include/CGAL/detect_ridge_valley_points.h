@@ -315,6 +315,14 @@ FT no_epd_value()
                       and `CGAL::Ridge_valley_3::Mls_curvature<geom_traits>` as value type}
        \cgalParamDefault{none}
      \cgalParamNEnd
+     \cgalParamNBegin{fit_status_map}
+       \cgalParamDescription{(package parameter) receives the outcome of the curvature fit at every
+                             input point, as for `CGAL::estimate_mls_curvature()`: among others
+                             `Fit_status::STRAY_POINT` for a stray point, which the detection leaves out}
+       \cgalParamType{a model of `WritablePropertyMap` with the value type of `PointRange` as key type
+                      and `CGAL::Ridge_valley_3::Fit_status` as value type}
+       \cgalParamDefault{none}
+     \cgalParamNEnd
      \cgalParamNBegin{callback}
        \cgalParamDescription{a mechanism to get feedback on the advancement of the algorithm
                              while it's running and to interrupt it if needed}
@@ -323,8 +331,8 @@ FT no_epd_value()
        \cgalParamExtra{It is called regularly when the algorithm is running: the current advancement
                        (between 0. and 1.) is passed as parameter. If it returns `true`, then the
                        algorithm continues its execution normally; if it returns `false`, the
-                       algorithm is stopped, nothing is written to `output`, `epd_map` nor `curvature_map`,
-                       and `output` is returned unchanged.}
+                       algorithm is stopped, nothing is written to `output`, `epd_map`, `curvature_map`
+                       nor `fit_status_map`, and `output` is returned unchanged.}
        \cgalParamExtra{The callback is called from worker threads, one call at a time, when
                        `ConcurrencyTag` is `Parallel_tag`.}
      \cgalParamNEnd
@@ -365,6 +373,8 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   typedef typename internal_np::Lookup_named_param_def<
     RV::internal_np::curvature_t, NamedParameters,
     Constant_property_map<Value_type, RV::Mls_curvature<Geom_traits> > >::type CurvatureMap;
+  typedef typename internal_np::Lookup_named_param_def<
+    RV::internal_np::fit_status_t, NamedParameters, Constant_property_map<Value_type, RV::Fit_status> >::type StatusMap;
 
   // by value: get_parameter() returns a copy, so a reference to the result of choose_parameter()
   // would dangle when the user passes a std::function (AddressSanitizer: stack-use-after-scope)
@@ -376,6 +386,7 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
     choose_parameter(get_parameter(np, RV::internal_np::number_of_scales), 0u);
   const EpdMap epd_map = choose_parameter<EpdMap>(get_parameter(np, RV::internal_np::epd));
   const CurvatureMap curvature_map = choose_parameter<CurvatureMap>(get_parameter(np, RV::internal_np::curvature));
+  const StatusMap status_map = choose_parameter<StatusMap>(get_parameter(np, RV::internal_np::fit_status));
 
   const double threshold = CGAL::to_double(user_threshold);
   RVI::check_length_parameter(threshold, "epd_threshold", "detect_ridge_valley_points()");
@@ -502,11 +513,13 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
     if (k == in.no_cloud_point) {
       put(epd_map, item, no_epd);
       put(curvature_map, item, RV::internal::to_user_curvature<Geom_traits>(stray));
+      put(status_map, item, stray.status);
       continue;
     }
     const RVI::Epd_point& e = finest[k];
     put(epd_map, item, e.status == RVI::Epd_point::PEAK ? FT(e.epd) : no_epd);
     put(curvature_map, item, RV::internal::to_user_curvature<Geom_traits>(curvatures[k]));
+    put(status_map, item, curvatures[k].status);
   }
   for (const RVI::Scaled_feature& sf : features) {
     const RVI::Epd_point& e = sf.epd;

@@ -10,16 +10,19 @@ foreach(t ${RV3_TESTS})
 endforeach()
 
 # The enhancement tests also run on fandisk of CGAL's data set, sampled and blurred by the tools'
-# header rv3_tool/blurred_mesh_sample.h; scripts/fetch_cgal_data.sh (run by install_dependencies.sh)
-# puts the mesh there. Without it the test fails and says so.
+# header rv3_tool/blurred_mesh_sample.h, and the detection's on elephant with and without holes;
+# scripts/fetch_cgal_data.sh (run by install_dependencies.sh) puts the meshes there. Without them the
+# tests fail and say so.
 set(RIDGE_VALLEY_3_CGAL_DATA_DIR "${PROJECT_SOURCE_DIR}/data/cgal" CACHE PATH
-    "Directory of the meshes of CGAL's data set used by the tests (fandisk.off; see scripts/fetch_cgal_data.sh)")
+    "Directory of the meshes of CGAL's data set used by the tests (fandisk.off, elephant*.off; see scripts/fetch_cgal_data.sh)")
 # The line tests and the density step of the detection's sample a rounded box at random with
 # rv3_tool/random_rounded_box.h.
 foreach(t test_enhance_features test_extract_ridge_valley_lines test_detect_ridge_valley_points)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tools/Ridge_valley_3/include)
 endforeach()
-target_compile_definitions(test_enhance_features PRIVATE RV3_CGAL_DATA_DIR="${RIDGE_VALLEY_3_CGAL_DATA_DIR}")
+foreach(t test_enhance_features test_detect_ridge_valley_points)
+  target_compile_definitions(${t} PRIVATE RV3_CGAL_DATA_DIR="${RIDGE_VALLEY_3_CGAL_DATA_DIR}")
+endforeach()
 
 # The sanitizer build (scripts/run_sanitizer_tests.sh) also replays the fuzz targets' kept regression
 # inputs and seed corpus (fuzz/), with a plain main() instead of libFuzzer: each bug the fuzzers found

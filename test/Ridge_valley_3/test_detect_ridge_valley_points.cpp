@@ -21,11 +21,13 @@
 #include <CGAL/Random.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
+#include <CGAL/IO/OFF.h>
 #include <CGAL/detect_ridge_valley_points.h>
 #include <CGAL/extract_ridge_valley_lines.h>
 #include <CGAL/estimate_mls_curvature.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -33,10 +35,12 @@
 #include <iostream>
 #include <iterator>
 #include <limits>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <random>
+#include <set>
 #include <vector>
 
 #include "test_utils.h"  // CHECK: a check that survives Release builds
@@ -661,16 +665,24 @@ bool test_uniform_outliers()
     CGAL::estimate_mls_curvature<CGAL::Sequential_tag>(
       index, CGAL::Constant_property_map<std::size_t, RV::Mls_curvature<Sc> >(),
       RV_np::point_map(CGAL::make_property_map(pts)).fit_status_map(CGAL::make_property_map(status)));
-    std::size_t clean_stray = 0, far_count = 0, far_stray = 0;
+    // and through detect_ridge_valley_points()'s: the same stray points
+    std::vector<RV::Fit_status> detect_status(pts.size(), RV::Fit_status::SUCCESS);
+    std::vector<RV::Feature_point<Sc> > ignored;
+    CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(
+      index, std::back_inserter(ignored),
+      RV_np::point_map(CGAL::make_property_map(pts)).fit_status_map(CGAL::make_property_map(detect_status)));
+    std::size_t clean_stray = 0, far_count = 0, far_stray = 0, flags_differ = 0;
     for (std::size_t i = 0; i < cloud.size(); ++i) {
       const bool stray = status[i] == RV::Fit_status::STRAY_POINT;
       if (i < clean.size()) clean_stray += stray;
       if (far[i]) { ++far_count; far_stray += stray; }
+      flags_differ += stray != (detect_status[i] == RV::Fit_status::STRAY_POINT);
     }
     std::cout << "  uniform outliers " << 100. * fraction << " %: " << count << " points, " << far_count
               << " farther than 3 rho from the surface, " << far_stray << " of them stray; clean samples stray: "
-              << clean_stray << std::endl;
+              << clean_stray << "; stray flags of the detection that differ: " << flags_differ << std::endl;
     CHECK(clean_stray == 0);
+    CHECK(flags_differ == 0);
     CHECK(double(far_stray) >= 0.95 * double(far_count));
     for (int with_normals = 0; with_normals < 2; ++with_normals) {
       const std::vector<Fp> f = run<Sc>(cloud, with_normals == 1).features;
@@ -846,6 +858,52 @@ bool test_density_step(unsigned int seed)
   return true;
 }
 
+// The density step on a noisy surface: the sine surface (jittered grid, 23k points) with Gaussian
+// noise of 0.2 rho per coordinate, the half x < pi (its ridge) thinned 4x, normals estimated. The
+// sparse half scored against the thinned cloud alone (the same noisy samples), the dense half (the
+// valley) against the full cloud, each at its own spacing: coverage and precision within 0.03, the
+// issue's bound. A sparse region of a few thousand points must meet the coarser scales that a cloud of
+// its density alone meets (affordable_scales(), lengths_by_level()): where it met none above its
+// finest, the noise bumps that their persistence test removes stayed (sparse-half precision 0.82 /
+// 0.78 at seeds 1 / 2 against 0.93 / 0.96 alone).
+bool test_noisy_density_step(unsigned int seed)
+{
+  const std::vector<Sample> clean = sine_surface(0.04, 0.1, seed);
+  const double rho = spacing_of(clean);
+  CGAL::Random rnd(seed + 40);
+  std::vector<Sample> full, stepped, thinned;
+  for (Sample smp : clean) {
+    for (int c = 0; c < 3; ++c) smp.p[c] += 0.2 * rho * gaussian(rnd);
+    const bool keep = rnd.get_double() < 0.25;  // one draw per sample: the same sparse half in both clouds
+    full.push_back(smp);
+    if (keep) thinned.push_back(smp);
+    if (keep || smp.p[0] >= PI) stepped.push_back(smp);
+  }
+  const double sparse_rho = spacing_of(thinned);
+  const std::vector<True_line> lines = sine_surface_lines();
+  auto score = [&](const std::vector<Fp>& all, bool sparse, double& cov, double& prec) {
+    std::vector<Fp> half;
+    for (const Fp& x : all) if ((x.p[0] < PI) == sparse) half.push_back(x);
+    const double tol = sparse ? sparse_rho : rho;
+    const True_line& line = lines[sparse ? 0 : 1];
+    cov = coverage(line, positions_of_type(half, line.type), tol, 7. * tol, tol / 4.);  // band: the widened radius
+    prec = precision(half, lines, tol);
+  };
+  const std::vector<Fp> fs = run<Sc>(stepped, false).features, ft = run<Sc>(thinned, false).features,
+                        ff = run<Sc>(full, false).features;
+  double cs, ps, ct, pt, cd, pd, cf, pf;
+  score(fs, true, cs, ps);
+  score(ft, true, ct, pt);
+  score(fs, false, cd, pd);
+  score(ff, false, cf, pf);
+  std::cout << "  noisy sine, density step 4x (" << stepped.size() << " points, seed " << seed
+            << "), normals estimated: sparse half coverage " << cs << " precision " << ps << " (thinned cloud alone " << ct
+            << ", " << pt << "), dense half " << cd << ", " << pd << " (full cloud " << cf << ", " << pf << ")" << std::endl;
+  CHECK(cs >= ct - 0.03 && ps >= pt - 0.03);
+  CHECK(cd >= cf - 0.03 && pd >= pf - 0.03);
+  return true;
+}
+
 // A region scanned twice (issue 16): the half x >= 0 of the rounded box (20 000 random points)
 // doubled, each copy moved in its tangent plane by up to rho / 2 and then by `offset` rho along
 // (1, 1, 1) / sqrt(3), one rigid misregistration of the second scan. Estimated normals (a second
@@ -895,6 +953,195 @@ bool test_overlapping_scans(double offset)
             << " lines, " << false_lines << " of them off the crests" << std::endl;
   CHECK(c2 >= c1 - 0.03 && p2 >= p1 - 0.03);
   CHECK(false_lines == 0);
+  return true;
+}
+
+/*
+  Holes in a mesh of CGAL's data set (issue 16 item 2): elephant.off and elephant-with-holes.off,
+  which is the same closed mesh with 1095 of its 5558 faces removed (18 % of the area, 1353 rim
+  edges; half of the remaining surface lies within 2 rho of a rim). One area-uniform draw of 20 000
+  points on the closed mesh; the holed cloud keeps the samples on the faces the holed mesh has.
+  Normals estimated (a mesh's face normals would make every edge of its tessellation a crease). The
+  truth is the closed cloud's detection. A freeform shape's weak crests depend on the draw of the
+  samples, so the control is a second draw on the closed mesh (no hole): what a new scan of the same
+  surface changes. A feature point lies along a rim if it is within 2 rho of a rim edge, its tangent
+  within 30 degrees of that edge, and farther than rho from every closed-cloud feature point.
+  Asserted: no feature line lies along a rim (half of its nodes or more); the holed cloud's share of
+  feature points along a rim no larger than the control's (the holes add no rim features beyond what
+  resampling does); outside 3 rho of the rims the holed and closed clouds agree (a point of the same
+  type within rho, both ways) at least as well as the two draws do.
+*/
+typedef std::array<double, 3> Xyz;
+
+struct Triangle_soup
+{
+  std::vector<Xyz> points;
+  std::vector<std::vector<std::size_t> > faces;
+  Xyz corner(std::size_t f, int k) const { return points[faces[f][std::size_t(k)]]; }
+  std::array<double, 9> key(std::size_t f) const  // the face by its corners' coordinates, in order
+  {
+    std::array<Xyz, 3> c{{corner(f, 0), corner(f, 1), corner(f, 2)}};
+    std::sort(c.begin(), c.end());
+    return {{c[0][0], c[0][1], c[0][2], c[1][0], c[1][1], c[1][2], c[2][0], c[2][1], c[2][2]}};
+  }
+};
+
+/// reads a triangle mesh of CGAL's data set from RV3_CGAL_DATA_DIR (scripts/fetch_cgal_data.sh)
+bool read_cgal_mesh(const std::string& name, Triangle_soup& m)
+{
+  const std::string file = std::string(RV3_CGAL_DATA_DIR) + "/" + name;
+  std::vector<Sc::Point_3> points;
+  if (!CGAL::IO::read_OFF(file, points, m.faces) || points.empty()) {
+    std::cerr << "  " << file << " is missing or unreadable: run scripts/fetch_cgal_data.sh or set "
+              << "RIDGE_VALLEY_3_CGAL_DATA_DIR" << std::endl;
+    return false;
+  }
+  for (const Sc::Point_3& p : points) m.points.push_back(Xyz{{p.x(), p.y(), p.z()}});
+  for (const auto& f : m.faces)
+    if (f.size() != 3) { std::cerr << "  " << file << ": not a triangle mesh" << std::endl; return false; }
+  return true;
+}
+
+/// the edges of `m` that bound one face only, as segments (the corners' coordinates)
+std::vector<std::pair<Xyz, Xyz> > border_edges(const Triangle_soup& m)
+{
+  std::map<std::pair<Xyz, Xyz>, int> count;
+  for (std::size_t f = 0; f < m.faces.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      Xyz a = m.corner(f, k), b = m.corner(f, (k + 1) % 3);
+      if (b < a) std::swap(a, b);
+      ++count[std::make_pair(a, b)];
+    }
+  std::vector<std::pair<Xyz, Xyz> > out;
+  for (const auto& e : count)
+    if (e.second == 1) out.push_back(e.first);
+  return out;
+}
+
+double distance_to_segment(const double* q, const Xyz& a, const Xyz& b)
+{
+  double ab[3], aq[3], ab2 = 0., t = 0.;
+  for (int c = 0; c < 3; ++c) { ab[c] = b[c] - a[c]; aq[c] = q[c] - a[c]; ab2 += ab[c] * ab[c]; t += ab[c] * aq[c]; }
+  t = ab2 > 0. ? (std::max)(0., (std::min)(1., t / ab2)) : 0.;
+  double d2 = 0.;
+  for (int c = 0; c < 3; ++c) d2 += (aq[c] - t * ab[c]) * (aq[c] - t * ab[c]);
+  return std::sqrt(d2);
+}
+
+/// `n` points uniform at random by area on `m`, each with its face
+std::vector<std::pair<Sample, std::size_t> > area_uniform_samples(const Triangle_soup& m, std::size_t n, unsigned int seed)
+{
+  std::vector<double> cumulative;
+  double total = 0.;
+  for (std::size_t f = 0; f < m.faces.size(); ++f) {
+    const Xyz a = m.corner(f, 0), b = m.corner(f, 1), c = m.corner(f, 2);
+    const Sc::Vector_3 cr = CGAL::cross_product(Sc::Vector_3(b[0] - a[0], b[1] - a[1], b[2] - a[2]),
+                                                Sc::Vector_3(c[0] - a[0], c[1] - a[1], c[2] - a[2]));
+    cumulative.push_back(total += 0.5 * std::sqrt(cr.squared_length()));
+  }
+  CGAL::Random rnd(seed);
+  std::vector<std::pair<Sample, std::size_t> > out(n);
+  for (auto& s : out) {
+    s.second = (std::min)(std::size_t(std::upper_bound(cumulative.begin(), cumulative.end(), rnd.get_double(0., total)) -
+                                      cumulative.begin()), m.faces.size() - 1);
+    double u = rnd.get_double(), v = rnd.get_double();
+    if (u + v > 1.) { u = 1. - u; v = 1. - v; }
+    const Xyz a = m.corner(s.second, 0), b = m.corner(s.second, 1), c = m.corner(s.second, 2);
+    for (int k = 0; k < 3; ++k) { s.first.p[k] = a[k] + u * (b[k] - a[k]) + v * (c[k] - a[k]); s.first.n[k] = 0.; }
+  }
+  return out;
+}
+
+bool test_mesh_holes()
+{
+  Triangle_soup closed, holed;
+  if (!read_cgal_mesh("elephant.off", closed) || !read_cgal_mesh("elephant-with-holes.off", holed)) return false;
+  std::set<std::array<double, 9> > kept_faces;
+  for (std::size_t f = 0; f < holed.faces.size(); ++f) kept_faces.insert(holed.key(f));
+  const std::vector<std::pair<Xyz, Xyz> > rims = border_edges(holed);
+  std::vector<Sample> full, cut, other;
+  std::vector<bool> on_holed;  // per sample of `full`
+  for (const auto& s : area_uniform_samples(closed, 20000, 1)) {
+    full.push_back(s.first);
+    on_holed.push_back(kept_faces.count(closed.key(s.second)) > 0);
+    if (on_holed.back()) cut.push_back(s.first);
+  }
+  std::vector<bool> other_on_holed;
+  for (const auto& s : area_uniform_samples(closed, 20000, 2)) {
+    other.push_back(s.first);
+    other_on_holed.push_back(kept_faces.count(closed.key(s.second)) > 0);
+  }
+  const double rho = spacing_of(full);
+  // the distance to the nearest rim edge and the cosine of the angle between `t` and that edge
+  auto to_rim = [&](const double* q, const double* t, double& cosine) {
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& e : rims) {
+      const double de = distance_to_segment(q, e.first, e.second);
+      if (de >= d) continue;
+      d = de;
+      double u[3], uu = 0., ut = 0., tt = 0.;
+      for (int c = 0; c < 3; ++c) { u[c] = e.second[c] - e.first[c]; uu += u[c] * u[c]; ut += u[c] * t[c]; tt += t[c] * t[c]; }
+      cosine = uu > 0. && tt > 0. ? std::abs(ut) / std::sqrt(uu * tt) : 0.;
+    }
+    return d;
+  };
+  auto has_within = [&](const std::vector<Fp>& set, const double* p, double r, int type) {  // type < 0: any
+    for (const Fp& y : set)
+      if ((type < 0 || int(y.type) == type) && std::hypot(std::hypot(p[0] - y.p[0], p[1] - y.p[1]), p[2] - y.p[2]) <= r)
+        return true;
+    return false;
+  };
+  const Run r0 = run<Sc>(full, false), r1 = run<Sc>(cut, false);
+  dump("elephant_closed", full, r0);
+  dump("elephant_holed", cut, r1);
+  const std::vector<Fp>& f0 = r0.features, &f1 = r1.features, f2 = run<Sc>(other, false).features;
+  const double cos30 = std::cos(PI / 6.);
+  // along a rim: within 2 rho of it, the tangent within 30 degrees of it, no closed feature within rho
+  auto along_rim = [&](const double* p, const double* t) {
+    double cosine = 0.;
+    return to_rim(p, t, cosine) < 2. * rho && cosine >= cos30 && !has_within(f0, p, rho, -1);
+  };
+  std::size_t points_along = 0, lines_along = 0;
+  for (const Fp& x : f1) points_along += along_rim(x.p, x.t);
+  std::size_t control_along = 0, control_count = 0;  // the second draw's, on the faces the holed mesh kept
+  for (const Fp& x : f2)
+    if (other_on_holed[x.source]) { ++control_count; control_along += along_rim(x.p, x.t); }
+  const double share_along = f1.empty() ? 1. : double(points_along) / double(f1.size()),
+               control_share = control_count ? double(control_along) / double(control_count) : 0.;
+  for (const std::vector<Fp>& l : r1.lines) {
+    std::size_t along = 0;
+    for (std::size_t i = 0; i < l.size(); ++i) {  // the node's tangent from its neighbours in the line
+      const Fp& a = l[i == 0 ? 0 : i - 1], &b = l[(std::min)(i + 1, l.size() - 1)];
+      const double t[3] = {b.p[0] - a.p[0], b.p[1] - a.p[1], b.p[2] - a.p[2]};
+      along += along_rim(l[i].p, t);
+    }
+    lines_along += l.size() >= 3 && 2 * along >= l.size();
+  }
+  // away from the rims: the holed cloud's feature points against the closed cloud's, and (the
+  // control) those of an independent sample of the closed mesh against the first
+  auto agreement = [&](const std::vector<Fp>& a, const std::vector<Fp>& b, bool away_only) {
+    std::size_t total = 0, found = 0;
+    double cosine = 0.;
+    for (const Fp& x : a) {
+      if (away_only && to_rim(x.p, x.t, cosine) <= 3. * rho) continue;
+      ++total;
+      found += has_within(b, x.p, rho, int(x.type));
+    }
+    return total ? double(found) / double(total) : 0.;
+  };
+  std::vector<Fp> f0_on_holed;  // the closed cloud's feature points on the faces the holed mesh kept
+  for (const Fp& x : f0) if (on_holed[x.source]) f0_on_holed.push_back(x);
+  const double recall = agreement(f0_on_holed, f1, true), precision = agreement(f1, f0, true);
+  const double control = (std::min)(agreement(f0, f2, false), agreement(f2, f0, false));
+  std::cout << "  elephant with holes (" << full.size() - cut.size() << " of " << full.size() << " points removed, "
+            << rims.size() << " rim edges, rho " << rho << "), normals estimated: " << f0.size() << " feature points closed, "
+            << f1.size() << " holed, " << r1.lines.size() << " lines; along a rim (2 rho, 30 degrees, not on the closed cloud): "
+            << points_along << " points (" << share_along << "; second draw " << control_share << "), " << lines_along << " lines; outside 3 rho of the rims " << recall
+            << " of the closed points found again, " << precision << " of the holed ones on the closed cloud (another sample "
+            << "of the closed mesh: " << control << ")" << std::endl;
+  CHECK(lines_along == 0);
+  CHECK(share_along <= control_share);
+  CHECK(recall >= control && precision >= control);
   return true;
 }
 
@@ -1534,7 +1781,9 @@ int main()
   ok = test_uniform_outliers() && ok;
   ok = test_holes() && ok;
   for (unsigned int seed : {1u, 2u}) ok = test_density_step(seed) && ok;
+  for (unsigned int seed : {1u, 2u}) ok = test_noisy_density_step(seed) && ok;
   for (double offset : {0.2, 0.5}) ok = test_overlapping_scans(offset) && ok;
+  ok = test_mesh_holes() && ok;
   ok = test_constant_curvature() && ok;
   ok = test_random_sphere() && ok;
   ok = test_noise() && ok;

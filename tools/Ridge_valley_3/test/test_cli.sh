@@ -195,6 +195,29 @@ grep -q 'property int scan_id' "$work/extra/extra_points.ply" \
 grep -q 'property float mean_curvature' "$work/extra/extra_points.ply" \
   || { echo "FAIL: no mean_curvature property"; failures=$((failures + 1)); }
 
+# stray points: three points far off the sine surface are flagged outlier = 1 in _points.ply and
+# counted in the summary; no point of the surface is
+python3 - "$sine" "$work/strays.xyz" <<'EOF'
+import sys
+lines = [l for l in open(sys.argv[1]) if l.strip()]
+with open(sys.argv[2], "w") as f:
+    f.writelines(lines)
+    for z in (1e3, 2e3, -1e3): f.write("1 1 %g\n" % z)
+EOF
+expect 0 '' curvature "$work/strays.xyz" -o "$work/strays" --ascii --quiet
+python3 - "$work/strays/strays_points.ply" "$work/strays/strays_summary.json" <<'EOF' || failures=$((failures + 1))
+import json, sys
+header, body = open(sys.argv[1]).read().split("end_header\n")
+props = [l.split()[-1] for l in header.split("\n") if l.startswith("property")]
+rows = [l.split() for l in body.split("\n") if l.strip()]
+z, col = props.index("z"), props.index("outlier")
+flagged = [abs(float(r[z])) > 100. for r in rows if r[col] == "1"]
+count = json.load(open(sys.argv[2])).get("stray_points")
+ok = len(flagged) == 3 and all(flagged) and count == 3
+if not ok: print("FAIL: stray points: %d flagged (%d far off the surface), summary stray_points %s" % (len(flagged), sum(flagged), count))
+sys.exit(0 if ok else 1)
+EOF
+
 # --- sample: a cube mesh (12 triangles) to a cloud of the requested size; noise drops the normals
 printf 'OFF\n8 12 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n' > "$work/cube.off"
 expect 0 '' sample "$work/cube.off" -o "$work/sample" --points 2000 --blur 2 --ascii --quiet

@@ -61,8 +61,9 @@ inline void add_colors(Point_set& s, const std::vector<Rgb>& colors)
   }
 }
 
-/// The input cloud with its normals and the per-point results: curvatures, EPD (-1 where no
-/// peak), feature_type (+1 / -1 at the sources of feature points, else 0), colours by mean curvature.
+/// The input cloud with its normals and the per-point results: curvatures, outlier (1 for a stray
+/// point, which every function leaves out), EPD (-1 where no peak), feature_type (+1 / -1 at the
+/// sources of feature points, else 0), colours by mean curvature.
 inline void write_annotated_cloud(const std::string& file, const Options& o, const Results& r)
 {
   Point_set s = r.input;
@@ -70,6 +71,7 @@ inline void write_annotated_cloud(const std::string& file, const Options& o, con
   auto gauss = new_property<float>(s, "gaussian_curvature");
   auto kmax = new_property<float>(s, "k_max");
   auto kmin = new_property<float>(s, "k_min");
+  auto outlier = new_property<unsigned char>(s, "outlier");
   std::size_t k = 0;
   for (Point_set::Index i : s) {
     const auto& c = r.curvature[k++];
@@ -77,6 +79,7 @@ inline void write_annotated_cloud(const std::string& file, const Options& o, con
     gauss[i] = static_cast<float>(CGAL::to_double(c.gaussian_curvature));
     kmax[i] = static_cast<float>(CGAL::to_double(c.k_max));
     kmin[i] = static_cast<float>(CGAL::to_double(c.k_min));
+    outlier[i] = r.status[k - 1] == RV::Fit_status::STRAY_POINT ? 1 : 0;
   }
   if (!r.epd.empty()) {
     auto epd = new_property<float>(s, "epd");

@@ -17,6 +17,7 @@
 #include <CGAL/Ridge_valley_3/augment_point_set.h>
 #include <CGAL/enhance_features.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -46,6 +47,8 @@ struct Results
   bool normals_estimated = false;
   double rho = 0.;           // average spacing used by every step
   std::vector<RV::Mls_curvature<Kernel> > curvature;  // per input point
+  std::vector<RV::Fit_status> status;                 // per input point, the curvature fit's outcome
+  std::size_t stray_points = 0;  // points every function left out (Fit_status::STRAY_POINT)
   std::vector<double> epd;                            // per input point, +inf without a peak
   std::vector<RV::Feature_point<Kernel> > features;
   std::vector<RV::Feature_line<Kernel> > lines;
@@ -121,10 +124,12 @@ public:
     say() << "\n";
     Point_set::Property_map<RV::Mls_curvature<Kernel> > map =
       r.input.add_property_map<RV::Mls_curvature<Kernel> >("rv3_curvature").first;
+    Point_set::Property_map<RV::Fit_status> status = status_property(r);
     Progress_bar bar("MLS curvature", o_.quiet);
-    CGAL::estimate_mls_curvature<Concurrency_tag>(r.input, map, curvature_parameters(r, RV::parameters::callback(bar.callback())));
+    CGAL::estimate_mls_curvature<Concurrency_tag>(
+      r.input, map, curvature_parameters(r, RV::parameters::callback(bar.callback()).fit_status_map(status)));
     timing("curvature", bar.finish());
-    collect(r, map);
+    collect(r, map, status);
   }
 
   void detect(Results& r)
@@ -143,6 +148,7 @@ public:
     Point_set::Property_map<RV::Mls_curvature<Kernel> > curvature_map =
       r.input.add_property_map<RV::Mls_curvature<Kernel> >("rv3_curvature").first;
     Point_set::Property_map<double> epd_map = r.input.add_property_map<double>("rv3_epd", 0.).first;
+    Point_set::Property_map<RV::Fit_status> status = status_property(r);
     Progress_bar bar("ridge/valley points", o_.quiet);
     CGAL::detect_ridge_valley_points<Concurrency_tag>(
       r.input, std::back_inserter(r.features),
@@ -151,9 +157,10 @@ public:
                                 .neighbor_screening(o_.screening)
                                 .curvature_map(curvature_map)
                                 .epd_map(epd_map)
+                                .fit_status_map(status)
                                 .callback(bar.callback())));
     timing("detection", bar.finish());
-    collect(r, curvature_map);
+    collect(r, curvature_map, status);
     r.epd.assign(epd_map.begin(), epd_map.end());
     r.input.remove_property_map(epd_map);
 
@@ -267,13 +274,25 @@ public:
   }
 
 private:
-  /// keeps the curvatures; a cloud without normals gets the MLS normals, oriented as the normals the
-  /// package estimated (jet fits within the normal radius, spanning-tree orientation)
+  static Point_set::Property_map<RV::Fit_status> status_property(Results& r)
+  {
+    return r.input.add_property_map<RV::Fit_status>("rv3_fit_status", RV::Fit_status::SUCCESS).first;
+  }
+
+  /// keeps the curvatures and fit outcomes (counting the stray points); a cloud without normals gets
+  /// the MLS normals, oriented as the normals the package estimated (jet fits within the normal
+  /// radius, spanning-tree orientation)
   template <typename Map>
-  void collect(Results& r, Map map)
+  void collect(Results& r, Map map, Point_set::Property_map<RV::Fit_status> status)
   {
     r.curvature.assign(map.begin(), map.end());
     r.input.remove_property_map(map);
+    r.status.assign(status.begin(), status.end());
+    r.input.remove_property_map(status);
+    r.stray_points = std::size_t(std::count(r.status.begin(), r.status.end(), RV::Fit_status::STRAY_POINT));
+    json_.value("stray_points", r.stray_points);
+    if (r.stray_points > 0)
+      say() << r.stray_points << " stray points left out (far from the surface; outlier = 1 in _points.ply)\n";
     if (r.input.has_normal_map()) return;
     r.input.add_normal_map();
     std::size_t k = 0, missing = 0;
