@@ -289,6 +289,8 @@ enhance_features(PointRange& points, const FeatureLineRange& lines,
   typedef typename NP_helper::Point_map Point_map;
   typedef typename NP_helper::Normal_map Normal_map;
   typedef typename NP_helper::Geom_traits Geom_traits;
+  static_assert(RVI::check_geom_traits<Geom_traits, true>(),
+                "Ridge_valley_3: the geometric traits class is not a model of RidgeValleyTraits_3");
   typedef typename Geom_traits::FT FT;
   typedef typename Geom_traits::Point_3 Point_3;
   typedef typename Geom_traits::Vector_3 Vector_3;

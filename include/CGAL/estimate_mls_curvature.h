@@ -192,6 +192,8 @@ bool estimate_mls_curvature(const PointRange& points, CurvatureMap curvature_map
   using parameters::get_parameter;
   typedef Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
   typedef typename NP_helper::Geom_traits Geom_traits;
+  static_assert(Ridge_valley_3::internal::check_geom_traits<Geom_traits>(),
+                "Ridge_valley_3: the geometric traits class is not a model of RidgeValleyTraits_3");
   typedef Ridge_valley_3::Fit_status Fit_status;
   typedef typename internal_np::Lookup_named_param_def<
     Ridge_valley_3::internal_np::fit_status_t, NamedParameters,

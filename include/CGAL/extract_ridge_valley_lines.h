@@ -177,6 +177,8 @@ OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIt
   namespace RVI = Ridge_valley_3::internal;
   typedef typename std::iterator_traits<decltype(std::begin(features))>::value_type Feature;
   typedef typename RVI::Feature_point_traits<Feature>::Geom_traits Geom_traits;
+  static_assert(RVI::check_geom_traits<Geom_traits>(),
+                "Ridge_valley_3: the geometric traits class is not a model of RidgeValleyTraits_3");
   typedef typename Geom_traits::FT FT;
   typedef typename Geom_traits::Point_3 Point_3;
   typedef typename Geom_traits::Vector_3 Vector_3;

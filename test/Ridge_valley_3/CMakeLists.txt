@@ -24,6 +24,27 @@ foreach(t test_enhance_features test_detect_ridge_valley_points)
   target_compile_definitions(${t} PRIVATE RV3_CGAL_DATA_DIR="${RIDGE_VALLEY_3_CGAL_DATA_DIR}")
 endforeach()
 
+# Negative compile tests of the concept RidgeValleyTraits_3 (compile_fail/not_a_model.cpp): case N
+# calls a public function with a traits class that misses one requirement, and must fail to build
+# with the message of internal/Traits_check.h that names it. Not in the sanitizer build (the same
+# compile-time checks).
+if(NOT RIDGE_VALLEY_3_SANITIZE)
+  set(rv3_missing_requirement_messages
+    "has no nested type FT"
+    "Point_3 must be constructible from three FT"
+    "Vector_3 must have x\\(\\), y\\(\\) and z\\(\\)"
+    "needs Point_3 \\+ Vector_3")
+  set(case 0)
+  foreach(message IN LISTS rv3_missing_requirement_messages)
+    math(EXPR case "${case} + 1")
+    add_executable(not_a_model_${case} EXCLUDE_FROM_ALL compile_fail/not_a_model.cpp)
+    target_link_libraries(not_a_model_${case} PRIVATE ridge_valley_3_programs)
+    target_compile_definitions(not_a_model_${case} PRIVATE RV3_CASE=${case})
+    add_test(NAME not_a_model_${case} COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target not_a_model_${case})
+    set_tests_properties(not_a_model_${case} PROPERTIES PASS_REGULAR_EXPRESSION "Ridge_valley_3: [^\n]*${message}")
+  endforeach()
+endif()
+
 # The sanitizer build (scripts/run_sanitizer_tests.sh) also replays the fuzz targets' kept regression
 # inputs and seed corpus (fuzz/), with a plain main() instead of libFuzzer: each bug the fuzzers found
 # stays fixed, checked by AddressSanitizer + UndefinedBehaviorSanitizer, without clang.

@@ -1,15 +1,28 @@
 // Named parameters: every package parameter chained with CGAL's point_map / normal_map / callback
 // in both orders, combine() with a pack built by CGAL, and the same packs accepted by CGAL's own
-// functions (which ignore the package's tags).
+// functions (which ignore the package's tags). Geometric traits: a minimal model of the concept
+// RidgeValleyTraits_3 of the test's own (no CGAL kernel) through every public function; the models
+// that are not are in compile_fail/ (negative compile tests).
 
 #include <CGAL/Simple_cartesian.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
 #include <CGAL/compute_average_spacing.h>
 #include <CGAL/Ridge_valley_3/parameters.h>
+#include <CGAL/estimate_mls_curvature.h>
+#include <CGAL/detect_ridge_valley_points.h>
+#include <CGAL/extract_ridge_valley_lines.h>
+#include <CGAL/Ridge_valley_3/augment_point_set.h>
+#include <CGAL/enhance_features.h>
+#include <CGAL/Eigen_solver_traits.h>
 
 #include "test_utils.h"
 
+#include <cmath>
 #include <functional>
+#include <iterator>
+#include <utility>
+#include <vector>
 
 namespace RV = CGAL::Ridge_valley_3;
 namespace RV_np = CGAL::Ridge_valley_3::parameters;
@@ -106,10 +119,119 @@ bool test_cgal_accepts_packs()
   return true;
 }
 
+// A model of RidgeValleyTraits_3 with nothing of a CGAL kernel: double coordinates, its own point and
+// vector types with what the concept asks (construction from three FT, x(), y(), z(), and for
+// enhance_features() Point_3 + Vector_3). The nested R makes CGAL::Kernel_traits find the traits
+// class from the point type, as CGAL's point-set functions require to deduce a default geom_traits.
+struct Minimal_traits;
+template <int tag>  // 0: point, 1: vector
+struct Minimal_xyz
+{
+  typedef Minimal_traits R;
+  double c[3] = {0., 0., 0.};
+  Minimal_xyz() {}
+  Minimal_xyz(double x, double y, double z) : c{x, y, z} {}
+  double x() const { return c[0]; }
+  double y() const { return c[1]; }
+  double z() const { return c[2]; }
+};
+struct Minimal_traits
+{
+  typedef double FT;
+  typedef Minimal_xyz<0> Point_3;
+  typedef Minimal_xyz<1> Vector_3;
+};
+Minimal_xyz<0> operator+(const Minimal_xyz<0>& p, const Minimal_xyz<1>& v)
+{
+  return Minimal_xyz<0>(p.x() + v.x(), p.y() + v.y(), p.z() + v.z());
+}
+
+/*
+  Every public function on a cloud with Minimal_traits, and the same cloud with
+  Simple_cartesian<double>: the package computes in double either way, so the results must be the
+  same bit for bit (curvatures, feature points, lines, inserted points, enhanced positions), and the
+  cloud must hold features (a crease: z = |x| rounded over 0.3, on a 41 x 41 grid).
+*/
+template <typename Traits>
+struct Pipeline_output
+{
+  std::vector<double> values;  // every number the functions wrote, in order
+  std::size_t features = 0, lines = 0, inserted = 0;
+  bool enhanced = false;
+};
+
+template <typename Traits, typename Point, typename Vector>
+Pipeline_output<Traits> run_pipeline()
+{
+  std::vector<std::pair<Point, Vector> > cloud;
+  for (int i = 0; i <= 40; ++i)
+    for (int j = 0; j <= 40; ++j) {
+      const double x = -1. + 0.05 * i, y = -1. + 0.05 * j, r = 0.3;
+      const double z = std::abs(x) > r ? std::abs(x) - r / 2. : x * x / (2. * r);
+      const double slope = std::abs(x) > r ? (x > 0. ? 1. : -1.) : x / r, l = std::sqrt(1. + slope * slope);
+      cloud.push_back(std::make_pair(Point(x, y, z), Vector(-slope / l, 0., 1. / l)));
+    }
+  typedef std::pair<Point, Vector> Item;
+  typedef CGAL::First_of_pair_property_map<Item> Pmap;
+  typedef CGAL::Second_of_pair_property_map<Item> Nmap;
+  Pipeline_output<Traits> out;
+  auto keep = [&](const auto& p) {
+    out.values.push_back(CGAL::to_double(p.x()));
+    out.values.push_back(CGAL::to_double(p.y()));
+    out.values.push_back(CGAL::to_double(p.z()));
+  };
+  std::vector<RV::Mls_curvature<Traits> > curvature(cloud.size());
+  std::vector<std::size_t> index(cloud.size());
+  for (std::size_t i = 0; i < index.size(); ++i) index[i] = i;
+  std::vector<Point> points;
+  std::vector<Vector> normals;
+  for (const Item& it : cloud) { points.push_back(it.first); normals.push_back(it.second); }
+  CGAL::estimate_mls_curvature<CGAL::Sequential_tag>(
+    index, CGAL::make_property_map(curvature),
+    RV_np::point_map(CGAL::make_property_map(points)).normal_map(CGAL::make_property_map(normals)).geom_traits(Traits()));
+  for (const auto& c : curvature) { out.values.push_back(c.mean_curvature); keep(c.max_direction); }
+  std::vector<RV::Feature_point<Traits> > features;
+  CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(cloud, std::back_inserter(features),
+                                                         RV_np::point_map(Pmap()).normal_map(Nmap()).geom_traits(Traits()));
+  for (const auto& f : features) { keep(f.position); keep(f.normal); }
+  std::vector<RV::Feature_line<Traits> > lines;
+  CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines));
+  for (const auto& l : lines)
+    for (const auto& nd : l.nodes) keep(nd.position);
+  CGAL::Point_set_3<CGAL::Epick::Point_3> augmented;
+  for (const Item& it : cloud) augmented.insert(CGAL::Epick::Point_3(it.first.x(), it.first.y(), it.first.z()));
+  out.inserted = RV::augment_point_set(augmented, lines);
+  for (auto i : augmented) keep(augmented.point(i));
+  typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > > Solver;
+  const RV::Enhancement_result<Traits> result = CGAL::enhance_features<CGAL::Sequential_tag>(
+    cloud, lines,
+    RV_np::point_map(Pmap()).normal_map(Nmap()).geom_traits(Traits()).sparse_linear_solver(Solver())
+      .enhancement_mode(RV::Enhancement_mode::CAD));
+  out.enhanced = result.status == RV::Enhancement_status::SUCCESS;
+  for (const Item& it : cloud) { keep(it.first); keep(it.second); }
+  out.features = features.size();
+  out.lines = lines.size();
+  return out;
+}
+
+bool test_minimal_traits()
+{
+  typedef CGAL::Simple_cartesian<double> Sc;
+  const Pipeline_output<Minimal_traits> m = run_pipeline<Minimal_traits, Minimal_traits::Point_3, Minimal_traits::Vector_3>();
+  const Pipeline_output<Sc> k = run_pipeline<Sc, Sc::Point_3, Sc::Vector_3>();
+  std::cout << "  minimal traits: " << m.features << " feature points, " << m.lines << " lines, " << m.inserted
+            << " points inserted, enhancement " << (m.enhanced ? "done" : "FAILED") << ", " << m.values.size() << " numbers written (Simple_cartesian<double>: " << k.features
+            << ", " << k.lines << ", " << k.inserted << ", " << k.values.size() << ")" << std::endl;
+  CHECK(m.features > 0 && m.lines > 0 && m.inserted > 0 && m.enhanced && k.enhanced);
+  CHECK(m.values == k.values);
+  return true;
+}
+
 int main()
 {
   bool ok = true;
   ok = test::report("parameter chains", test_chains()) && ok;
   ok = test::report("CGAL functions accept the packs", test_cgal_accepts_packs()) && ok;
+  ok = test::report("a minimal traits class of RidgeValleyTraits_3", test_minimal_traits()) && ok;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

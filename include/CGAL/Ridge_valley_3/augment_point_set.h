@@ -11,8 +11,6 @@
 
 #include <CGAL/detect_ridge_valley_points.h>
 
-#include <CGAL/Cartesian_converter.h>
-#include <CGAL/Kernel_traits.h>
 #include <CGAL/Point_set_3.h>
 #include <CGAL/number_utils.h>
 
@@ -35,14 +33,22 @@ template <typename T> struct Augment_value { static const int kind = 0; };
 template <typename GT> struct Augment_value<Feature_point<GT> > { static const int kind = 1; typedef GT Geom_traits; };
 template <typename GT> struct Augment_value<Feature_line<GT> > { static const int kind = 2; typedef GT Geom_traits; };
 
-template <typename From, typename To>
+/*
+  Point and vector of the point set from those of the features. The features' coordinates are
+  doubles converted to their FT (the package computes in double), so the conversion through double
+  is exact, and it needs nothing of the features' traits class but what RidgeValleyTraits_3 asks.
+*/
+template <typename Point, typename Vector>
 struct Augment_converter
 {
-  typedef typename Kernel_traits<typename From::Point_3>::Kernel K1;
-  typedef typename Kernel_traits<To>::Kernel K2;
-  CGAL::Cartesian_converter<K1, K2> conv;
-  typename K2::Point_3 point(const typename From::Point_3& p) const { return conv(p); }
-  typename K2::Vector_3 vector(const typename From::Vector_3& v) const { return conv(v); }
+  template <typename P> Point point(const P& p) const
+  {
+    return Point(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  template <typename V> Vector vector(const V& v) const
+  {
+    return Vector(CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z()));
+  }
 };
 
 } // namespace internal
@@ -73,7 +79,8 @@ struct Augment_converter
           at their `position` with their `normal`) or `CGAL::Ridge_valley_3::Feature_line<GeomTraits>`
           (the line nodes are inserted, at their `position` with their `normal`; a junction shared by
           several lines and the repeated last node of a closed line are inserted once). Coordinates are
-          converted with `CGAL::Cartesian_converter` if `GeomTraits` is not the kernel of `Point`.
+          converted through `double` (exact: the package computes them in `double`), so `GeomTraits`
+          may differ from the kernel of `Point`.
 
   \param point_set the point set, augmented in place
   \param features the feature points or feature lines
@@ -89,6 +96,8 @@ std::size_t augment_point_set(CGAL::Point_set_3<Point, Vector>& point_set, const
                 "augment_point_set(): the range's value type must be CGAL::Ridge_valley_3::Feature_point "
                 "or CGAL::Ridge_valley_3::Feature_line");
   typedef typename Kind::Geom_traits GT;
+  static_assert(internal::check_geom_traits<GT>(),
+                "Ridge_valley_3: the geometric traits class is not a model of RidgeValleyTraits_3");
   typedef CGAL::Point_set_3<Point, Vector> Point_set;
   typedef typename Point_set::template Property_map<bool> Flag_map;
   typedef typename Point_set::template Property_map<int> Type_map;
@@ -96,7 +105,7 @@ std::size_t augment_point_set(CGAL::Point_set_3<Point, Vector>& point_set, const
   if (!point_set.has_normal_map()) point_set.add_normal_map();
   Flag_map is_feature = point_set.template add_property_map<bool>("is_feature", false).first;
   Type_map feature_type = point_set.template add_property_map<int>("feature_type", 0).first;
-  const internal::Augment_converter<GT, Point> conv;
+  const internal::Augment_converter<Point, Vector> conv;
 
   std::size_t inserted = 0;
   auto insert = [&](const typename GT::Point_3& p, const typename GT::Vector_3& n, Feature_type type) {

@@ -9,6 +9,7 @@
 #include <CGAL/Ridge_valley_3/internal/Mls_curvature.h>
 #include <CGAL/Ridge_valley_3/internal/Point_cloud.h>
 #include <CGAL/Ridge_valley_3/internal/Stray_points.h>
+#include <CGAL/Ridge_valley_3/internal/Traits_check.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Kernel_traits.h>
