@@ -10,6 +10,7 @@
 #include <CGAL/disable_warnings.h>
 
 #include <CGAL/Ridge_valley_3/parameters.h>
+#include <CGAL/Ridge_valley_3/Feature_types.h>
 #include <CGAL/Ridge_valley_3/internal/Density_levels.h>
 #include <CGAL/Ridge_valley_3/internal/Detection_scales.h>
 #include <CGAL/Ridge_valley_3/internal/Detection_smoothing.h>
@@ -36,42 +37,6 @@
 
 namespace CGAL {
 namespace Ridge_valley_3 {
-
-/// \ingroup PkgRidgeValley3Algorithms
-/// Kind of a feature point found by `CGAL::detect_ridge_valley_points()`.
-enum class Feature_type
-{
-  RIDGE,  ///< a peak of positive mean curvature (convex crest, with outward normals)
-  VALLEY  ///< a trough of negative mean curvature (concave groove, with outward normals)
-};
-
-/*!
-  \ingroup PkgRidgeValley3Algorithms
-  A ridge-valley feature point, as written by `CGAL::detect_ridge_valley_points()`: the curvature
-  extremum found from one input point (the source), lifted onto the local surface.
-*/
-template <typename GeomTraits>
-struct Feature_point
-{
-  typedef typename GeomTraits::FT FT;
-  typedef typename GeomTraits::Point_3 Point_3;
-  typedef typename GeomTraits::Vector_3 Vector_3;
-
-  Point_3 position;             ///< the curvature extremum on the local height quadric, in input coordinates
-  Vector_3 normal;              ///< unit normal of the local height quadric at `position`, on the side of the source's normal
-  Vector_3 tangent;             ///< unit feature direction (the source's minimum-curvature direction made orthogonal to `normal`), sign arbitrary
-  Feature_type type = Feature_type::RIDGE;  ///< ridge or valley
-  FT strength = FT(0);          ///< \f$ |f(x_{max})| \f$: absolute mean curvature of the fitted profile at the extremum (inverse unit of the coordinates)
-  FT epd = FT(0);               ///< extremum point distance \f$ d = |x_{max}| \f$ of the source point (unit of the coordinates)
-  FT spacing = FT(0);           ///< sampling spacing of the scale that found the point: the average spacing \f$ \rho \f$ at the finest scale, about \f$ 2^k \rho \f$ at scale \f$ k \f$ (see `number_of_scales`); `position` is accurate to a fraction of it
-  std::size_t source_index = 0; ///< position of the source point in the input range
-  /// twofold normal (section 3 of the paper): the mean normal of the (screened) neighbours on each side
-  /// of the line, farther than \f$ \rho/2 \f$ from it; `side_normals[0]` is on the side of
-  /// \f$ -(normal \times tangent) \f$, `side_normals[1]` on the side of \f$ normal \times tangent \f$.
-  /// On a ridge they diverge (each leans away from the line), on a valley they converge. Equal to
-  /// `normal` for a side without neighbours.
-  std::array<Vector_3, 2> side_normals;
-};
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {

@@ -16,7 +16,7 @@
 #include <CGAL/Ridge_valley_3/internal/Enhancement_frames.h>
 #include <CGAL/Ridge_valley_3/internal/Enhancement_targets.h>
 #include <CGAL/Ridge_valley_3/internal/Enhancement_system.h>
-#include <CGAL/extract_ridge_valley_lines.h>
+#include <CGAL/Ridge_valley_3/Feature_types.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/property_map.h>

@@ -10,6 +10,7 @@
 #include <CGAL/disable_warnings.h>
 
 #include <CGAL/Ridge_valley_3/parameters.h>
+#include <CGAL/Ridge_valley_3/Feature_types.h>
 #include <CGAL/Ridge_valley_3/internal/Input.h>
 #include <CGAL/Ridge_valley_3/internal/Mls_curvature.h>
 #include <CGAL/Ridge_valley_3/internal/Progress.h>
@@ -23,29 +24,6 @@
 
 namespace CGAL {
 namespace Ridge_valley_3 {
-
-/*!
-  \ingroup PkgRidgeValley3Algorithms
-  Curvature of the MLS surface at one point, as written by `CGAL::estimate_mls_curvature()`.
-  Curvatures are in the inverse unit of the point coordinates. Signs refer to the point's normal:
-  with outward normals, a convex bump (a ridge) has positive mean curvature and a concave groove
-  (a valley) negative; flipping the normal flips `mean_curvature`, `k_max` and `k_min`
-  (`gaussian_curvature` does not change).
-*/
-template <typename GeomTraits>
-struct Mls_curvature
-{
-  typedef typename GeomTraits::FT FT;
-  typedef typename GeomTraits::Vector_3 Vector_3;
-
-  FT mean_curvature = FT(0);      ///< (k_max + k_min) / 2, equation (2) of the paper with the factor 1/2
-  FT gaussian_curvature = FT(0);  ///< k_max * k_min, from the bordered Hessian of g
-  FT k_max = FT(0);               ///< principal curvature of largest magnitude (signed)
-  FT k_min = FT(0);               ///< the other principal curvature, |k_min| <= |k_max|
-  Vector_3 max_direction = Vector_3(0, 0, 0);  ///< unit tangent direction of `k_max` (across a ridge)
-  Vector_3 min_direction = Vector_3(0, 0, 0);  ///< unit tangent direction of `k_min` (along a ridge)
-  Vector_3 normal = Vector_3(0, 0, 0);         ///< unit MLS normal, on the side of the point's normal
-};
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {

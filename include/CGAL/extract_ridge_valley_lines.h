@@ -12,7 +12,7 @@
 #include <CGAL/Ridge_valley_3/parameters.h>
 #include <CGAL/Ridge_valley_3/internal/Input.h>
 #include <CGAL/Ridge_valley_3/internal/Line_extraction.h>
-#include <CGAL/detect_ridge_valley_points.h>
+#include <CGAL/Ridge_valley_3/Feature_types.h>
 
 #include <CGAL/number_utils.h>
 
@@ -29,42 +29,6 @@
 
 namespace CGAL {
 namespace Ridge_valley_3 {
-
-/*!
-  \ingroup PkgRidgeValley3Algorithms
-  One node of a `Feature_line`.
-*/
-template <typename GeomTraits>
-struct Feature_line_node
-{
-  typedef typename GeomTraits::FT FT;
-  typedef typename GeomTraits::Point_3 Point_3;
-  typedef typename GeomTraits::Vector_3 Vector_3;
-
-  Point_3 position;          ///< refined position on the feature line
-  Vector_3 tangent;          ///< unit tangent, oriented from the first node of the line to the last
-  Vector_3 normal;           ///< unit surface normal, orthogonal to `tangent`
-  FT arc_length = FT(0);     ///< length of the polyline from the first node to this one
-};
-
-/*!
-  \ingroup PkgRidgeValley3Algorithms
-  A ridge or valley polyline, as written by `CGAL::extract_ridge_valley_lines()`.
-  Lines that meet at a junction share the junction as an end node: their end nodes there have the
-  same position and the same junction index.
-*/
-template <typename GeomTraits>
-struct Feature_line
-{
-  /// value of `start_junction` and `end_junction` for a free end
-  static constexpr std::size_t no_junction = (std::numeric_limits<std::size_t>::max)();
-
-  Feature_type type = Feature_type::RIDGE;           ///< ridge or valley (a line never mixes them)
-  std::vector<Feature_line_node<GeomTraits> > nodes;  ///< at least two nodes, in order along the line
-  std::size_t start_junction = no_junction;          ///< junction at `nodes.front()`, or `no_junction`
-  std::size_t end_junction = no_junction;            ///< junction at `nodes.back()`, or `no_junction`
-  bool is_closed = false;  ///< `true` for a loop: the last node connects back to the first (not repeated)
-};
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {

@@ -9,7 +9,8 @@
 #include <CGAL/config.h>
 #include <CGAL/disable_warnings.h>
 
-#include <CGAL/detect_ridge_valley_points.h>
+#include <CGAL/Ridge_valley_3/Feature_types.h>
+#include <CGAL/Ridge_valley_3/internal/Traits_check.h>
 
 #include <CGAL/Point_set_3.h>
 #include <CGAL/number_utils.h>

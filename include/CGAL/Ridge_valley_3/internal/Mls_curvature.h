@@ -9,6 +9,7 @@
 #include <CGAL/Ridge_valley_3/internal/Progress.h>
 #include <CGAL/Ridge_valley_3/internal/Slope_fit.h>
 #include <CGAL/Ridge_valley_3/parameters.h>
+#include <CGAL/Ridge_valley_3/Feature_types.h>
 
 #include <CGAL/for_each.h>
 #include <CGAL/property_map.h>
@@ -19,16 +20,6 @@
 
 namespace CGAL {
 namespace Ridge_valley_3 {
-
-/// \ingroup PkgRidgeValley3Algorithms
-/// Outcome of the local fit at one point (see the `fit_status_map` named parameter).
-enum class Fit_status
-{
-  SUCCESS,            ///< curvatures computed
-  TOO_FEW_NEIGHBORS,  ///< fewer than three points in the neighbourhood: all curvatures set to 0
-  DEGENERATE,         ///< the neighbours coincide, the weighted normals cancel or the MLS gradient vanishes: all curvatures set to 0
-  STRAY_POINT         ///< an outlier, on no surface of the cloud (far off the layer its neighbours span): left out of every fit, all curvatures set to 0
-};
 
 namespace internal {
 

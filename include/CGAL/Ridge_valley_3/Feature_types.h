@@ -1,0 +1,131 @@
+// Copyright (c) 2026 The Ridge_valley_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : Ridge_valley_3 developers
+//
+// The package's public result types, in one header that every function's header includes: a
+// program that only enhances (enhance_features.h) or augments a point set does not compile the
+// detection.
+
+#ifndef CGAL_RIDGE_VALLEY_3_FEATURE_TYPES_H
+#define CGAL_RIDGE_VALLEY_3_FEATURE_TYPES_H
+
+#include <CGAL/config.h>
+
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Ridge_valley_3 {
+
+/// \ingroup PkgRidgeValley3Algorithms
+/// Outcome of the local fit at one point (see the `fit_status_map` named parameter).
+enum class Fit_status
+{
+  SUCCESS,            ///< curvatures computed
+  TOO_FEW_NEIGHBORS,  ///< fewer than three points in the neighbourhood: all curvatures set to 0
+  DEGENERATE,         ///< the neighbours coincide, the weighted normals cancel or the MLS gradient vanishes: all curvatures set to 0
+  STRAY_POINT         ///< an outlier, on no surface of the cloud (far off the layer its neighbours span): left out of every fit, all curvatures set to 0
+};
+
+/*!
+  \ingroup PkgRidgeValley3Algorithms
+  Curvature of the MLS surface at one point, as written by `CGAL::estimate_mls_curvature()`.
+  Curvatures are in the inverse unit of the point coordinates. Signs refer to the point's normal:
+  with outward normals, a convex bump (a ridge) has positive mean curvature and a concave groove
+  (a valley) negative; flipping the normal flips `mean_curvature`, `k_max` and `k_min`
+  (`gaussian_curvature` does not change).
+*/
+template <typename GeomTraits>
+struct Mls_curvature
+{
+  typedef typename GeomTraits::FT FT;
+  typedef typename GeomTraits::Vector_3 Vector_3;
+
+  FT mean_curvature = FT(0);      ///< (k_max + k_min) / 2, equation (2) of the paper with the factor 1/2
+  FT gaussian_curvature = FT(0);  ///< k_max * k_min, from the bordered Hessian of g
+  FT k_max = FT(0);               ///< principal curvature of largest magnitude (signed)
+  FT k_min = FT(0);               ///< the other principal curvature, |k_min| <= |k_max|
+  Vector_3 max_direction = Vector_3(0, 0, 0);  ///< unit tangent direction of `k_max` (across a ridge)
+  Vector_3 min_direction = Vector_3(0, 0, 0);  ///< unit tangent direction of `k_min` (along a ridge)
+  Vector_3 normal = Vector_3(0, 0, 0);         ///< unit MLS normal, on the side of the point's normal
+};
+
+/// \ingroup PkgRidgeValley3Algorithms
+/// Kind of a feature point found by `CGAL::detect_ridge_valley_points()`.
+enum class Feature_type
+{
+  RIDGE,  ///< a peak of positive mean curvature (convex crest, with outward normals)
+  VALLEY  ///< a trough of negative mean curvature (concave groove, with outward normals)
+};
+
+/*!
+  \ingroup PkgRidgeValley3Algorithms
+  A ridge-valley feature point, as written by `CGAL::detect_ridge_valley_points()`: the curvature
+  extremum found from one input point (the source), lifted onto the local surface.
+*/
+template <typename GeomTraits>
+struct Feature_point
+{
+  typedef typename GeomTraits::FT FT;
+  typedef typename GeomTraits::Point_3 Point_3;
+  typedef typename GeomTraits::Vector_3 Vector_3;
+
+  Point_3 position;             ///< the curvature extremum on the local height quadric, in input coordinates
+  Vector_3 normal;              ///< unit normal of the local height quadric at `position`, on the side of the source's normal
+  Vector_3 tangent;             ///< unit feature direction (the source's minimum-curvature direction made orthogonal to `normal`), sign arbitrary
+  Feature_type type = Feature_type::RIDGE;  ///< ridge or valley
+  FT strength = FT(0);          ///< \f$ |f(x_{max})| \f$: absolute mean curvature of the fitted profile at the extremum (inverse unit of the coordinates)
+  FT epd = FT(0);               ///< extremum point distance \f$ d = |x_{max}| \f$ of the source point (unit of the coordinates)
+  FT spacing = FT(0);           ///< sampling spacing of the scale that found the point: the average spacing \f$ \rho \f$ at the finest scale, about \f$ 2^k \rho \f$ at scale \f$ k \f$ (see `number_of_scales`); `position` is accurate to a fraction of it
+  std::size_t source_index = 0; ///< position of the source point in the input range
+  /// twofold normal (section 3 of the paper): the mean normal of the (screened) neighbours on each side
+  /// of the line, farther than \f$ \rho/2 \f$ from it; `side_normals[0]` is on the side of
+  /// \f$ -(normal \times tangent) \f$, `side_normals[1]` on the side of \f$ normal \times tangent \f$.
+  /// On a ridge they diverge (each leans away from the line), on a valley they converge. Equal to
+  /// `normal` for a side without neighbours.
+  std::array<Vector_3, 2> side_normals;
+};
+
+/*!
+  \ingroup PkgRidgeValley3Algorithms
+  One node of a `Feature_line`.
+*/
+template <typename GeomTraits>
+struct Feature_line_node
+{
+  typedef typename GeomTraits::FT FT;
+  typedef typename GeomTraits::Point_3 Point_3;
+  typedef typename GeomTraits::Vector_3 Vector_3;
+
+  Point_3 position;          ///< refined position on the feature line
+  Vector_3 tangent;          ///< unit tangent, oriented from the first node of the line to the last
+  Vector_3 normal;           ///< unit surface normal, orthogonal to `tangent`
+  FT arc_length = FT(0);     ///< length of the polyline from the first node to this one
+};
+
+/*!
+  \ingroup PkgRidgeValley3Algorithms
+  A ridge or valley polyline, as written by `CGAL::extract_ridge_valley_lines()`.
+  Lines that meet at a junction share the junction as an end node: their end nodes there have the
+  same position and the same junction index.
+*/
+template <typename GeomTraits>
+struct Feature_line
+{
+  /// value of `start_junction` and `end_junction` for a free end
+  static constexpr std::size_t no_junction = (std::numeric_limits<std::size_t>::max)();
+
+  Feature_type type = Feature_type::RIDGE;           ///< ridge or valley (a line never mixes them)
+  std::vector<Feature_line_node<GeomTraits> > nodes;  ///< at least two nodes, in order along the line
+  std::size_t start_junction = no_junction;          ///< junction at `nodes.front()`, or `no_junction`
+  std::size_t end_junction = no_junction;            ///< junction at `nodes.back()`, or `no_junction`
+  bool is_closed = false;  ///< `true` for a loop: the last node connects back to the first (not repeated)
+};
+
+} // namespace Ridge_valley_3
+} // namespace CGAL
+
+#endif // CGAL_RIDGE_VALLEY_3_FEATURE_TYPES_H
