@@ -450,8 +450,8 @@ enhance_features(PointRange& points, const FeatureLineRange& lines,
   if (!adaptive && R_m < R_e)
     return fail(RV::Enhancement_status::INVALID_INPUT, "`maintain_radius` is smaller than `enhance_radius`");
   RVI::Enh_settings s;
-  s.mode = mode == RV::Enhancement_mode::CONFORMAL ? 0 : (mode == RV::Enhancement_mode::SHARPEN ? 1 : 2);
-  s.automatic_amplitude = s.mode == 1 && !delta_given && !adaptive;
+  s.mode = mode;
+  s.automatic_amplitude = mode == RV::Enhancement_mode::SHARPEN && !delta_given && !adaptive;
   s.free_3d = parameterization == RV::Enhancement_parameterization::FREE_3D;
   s.rotation = rotation;
   s.lambda = lambda;
@@ -459,7 +459,7 @@ enhance_features(PointRange& points, const FeatureLineRange& lines,
   s.band_min = 3. * rho;
   s.band_max = 5. * rho;
   s.slice = 2. * rho;
-  const double limit = (std::max)(R_m, s.mode == 2 ? s.band_max : 0.);
+  const double limit = (std::max)(R_m, mode == RV::Enhancement_mode::CAD ? s.band_max : 0.);
   RVI::enh_affiliate<ConcurrencyTag>(nodes, node_query, limit, items);
   for (std::size_t i = 0; i < N; ++i)
     if (is_stray(i)) { items.info[i].node = RVI::enh_none; items.info[i].cap = false; }
@@ -469,7 +469,7 @@ enhance_features(PointRange& points, const FeatureLineRange& lines,
     for (RVI::Enh_node& nd : nodes) {
       nd.enhance_radius = R_e;
       nd.maintain_radius = R_m;
-      nd.amplitude = s.mode == 2 ? 0. : delta;
+      nd.amplitude = mode == RV::Enhancement_mode::CAD ? 0. : delta;
     }
   }
   RVI::enh_assign_regions(nodes, items);

@@ -450,7 +450,7 @@ struct Settling_settings
 inline void settle_noisy_features(const Raw_positions& raw, double cloud_rho, std::vector<Scaled_feature>& features,
                                   const std::vector<unsigned char>& levels, const Settling_settings& s = Settling_settings())
 {
-  if (features.empty()) return;  // (a kd-tree over no point is not defined: fuzz_pipeline found it)
+  if (features.empty()) return;  // (a kd-tree over no point is not defined)
   std::vector<Dpoint> positions(features.size());
   std::vector<std::size_t> idx;
   for (unsigned int pass = 0; pass < s.passes; ++pass) {

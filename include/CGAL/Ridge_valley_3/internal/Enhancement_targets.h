@@ -20,6 +20,7 @@
 // point of that axis on the target plane (or nearest to the intersection line), since the point can
 // only move along z.
 
+#include <CGAL/Ridge_valley_3/parameters.h>
 #include <CGAL/Ridge_valley_3/internal/Enhancement_regions.h>
 
 #include <Eigen/Dense>
@@ -36,7 +37,7 @@ namespace internal {
 
 struct Enh_settings
 {
-  int mode = 0;                  // 0 conformal, 1 sharpen, 2 CAD
+  Enhancement_mode mode = Enhancement_mode::CONFORMAL;
   bool automatic_amplitude = false;
   bool free_3d = false;
   bool rotation = true;
@@ -77,12 +78,12 @@ inline void enh_side_planes(const std::vector<Enh_node>& nodes, const Enh_items&
                             const Enh_settings& s, std::vector<Enh_node_planes>& planes)
 {
   planes.assign(nodes.size(), Enh_node_planes());
-  if (s.mode == 0) return;
+  if (s.mode == Enhancement_mode::CONFORMAL) return;
   std::vector<std::size_t> nn;
   for (std::size_t a = 0; a < nodes.size(); ++a) {
     const Enh_node& nd = nodes[a];
     double lo = s.band_min, hi = s.band_max;
-    if (s.mode == 1) { lo = 0.5 * nd.enhance_radius; hi = nd.maintain_radius; }
+    if (s.mode == Enhancement_mode::SHARPEN) { lo = 0.5 * nd.enhance_radius; hi = nd.maintain_radius; }
     if (!(hi > lo)) continue;
     query.in_radius(nd.p, std::sqrt(hi * hi + s.slice * s.slice), nn);
     Dvector sum_p[2] = {CGAL::NULL_VECTOR, CGAL::NULL_VECTOR}, sum_n[2] = {CGAL::NULL_VECTOR, CGAL::NULL_VECTOR};
@@ -171,7 +172,7 @@ inline bool enh_onto_edge(const Dpoint& v, const Dvector& z, const Enh_node_plan
 inline double enh_corner_reach(const Enh_node& nd, const Enh_node_planes& pl, const Enh_settings& s)
 {
   if (!(pl.side[0].valid && pl.side[1].valid)) return std::numeric_limits<double>::infinity();
-  const double inner = s.mode == 1 ? 0.5 * nd.enhance_radius : s.band_min;
+  const double inner = s.mode == Enhancement_mode::SHARPEN ? 0.5 * nd.enhance_radius : s.band_min;
   const double c = (std::max)(-1., (std::min)(1., pl.side[0].m * pl.side[1].m));
   return 2. * inner * std::tan(0.25 * std::acos(c));
 }
@@ -187,7 +188,7 @@ inline Dpoint enh_node_on_planes(const Enh_node& nd, const Enh_node_planes& pl, 
   const Dpoint& p = nd.p;
   Dpoint q = p;
   if (!(pl.side[0].valid && pl.side[1].valid && enh_onto_edge(p, nd.n, pl, s.free_3d, q))) {
-    if (s.mode != 2 || !(pl.side[0].valid || pl.side[1].valid)) return p;
+    if (s.mode != Enhancement_mode::CAD || !(pl.side[0].valid || pl.side[1].valid)) return p;
     q = enh_onto_plane(p, nd.n, pl.side[0].valid ? pl.side[0] : pl.side[1], s.free_3d);
   }
   if (CGAL::squared_distance(p, q) > CGAL::square(reach)) {
@@ -204,7 +205,8 @@ inline Dpoint enh_node_on_planes(const Enh_node& nd, const Enh_node_planes& pl, 
 inline void enh_targets(std::vector<Enh_node>& nodes, const Enh_items& items, const std::vector<Enh_node_planes>& planes,
                         const Enh_settings& s, std::vector<Enh_target>& targets)
 {
-  const bool onto_planes = s.mode == 2 || (s.mode == 1 && s.automatic_amplitude);
+  const bool onto_planes =
+    s.mode == Enhancement_mode::CAD || (s.mode == Enhancement_mode::SHARPEN && s.automatic_amplitude);
   // per node, in the modes that move it onto its planes: its target, whether the planes meet as a
   // rounded edge, and the largest move of its points
   std::vector<Dpoint> node_target(nodes.size());
@@ -230,7 +232,7 @@ inline void enh_targets(std::vector<Enh_node>& nodes, const Enh_items& items, co
     if (it.is_node) {
       tg.w_pos = 1.;
       tg.n = items.nrm[i];
-      tg.normal_rows = s.mode == 0;
+      tg.normal_rows = s.mode == Enhancement_mode::CONFORMAL;
       if (onto_planes) {
         tg.p = consistent[it.node] ? node_target[it.node] : p;
         nd.amplitude = std::sqrt(CGAL::squared_distance(p, tg.p));
@@ -244,13 +246,13 @@ inline void enh_targets(std::vector<Enh_node>& nodes, const Enh_items& items, co
     tg.p = p;
     tg.w_pos = s.anchor;
     tg.n = items.nrm[i];
-    if (s.mode == 1 && use_plane) {
+    if (s.mode == Enhancement_mode::SHARPEN && use_plane) {
       const double w = nd.enhance_radius > 0. ? (std::max)(0., (std::min)(1., 1. - it.distance / nd.enhance_radius)) : 0.;
       const Dvector m = (own.m * items.nrm[i] >= 0. ? 1. : -1.) * own.m;
       const Dvector b = w * m + (1. - w) * items.nrm[i];
       const double l = std::sqrt(b.squared_length());
       if (l > 1e-12) tg.n = b / l;
-    } else if (s.mode == 2 && use_plane) {
+    } else if (s.mode == Enhancement_mode::CAD && use_plane) {
       tg.p = enh_onto_plane(p, z, own, s.free_3d);
       tg.w_pos = 1.;
       tg.n = (own.m * items.nrm[i] >= 0. ? 1. : -1.) * own.m;
