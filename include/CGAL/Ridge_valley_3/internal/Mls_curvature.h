@@ -40,6 +40,22 @@ struct Mls_settings
   std::size_t min_neighbors() const { return estimator == Curvature_estimator::SLOPE_FIT ? 12 : 6; }
 };
 
+/// a fit that failed: curvatures 0, status DEGENERATE (a default Point_curvature)
+inline Point_curvature degenerate_fit() { return Point_curvature(); }
+
+/// the curvatures `c` of a fit in local units (lengths divided by h), back in the units of the input
+inline Point_curvature curvature_in_units(Level_set_curvature c, double h)
+{
+  c.mean /= h;
+  c.k_max /= h;
+  c.k_min /= h;
+  c.gaussian /= h * h;
+  Point_curvature out;
+  out.c = c;
+  out.status = Fit_status::SUCCESS;
+  return out;
+}
+
 /// the slope fit of internal/Slope_fit.h at point `i`, in the units of the input
 inline Point_curvature slope_fit_curvature_at(const Point_cloud& cloud, std::size_t i, const Mls_settings& s,
                                               std::vector<std::size_t>& idx, Slope_fit_buffers& buffers)
@@ -50,17 +66,9 @@ inline Point_curvature slope_fit_curvature_at(const Point_cloud& cloud, std::siz
   const double h = (std::max)(s.width, span * s.width / s.radius);
   if (idx.size() < 3) { out.status = Fit_status::TOO_FEW_NEIGHBORS; return out; }
   if (!cloud.normal_unknown.empty() && cloud.normal_unknown[i]) { out.status = Fit_status::DEGENERATE; return out; }
-  if (!slope_fit_curvature(cloud.points, cloud.normals, p, cloud.normals[i], idx, h, buffers, out.c)) {
-    out.c = Level_set_curvature();
-    out.status = Fit_status::DEGENERATE;
-    return out;
-  }
-  out.c.mean /= h;  // back from local units (lengths divided by h)
-  out.c.k_max /= h;
-  out.c.k_min /= h;
-  out.c.gaussian /= h * h;
-  out.status = Fit_status::SUCCESS;
-  return out;
+  Level_set_curvature c;
+  return slope_fit_curvature(cloud.points, cloud.normals, p, cloud.normals[i], idx, h, buffers, c)
+           ? curvature_in_units(c, h) : degenerate_fit();
 }
 
 /// curvature at point `i` of the cloud by the implicit MLS surface of equations (1)-(2)
@@ -97,17 +105,9 @@ inline Point_curvature implicit_mls_curvature_at(const Point_cloud& cloud, std::
   const double origin[3] = {0., 0., 0.};
   const double reference[3] = {np.x(), np.y(), np.z()};
   Jet g;
-  if (!evaluate_mls_function(nb, origin, g) || !level_set_curvature(g, reference, out.c)) {
-    out.c = Level_set_curvature();
-    out.status = Fit_status::DEGENERATE;
-    return out;
-  }
-  out.c.mean /= h;           // back from local units (lengths divided by h)
-  out.c.k_max /= h;
-  out.c.k_min /= h;
-  out.c.gaussian /= h * h;
-  out.status = Fit_status::SUCCESS;
-  return out;
+  Level_set_curvature c;
+  return evaluate_mls_function(nb, origin, g) && level_set_curvature(g, reference, c) ? curvature_in_units(c, h)
+                                                                                     : degenerate_fit();
 }
 
 /// scratch buffers of one thread for either estimator
