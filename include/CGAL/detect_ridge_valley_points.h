@@ -494,7 +494,7 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
     f.position = Point_3(FT(w.x()), FT(w.y()), FT(w.z()));
     f.normal = Vector_3(FT(e.normal.x()), FT(e.normal.y()), FT(e.normal.z()));
     f.tangent = Vector_3(FT(e.tangent.x()), FT(e.tangent.y()), FT(e.tangent.z()));
-    f.type = e.type > 0 ? RV::Feature_type::RIDGE : RV::Feature_type::VALLEY;
+    f.type = RVI::feature_type_of(e.type);
     f.strength = FT(e.strength);
     f.epd = FT(e.epd);
     f.spacing = FT(sf.spacing);

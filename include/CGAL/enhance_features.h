@@ -387,7 +387,7 @@ enhance_features(PointRange& points, const FeatureLineRange& lines,
       nd.t = t;
       nd.n = n / ln;
       nd.s = CGAL::to_double(src.arc_length);
-      nd.type = line.type == RV::Feature_type::RIDGE ? 1 : -1;
+      nd.type = RVI::sign_of(line.type);
       nd.line = line_id;
       const std::size_t g = first + k;
       nd.prev = k > 0 ? g - 1 : (line.is_closed ? first + count - 1 : RVI::enh_none);

@@ -154,7 +154,7 @@ OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIt
     q.p = RVI::to_double_point(f.position);
     q.n = RVI::to_double_vector(f.normal);
     q.t = RVI::to_double_vector(f.tangent);
-    q.type = f.type == RV::Feature_type::RIDGE ? 1 : -1;
+    q.type = RVI::sign_of(f.type);
     for (int c = 0; c < 3; ++c)
       if (!std::isfinite(q.p[c]))
         throw std::invalid_argument(std::string(caller) + ": a feature point has a NaN or infinite coordinate");
@@ -250,7 +250,7 @@ OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIt
 
   for (const RVI::Line_result& l : result) {
     RV::Feature_line<Geom_traits> line;
-    line.type = l.type > 0 ? RV::Feature_type::RIDGE : RV::Feature_type::VALLEY;
+    line.type = RVI::feature_type_of(l.type);
     line.start_junction = l.start_junction;
     line.end_junction = l.end_junction;
     line.is_closed = l.closed;

@@ -125,6 +125,19 @@ struct Feature_line
   bool is_closed = false;  ///< `true` for a loop: the last node connects back to the first (not repeated)
 };
 
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+/// +1 for a ridge, -1 for a valley (the sign of the mean curvature with outward normals), as the
+/// internal types and the `"feature_type"` property store a type
+inline int sign_of(Feature_type type) { return type == Feature_type::RIDGE ? 1 : -1; }
+
+/// the type of a sign: ridge for a positive one
+inline Feature_type feature_type_of(int sign) { return sign > 0 ? Feature_type::RIDGE : Feature_type::VALLEY; }
+
+} // namespace internal
+/// \endcond
+
 } // namespace Ridge_valley_3
 } // namespace CGAL
 

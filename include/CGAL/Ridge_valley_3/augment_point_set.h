@@ -112,7 +112,7 @@ std::size_t augment_point_set(CGAL::Point_set_3<Point, Vector>& point_set, const
   auto insert = [&](const typename GT::Point_3& p, const typename GT::Vector_3& n, Feature_type type) {
     typename Point_set::iterator it = point_set.insert(conv.point(p), conv.vector(n));
     put(is_feature, *it, true);
-    put(feature_type, *it, type == Feature_type::RIDGE ? 1 : -1);
+    put(feature_type, *it, internal::sign_of(type));
     ++inserted;
   };
 
@@ -125,7 +125,7 @@ std::size_t augment_point_set(CGAL::Point_set_3<Point, Vector>& point_set, const
       for (const auto& node : line.nodes) {
         const std::tuple<double, double, double, int> key(
           CGAL::to_double(node.position.x()), CGAL::to_double(node.position.y()),
-          CGAL::to_double(node.position.z()), line.type == Feature_type::RIDGE ? 1 : -1);
+          CGAL::to_double(node.position.z()), internal::sign_of(line.type));
         if (seen.insert(key).second) insert(node.position, node.normal, line.type);
       }
   }

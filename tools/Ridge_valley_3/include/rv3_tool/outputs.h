@@ -90,7 +90,7 @@ inline void write_annotated_cloud(const std::string& file, const Options& o, con
       epd[i] = std::isfinite(d) ? static_cast<float>(d) : -1.f;
     }
     for (const auto& f : r.features)
-      type[*(s.begin() + f.source_index)] = f.type == RV::Feature_type::RIDGE ? 1 : -1;
+      type[*(s.begin() + f.source_index)] = RV::internal::sign_of(f.type);
   }
   add_colors(s, mean_curvature_colors(r));
   write_point_cloud(file, o.input, s, o.ascii);
@@ -108,7 +108,7 @@ inline void write_feature_points(const std::string& file, const Options& o, cons
   std::vector<Rgb> colors;
   for (const auto& f : r.features) {
     const Point_set::Index i = *s.insert(f.position, f.normal);
-    type[i] = f.type == RV::Feature_type::RIDGE ? 1 : -1;
+    type[i] = RV::internal::sign_of(f.type);
     strength[i] = static_cast<float>(CGAL::to_double(f.strength));
     epd[i] = static_cast<float>(CGAL::to_double(f.epd));
     spacing[i] = static_cast<float>(CGAL::to_double(f.spacing));
@@ -153,7 +153,7 @@ inline void write_lines_ply(const std::string& file, const Options& o, const Res
     const Rgb c = feature_color(line.type);
     for (const auto& n : line.nodes)
       out << n.position << " " << n.normal << " " << n.tangent << " " << n.arc_length << " " << l << " "
-          << (line.type == RV::Feature_type::RIDGE ? 1 : -1) << " " << int(c.r) << " " << int(c.g) << " "
+          << RV::internal::sign_of(line.type) << " " << int(c.r) << " " << int(c.g) << " "
           << int(c.b) << "\n";
   }
   std::size_t first = 0;
