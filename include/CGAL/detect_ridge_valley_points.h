@@ -329,7 +329,8 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   namespace RVI = Ridge_valley_3::internal;
   typedef Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
   typedef typename NP_helper::Geom_traits Geom_traits;
-  static_assert(RVI::check_geom_traits<Geom_traits>(), "Ridge_valley_3: the geometric traits class is not a model of RidgeValleyTraits_3");
+  static_assert(RVI::check_geom_traits<Geom_traits>(),
+                "Ridge_valley_3: the geometric traits class is not a model of RidgeValleyTraits_3");
   typedef typename Geom_traits::FT FT;
   typedef typename Geom_traits::Point_3 Point_3;
   typedef typename Geom_traits::Vector_3 Vector_3;
