@@ -41,9 +41,9 @@ namespace internal {
     3. asks the bending a0 of the EPD height fit to be significant against the estimated noise of
        the raw positions (Epd_settings::min_noise_bending_t): after smoothing the residuals are
        correlated and no longer tell noise bumps from features.
-  Measured on the quality benchmark (README "Detection quality"), with the settling of the feature
-  points below: F1 at 0.2 rho 0.68 / 0.02 / 0.36 / 0.55 -> 0.96 / 0.98 / 0.93 / 1.00 (sine,
-  two_ridges, curved_ridge, box), clean unchanged.
+  Why (quality benchmark, benchmarks README "Detection quality", 0.2 rho of noise): without these
+  steps and the settling below, F1 is 0.02-0.68 on the sine, two ridges, curved ridge and box; with
+  them 0.93-1.00; clean clouds are not affected (no noise is estimated).
 */
 struct Smoothing_settings
 {
@@ -260,10 +260,9 @@ double smooth_if_noisy(Point_cloud& cloud, const Smoothing_settings& s, const st
   on each side), which keeps a bias, shared along the line, and cancels the scatter (a shift per
   point, not averaged, lowered the coverage of the noisy sine of test_detect_ridge_valley_points
   from 0.926 to 0.896; averaged within 3 / 5 rho: 0.904 / 0.909).
-  Measured on the quality benchmark at 0.2 rho (F1, estimated normals, seeds 1 / 2 / 3):
-  curved ridge 0.934 / 0.946 / 0.882 -> 0.949 / 0.974 / 0.938 (seed 3: its feet 0.59 -> 0.39 rho
-  outward, their scatter 0.57 -> 0.47 rho), two ridges 0.977 / 0.977 / 0.975 -> 0.988 / 0.991 /
-  0.980, sine 0.960 / 0.904 / 0.969 -> 0.960 / 0.901 / 0.976, box 1.000 unchanged.
+  Why: the widened fit leaves the feet of a curved ridge outward by about half a rho and scatters
+  them as much; with the narrow location the quality benchmark's noisy curved ridge and two ridges
+  gain 0.005-0.06 in F1 (estimated normals, seeds 1-3) and the sine and box keep theirs within 0.007.
 */
 template <typename ConcurrencyTag>
 void refine_noisy_positions(const Point_cloud& cloud, const Mls_settings& narrow_mls, const Epd_settings& narrow,
@@ -335,10 +334,8 @@ void refine_noisy_positions(const Point_cloud& cloud, const Mls_settings& narrow
   refine_noisy_positions() for the feature points of the sparser regions (Density_levels.h): those
   of a level-L region found at scale L, the region's finest, are located by the narrow fits of that
   scale's subsample (which holds every point of the region), every length multiplied by the scale's
-  factor. Without it they keep the place of the widened fit. Measured on the quality benchmark's
-  density4 cases at 0.2 rho of noise, F1 of the sparse half, estimated / exact normals, seeds 1 and 2:
-  rounded box 0.933 / 0.905 and 0.926 / 0.897 -> 0.943 / 0.913 and 0.934 / 0.905; sine 0.848 / 0.817
-  and 0.632 / 0.884 -> 0.865 / 0.958 and 0.733 / 0.886.
+  factor. Without it they keep the place of the widened fit, which costs the sparse half of the
+  quality benchmark's noisy density4 cases 0.002-0.14 in F1 (box and sine, both normals, seeds 1, 2).
 */
 template <typename ConcurrencyTag>
 void refine_sparser_regions(const std::vector<std::unique_ptr<Scale_level> >& levels, const std::vector<Scale_result>& scales,
@@ -375,13 +372,11 @@ void refine_sparser_regions(const std::vector<std::unique_ptr<Scale_level> >& le
   most `max_offset` spacings across); the coarser variance gets a floor of (`bias_floor` spacing)^2
   for what its residuals do not show (its wider window sees the neighbouring feature: the quality
   benchmark's two ridges 9 rho apart, pooled without floor nor bounds: F1 0.988 -> 0.971).
-  Measured (noisy sine of `sine_ridge()`, analytic normals, precision within the spacing) at 20k /
-  30k / 50k / 70k points: 0.969 / 0.894 / 0.685 / 0.634 -> 0.990 / 0.976 / 0.851 / 0.759 (100k
-  and more: the finest scale is left out, unchanged 1.000); quality benchmark at 0.2 rho, F1 seeds
-  1 / 2 / 3: sine 0.960 / 0.901 / 0.976 -> 0.959 / 0.917 / 0.989, curved ridge 0.949 / 0.974 / 0.938
-  -> 0.950 / 0.976 / 0.943, two ridges 0.988 / 0.991 / 0.980 -> 0.987 / 0.985 / 0.980, box 1.000.
-  Without the bounds (any offset within 2 spacings, every point) the sine at 50k / 70k reached 0.922
-  / 0.955 and the two ridges fell to 0.971.
+  Why: on the noisy sine of `sine_ridge()` (analytic normals, precision within the spacing) the
+  pooling lifts the precision at 20k-70k points from 0.63-0.97 to 0.76-0.99 (from 100k on the
+  finest scale is left out and nothing changes); the quality benchmark's noisy rows move by at most
+  0.016. The bounds are the price of the two ridges: without them (any offset within 2 spacings,
+  every point) the sine at 50k / 70k reaches 0.92 / 0.96 but the two ridges fall from 0.99 to 0.97.
 */
 struct Pooling_settings
 {
