@@ -62,7 +62,6 @@ struct Density_levels
 };
 
 
-
 /// each point's 6 nearest other positions, with its own spacing (their mean distance, as for rho)
 /// and the distance to the 6th
 struct Nearest_six
