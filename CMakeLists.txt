@@ -45,6 +45,12 @@ else()
   message(STATUS "NOTICE: TBB not found, parallel runs are disabled")
 endif()
 
+# Samplers of surfaces with a known ground truth (random, scan-line and blurred CAD samples, in
+# test/Ridge_valley_3/samples/rv3_samples/), shared by the tests, the benchmarks and the program's
+# `sample` step. Not part of the package.
+add_library(rv3_samples INTERFACE)
+target_include_directories(rv3_samples INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/test/Ridge_valley_3/samples)
+
 if(RIDGE_VALLEY_3_SANITIZE)
   set(rv3_sanitize_flags -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_compile_options(ridge_valley_3_programs INTERFACE ${rv3_sanitize_flags})

@@ -18,8 +18,8 @@ target_compile_options(bench_detect_ridge_valley_points PRIVATE -Wall -Wextra $<
 # baselines are a second translation unit, not recompiled when the package's headers change
 add_executable(bench_detection_quality Quality/bench_detection_quality.cpp Quality/detection_quality_baselines.cpp)
 target_link_libraries(bench_detection_quality PRIVATE ridge_valley_3_programs)
-target_include_directories(bench_detection_quality PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/Quality
-                           ${PROJECT_SOURCE_DIR}/tools/Ridge_valley_3/include)
+target_include_directories(bench_detection_quality PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/Quality)
+target_link_libraries(bench_detection_quality PRIVATE rv3_samples)
 target_compile_options(bench_detection_quality PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)
 target_compile_definitions(bench_detection_quality PRIVATE RV3_CGAL_DATA_DIR="${RIDGE_VALLEY_3_CGAL_DATA_DIR}")
 
@@ -33,7 +33,7 @@ target_compile_options(bench_enhance_features PRIVATE -Wall -Wextra $<$<CONFIG:R
 # edge_aware_upsample_point_set() on the rounded box and blurred fandisk (Quality/run_enhancement_quality.sh)
 add_executable(bench_enhancement_quality Quality/bench_enhancement_quality.cpp)
 target_link_libraries(bench_enhancement_quality PRIVATE ridge_valley_3_programs)
-target_include_directories(bench_enhancement_quality PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-                           ${PROJECT_SOURCE_DIR}/tools/Ridge_valley_3/include)
+target_include_directories(bench_enhancement_quality PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bench_enhancement_quality PRIVATE rv3_samples)
 target_compile_definitions(bench_enhancement_quality PRIVATE RV3_CGAL_DATA_DIR="${RIDGE_VALLEY_3_CGAL_DATA_DIR}")
 target_compile_options(bench_enhancement_quality PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)

@@ -11,13 +11,13 @@
 
 #include <CGAL/Ridge_valley_3/parameters.h>
 #include <CGAL/Ridge_valley_3/Feature_types.h>
-#include <CGAL/Ridge_valley_3/internal/Density_levels.h>
-#include <CGAL/Ridge_valley_3/internal/Detection_scales.h>
-#include <CGAL/Ridge_valley_3/internal/Detection_smoothing.h>
-#include <CGAL/Ridge_valley_3/internal/Plateau_centres.h>
-#include <CGAL/Ridge_valley_3/internal/Epd_fit.h>
-#include <CGAL/Ridge_valley_3/internal/Input.h>
-#include <CGAL/Ridge_valley_3/internal/Mls_curvature.h>
+#include <CGAL/Ridge_valley_3/internal/Input/Density_levels.h>
+#include <CGAL/Ridge_valley_3/internal/Detection/Detection_scales.h>
+#include <CGAL/Ridge_valley_3/internal/Detection/Detection_smoothing.h>
+#include <CGAL/Ridge_valley_3/internal/Detection/Plateau_centres.h>
+#include <CGAL/Ridge_valley_3/internal/Detection/Epd_fit.h>
+#include <CGAL/Ridge_valley_3/internal/Input/Input.h>
+#include <CGAL/Ridge_valley_3/internal/Curvature/Mls_curvature.h>
 #include <CGAL/Ridge_valley_3/internal/Progress.h>
 #include <CGAL/estimate_mls_curvature.h>
 
@@ -359,7 +359,7 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   RVI::check_length_parameter(threshold, "epd_threshold", "detect_ridge_valley_points()");
 
   RVI::Prepared_input in;
-  // sparser regions start at a coarser scale, and rho is the densest region's (internal/Density_levels.h)
+  // sparser regions start at a coarser scale, and rho is the densest region's (internal/Input/Density_levels.h)
   RVI::prepare_input<ConcurrencyTag>(points, np, "detect_ridge_valley_points()", in,
                                      (user_scales > 0 ? user_scales : RVI::max_number_of_scales) - 1);
   const unsigned int affordable = RVI::affordable_scales(in.cloud.size(), in.density.level);
@@ -367,7 +367,7 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   const RVI::Density_levels& density = in.density;
   RVI::limit_levels(scales - 1, in.density.level);
   const std::vector<unsigned char>& density_level = density.level;
-  // noisy input (internal/Detection_smoothing.h): smoothed positions, and a larger scale of the
+  // noisy input (internal/Detection/Detection_smoothing.h): smoothed positions, and a larger scale of the
   // finest level unless the user set it
   const RVI::Smoothing_settings smoothing;
   RVI::Raw_positions raw;
@@ -417,7 +417,7 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   if (progress.interrupted())
     return output;
 
-  // coarser scales: nested grid subsamples of spacing ~2^k rho (see internal/Detection_scales.h)
+  // coarser scales: nested grid subsamples of spacing ~2^k rho (see internal/Detection/Detection_scales.h)
   std::vector<RVI::Scale_result> scale_results(1);
   scale_results[0].results = std::move(result);
   scale_results[0].settings = settings;

@@ -10,12 +10,12 @@
 #include <CGAL/disable_warnings.h>
 
 #include <CGAL/Ridge_valley_3/parameters.h>
-#include <CGAL/Ridge_valley_3/internal/Input.h>
+#include <CGAL/Ridge_valley_3/internal/Input/Input.h>
 #include <CGAL/Ridge_valley_3/internal/Progress.h>
-#include <CGAL/Ridge_valley_3/internal/Enhancement_regions.h>
-#include <CGAL/Ridge_valley_3/internal/Enhancement_frames.h>
-#include <CGAL/Ridge_valley_3/internal/Enhancement_targets.h>
-#include <CGAL/Ridge_valley_3/internal/Enhancement_system.h>
+#include <CGAL/Ridge_valley_3/internal/Enhancement/Enhancement_regions.h>
+#include <CGAL/Ridge_valley_3/internal/Enhancement/Enhancement_frames.h>
+#include <CGAL/Ridge_valley_3/internal/Enhancement/Enhancement_targets.h>
+#include <CGAL/Ridge_valley_3/internal/Enhancement/Enhancement_system.h>
 #include <CGAL/Ridge_valley_3/Feature_types.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -412,7 +412,7 @@ enhance_features(PointRange& points, const FeatureLineRange& lines,
   const RVI::Neighbor_query node_query(node_points);
   RVI::Enh_items items;
   RVI::enh_build_items(cloud.points, cloud.normals, nodes, node_query, 1e-9 * (1. + extent), items);
-  // stray points (internal/Stray_points.h): in no neighbourhood, never moved
+  // stray points (internal/Input/Stray_points.h): in no neighbourhood, never moved
   RVI::build_search_structure<ConcurrencyTag>(cloud, user_spacing);
   RVI::measure_anisotropy<ConcurrencyTag>(cloud);
   std::vector<char> stray = RVI::find_stray_points<ConcurrencyTag>(cloud);

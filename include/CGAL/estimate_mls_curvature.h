@@ -11,8 +11,8 @@
 
 #include <CGAL/Ridge_valley_3/parameters.h>
 #include <CGAL/Ridge_valley_3/Feature_types.h>
-#include <CGAL/Ridge_valley_3/internal/Input.h>
-#include <CGAL/Ridge_valley_3/internal/Mls_curvature.h>
+#include <CGAL/Ridge_valley_3/internal/Input/Input.h>
+#include <CGAL/Ridge_valley_3/internal/Curvature/Mls_curvature.h>
 #include <CGAL/Ridge_valley_3/internal/Progress.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>

@@ -10,8 +10,8 @@
 #include <CGAL/disable_warnings.h>
 
 #include <CGAL/Ridge_valley_3/parameters.h>
-#include <CGAL/Ridge_valley_3/internal/Input.h>
-#include <CGAL/Ridge_valley_3/internal/Line_extraction.h>
+#include <CGAL/Ridge_valley_3/internal/Input/Input.h>
+#include <CGAL/Ridge_valley_3/internal/Lines/Line_extraction.h>
 #include <CGAL/Ridge_valley_3/Feature_types.h>
 
 #include <CGAL/number_utils.h>

@@ -9,16 +9,16 @@ foreach(t ${RV3_TESTS})
   add_test(NAME ${t} COMMAND ${t})
 endforeach()
 
-# The enhancement tests also run on fandisk of CGAL's data set, sampled and blurred by the tools'
-# header rv3_tool/blurred_mesh_sample.h, and the detection's on elephant with and without holes;
+# The enhancement tests also run on fandisk of CGAL's data set, sampled and blurred by
+# rv3_samples/blurred_mesh_sample.h, and the detection's on elephant with and without holes;
 # scripts/fetch_cgal_data.sh (run by install_dependencies.sh) puts the meshes there. Without them the
 # tests fail and say so.
 set(RIDGE_VALLEY_3_CGAL_DATA_DIR "${PROJECT_SOURCE_DIR}/data/cgal" CACHE PATH
     "Directory of the meshes of CGAL's data set used by the tests (fandisk.off, elephant*.off; see scripts/fetch_cgal_data.sh)")
 # The line tests and the density step of the detection's sample a rounded box at random with
-# rv3_tool/random_rounded_box.h.
+# rv3_samples/random_rounded_box.h.
 foreach(t test_enhance_features test_extract_ridge_valley_lines test_detect_ridge_valley_points)
-  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tools/Ridge_valley_3/include)
+  target_link_libraries(${t} PRIVATE rv3_samples)
 endforeach()
 foreach(t test_enhance_features test_detect_ridge_valley_points)
   target_compile_definitions(${t} PRIVATE RV3_CGAL_DATA_DIR="${RIDGE_VALLEY_3_CGAL_DATA_DIR}")
@@ -26,7 +26,7 @@ endforeach()
 
 # Negative compile tests of the concept RidgeValleyTraits_3 (compile_fail/not_a_model.cpp): case N
 # calls a public function with a traits class that misses one requirement, and must fail to build
-# with the message of internal/Traits_check.h that names it. Not in the sanitizer build (the same
+# with the message of internal/Input/Traits_check.h that names it. Not in the sanitizer build (the same
 # compile-time checks).
 if(NOT RIDGE_VALLEY_3_SANITIZE)
   set(rv3_missing_requirement_messages

@@ -45,7 +45,7 @@
 
 #include "test_utils.h"  // CHECK: a check that survives Release builds
 
-#include <rv3_tool/random_rounded_box.h>
+#include <rv3_samples/random_rounded_box.h>
 
 namespace RV = CGAL::Ridge_valley_3;
 namespace RV_np = CGAL::Ridge_valley_3::parameters;
@@ -614,7 +614,7 @@ bool test_far_outliers()
   box, with random normals. Truth from the clean samples alone: an outlier farther than 3 rho from
   every clean sample lies at least 2.5 rho from the surface (the samples are at most rho / 2 from
   any surface point). Asserted: no clean sample is reported stray (Fit_status::STRAY_POINT) and at
-  least 95 % of the far outliers are (the rule of internal/Stray_points.h finds those beyond 1-1.5
+  least 95 % of the far outliers are (the rule of internal/Input/Stray_points.h finds those beyond 1-1.5
   rho, except where several outliers lie close together); no feature point comes from an outlier;
   with 1 % of outliers, precision and coverage within 0.02 of the clean cloud's (issue 16's bound).
   With 5 % the nearer outliers (within about 1.5 rho, on no fit's scale distinguishable from a
@@ -757,7 +757,7 @@ bool test_holes()
   return true;
 }
 
-// The rounded box of the line tests (rv3_tool/random_rounded_box.h): box [-A, A] grown by R. Its true
+// The rounded box of the line tests (rv3_samples/random_rounded_box.h): box [-A, A] grown by R. Its true
 // lines are the fillets' crests; feature points and truth within 2 R of a corner are not scored (the
 // crests end on the corner's sphere).
 struct Scored_box
@@ -782,7 +782,7 @@ struct Scored_box
   }
   std::vector<Sample> samples(std::size_t n, unsigned int seed) const
   {
-    const rv3_tool::Rounded_box_sample box = rv3_tool::random_rounded_box(A, R, n, seed);
+    const rv3_samples::Rounded_box_sample box = rv3_samples::random_rounded_box(A, R, n, seed);
     std::vector<Sample> out(box.points.size());
     for (std::size_t i = 0; i < out.size(); ++i)
       for (int c = 0; c < 3; ++c) { out[i].p[c] = box.points[i][std::size_t(c)]; out[i].n[c] = box.normals[i][std::size_t(c)]; }

@@ -51,8 +51,8 @@
 #include <vector>
 
 #include "test_utils.h"
-#include <rv3_tool/blurred_mesh_sample.h>
-#include <rv3_tool/blurred_surface.h>
+#include <rv3_samples/blurred_mesh_sample.h>
+#include <rv3_samples/blurred_surface.h>
 
 namespace RV = CGAL::Ridge_valley_3;
 namespace RV_np = CGAL::Ridge_valley_3::parameters;
@@ -405,7 +405,7 @@ bool test_box(RV::Enhancement_mode mode, double fillet, double rms_target, doubl
 
 // ------------------------------------------------------------------------------------------------
 // (2b) fandisk of CGAL's data set (scripts/fetch_cgal_data.sh puts it in RV3_CGAL_DATA_DIR), sampled
-// evenly (blue noise) and blurred over 3 rho by rv3_tool::sample_blurred_mesh()
+// evenly (blue noise) and blurred over 3 rho by rv3_samples::sample_blurred_mesh()
 // (tools/Ridge_valley_3/include): the blurred CAD mesh of the issue, through detection, lines,
 // P' = P u Pf and enhancement as for the box. Ground truth is the mesh itself: its surface (AABB tree)
 // and its sharp edges, the edges whose face normals make more than 30 degrees (fandisk: 722 edges, 35
@@ -434,17 +434,17 @@ bool test_box(RV::Enhancement_mode mode, double fillet, double rms_target, doubl
 //    about 10 rho wide for each line to see unblurred points of the face: 80000 points (rho = 0.0058,
 //    9.5 rho). At 30000 (5.8 rho) the lines of a step see only each other's blurred points.
 
-typedef rv3_tool::Vec3 Vec3;
+typedef rv3_samples::Vec3 Vec3;
 Vec3 v3(const Point& p) { return Vec3{{p.x(), p.y(), p.z()}}; }
 Vector vec(const Vec3& v) { return Vector(v[0], v[1], v[2]); }
 Point pt(const Vec3& v) { return Point(v[0], v[1], v[2]); }
 
 struct Fandisk_probes { std::vector<Point> edge, face; };
 
-Fandisk_probes fandisk_probes(const rv3_tool::Reference_mesh& mesh, double rho, double corner_gap)
+Fandisk_probes fandisk_probes(const rv3_samples::Reference_mesh& mesh, double rho, double corner_gap)
 {
   Fandisk_probes pr;
-  for (const rv3_tool::Sharp_edge& e : mesh.sharp_edges()) {
+  for (const rv3_samples::Sharp_edge& e : mesh.sharp_edges()) {
     const Vector u = vec(e.pb) - vec(e.pa);
     const double L = std::sqrt(u.squared_length());
     for (std::size_t f : {e.f0, e.f1}) {
@@ -483,7 +483,7 @@ struct Fandisk_measure
 };
 
 // `pts`: the cloud (the samples, in the order of the sample, without appended nodes)
-Fandisk_measure measure_fandisk(const rv3_tool::Reference_mesh& mesh, const rv3_tool::Blurred_sample& s,
+Fandisk_measure measure_fandisk(const rv3_samples::Reference_mesh& mesh, const rv3_samples::Blurred_sample& s,
                                 const std::vector<PN>& pts, const Fandisk_probes& probes, double corner_gap)
 {
   Fandisk_measure m;
@@ -536,16 +536,16 @@ bool test_fandisk(std::size_t n_points, double blur)
   if (file.empty()) return false;
   CGAL::Real_timer timer;
   timer.start();
-  std::unique_ptr<rv3_tool::Reference_mesh> mesh_ptr;
-  rv3_tool::Blurred_sample s;
+  std::unique_ptr<rv3_samples::Reference_mesh> mesh_ptr;
+  rv3_samples::Blurred_sample s;
   try {
-    mesh_ptr.reset(new rv3_tool::Reference_mesh(file, 30.));
-    s = rv3_tool::sample_blurred_mesh(*mesh_ptr, n_points, blur, 1);
+    mesh_ptr.reset(new rv3_samples::Reference_mesh(file, 30.));
+    s = rv3_samples::sample_blurred_mesh(*mesh_ptr, n_points, blur, 1);
   } catch (const std::exception& e) {
     std::cerr << "  " << e.what() << std::endl;
     return false;
   }
-  const rv3_tool::Reference_mesh& mesh = *mesh_ptr;
+  const rv3_samples::Reference_mesh& mesh = *mesh_ptr;
   const double rho = s.spacing, corner_gap = s.blur_radius + 5. * rho;
   const Fandisk_probes probes = fandisk_probes(mesh, rho, corner_gap);
   std::vector<PN> pts;
@@ -576,7 +576,7 @@ bool test_fandisk(std::size_t n_points, double blur)
     typedef CGAL::Search_traits_3<Sc> Traits;
     typedef CGAL::Orthogonal_k_neighbor_search<Traits> Knn;
     Knn::Tree tree(node_pos.begin(), node_pos.end());
-    for (const rv3_tool::Sharp_edge& e : mesh.sharp_edges()) {
+    for (const rv3_samples::Sharp_edge& e : mesh.sharp_edges()) {
       convex_edges += e.convex ? 1 : 0;
       const Vector u = vec(e.pb) - vec(e.pa);
       const double L = std::sqrt(u.squared_length());
@@ -671,7 +671,7 @@ bool test_fandisk(std::size_t n_points, double blur)
 }
 
 // (2c) fandisk sampled at random by area (20000 points) and moved onto the mesh blurred by a Gaussian of
-// 2 rho (rv3_tool::random_blurred_sample(), exact normals of the blurred surface). Its narrow steps (two
+// 2 rho (rv3_samples::random_blurred_sample(), exact normals of the blurred surface). Its narrow steps (two
 // parallel sharp edges 2-3 rho apart) blur into one rounded bump whose side planes are nearly parallel
 // and meet far away; there the restoration must leave the surface as it is rather than fling the points
 // towards that far corner. Truth: the mesh. Bounds, for SHARPEN and CAD:
@@ -686,8 +686,8 @@ bool test_fandisk_random()
 {
   const std::string file = fandisk_file();
   if (file.empty()) return false;
-  const rv3_tool::Reference_mesh mesh(file, 30.);
-  const rv3_tool::Random_blurred_sample s = rv3_tool::random_blurred_sample(mesh, 20000, 2., 1);
+  const rv3_samples::Reference_mesh mesh(file, 30.);
+  const rv3_samples::Random_blurred_sample s = rv3_samples::random_blurred_sample(mesh, 20000, 2., 1);
   const double rho = s.spacing;
   std::vector<PN> pts;
   for (std::size_t i = 0; i < s.points.size(); ++i) pts.push_back(PN(pt(s.points[i]), vec(s.normals[i])));
@@ -1275,7 +1275,7 @@ bool test_far_stray_point()
   const double diag = 2. * std::sqrt((A[0] + R) * (A[0] + R) + (A[1] + R) * (A[1] + R) + (A[2] + R) * (A[2] + R));
   const PN stray(Point(0.1, 0.2, 1e3 * diag), Vector(0., 0., 1.));
   // 1 % uniform outliers in the bounding box, random normals; "far": farther than 3 rho from every
-  // sample of the box (at least 2.5 rho from its surface), which internal/Stray_points.h leaves out:
+  // sample of the box (at least 2.5 rho from its surface), which internal/Input/Stray_points.h leaves out:
   // they must not move
   std::vector<PN> outliers;
   std::vector<char> far;

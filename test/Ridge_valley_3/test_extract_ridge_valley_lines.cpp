@@ -34,7 +34,7 @@
 #include <vector>
 
 #include "test_utils.h"  // CHECK: a check that survives Release builds
-#include <rv3_tool/random_rounded_box.h>
+#include <rv3_samples/random_rounded_box.h>
 
 namespace RV = CGAL::Ridge_valley_3;
 namespace RV_np = CGAL::Ridge_valley_3::parameters;
@@ -450,7 +450,7 @@ bool test_rounded_box(double fillet)
 }
 
 // the points of a rounded-box sample (rv3_tool) with their analytic normals
-std::vector<PN> box_points(const rv3_tool::Rounded_box_sample& sample)
+std::vector<PN> box_points(const rv3_samples::Rounded_box_sample& sample)
 {
   std::vector<PN> pts;
   for (std::size_t i = 0; i < sample.points.size(); ++i) {
@@ -471,13 +471,13 @@ std::vector<PN> box_points(const rv3_tool::Rounded_box_sample& sample)
 bool test_random_rounded_box(std::size_t n)
 {
   const double R = 0.1, A[3] = {1. - R, 0.75 - R, 0.5 - R};
-  const std::vector<PN> pts = box_points(rv3_tool::random_rounded_box(A, R, n, 3));
+  const std::vector<PN> pts = box_points(rv3_samples::random_rounded_box(A, R, n, 3));
   const double rho = spacing_of(pts);
   return check_rounded_box_lines(pts, A, R, rho, Box_line_bounds{rho, 2. * R, R / std::sqrt(2.)},
                                  "random rounded box");
 }
 
-// Issue 15: a scan-line cloud (rv3_tool/scan_lines.h) of the same rounded box, about n points on
+// Issue 15: a scan-line cloud (rv3_samples/scan_lines.h) of the same rounded box, about n points on
 // planes oblique to the axes and `gap` rho_even apart, rho_even = sqrt(area / n) the spacing of n
 // points spread evenly (at gap 2.5: 4.2 times the mean distance to the 6 nearest points, which
 // measures the spacing along the lines). The points come from the coarser scales, whose grid
@@ -492,7 +492,7 @@ bool test_scan_line_rounded_box(std::size_t n, double gap, bool with_normals, do
 {
   const double R = 0.1, A[3] = {1. - R, 0.75 - R, 0.5 - R};
   double rho_even = 0.;
-  std::vector<PN> pts = box_points(rv3_tool::scan_line_rounded_box(A, R, n, gap, 3, rho_even));
+  std::vector<PN> pts = box_points(rv3_samples::scan_line_rounded_box(A, R, n, gap, 3, rho_even));
   CGAL::Random rnd(19);  // Gaussian noise of `noise` rho_even along the normals
   for (PN& x : pts) {
     const double u1 = rnd.get_double(1e-12, 1.), u2 = rnd.get_double(0., 1.);
@@ -518,7 +518,7 @@ bool test_scan_line_normals()
 {
   const double R = 0.1, A[3] = {1. - R, 0.75 - R, 0.5 - R};
   double rho_even = 0.;
-  const rv3_tool::Rounded_box_sample sample = rv3_tool::scan_line_rounded_box(A, R, 100000, 2.5, 3, rho_even);
+  const rv3_samples::Rounded_box_sample sample = rv3_samples::scan_line_rounded_box(A, R, 100000, 2.5, 3, rho_even);
   RV::internal::Point_cloud cloud;
   for (const auto& p : sample.points) cloud.points.push_back(RV::internal::Dpoint(p[0], p[1], p[2]));
   RV::internal::build_search_structure<CGAL::Parallel_if_available_tag>(cloud, 0.);

@@ -4,7 +4,7 @@ find_package(PNG REQUIRED)
 
 add_executable(rv3_tool ridge_valley_3.cpp)
 set_target_properties(rv3_tool PROPERTIES OUTPUT_NAME ridge_valley_3)
-target_link_libraries(rv3_tool PRIVATE ridge_valley_3_programs PNG::PNG)
+target_link_libraries(rv3_tool PRIVATE ridge_valley_3_programs rv3_samples PNG::PNG)
 target_include_directories(rv3_tool PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(rv3_tool PRIVATE -Wall -Wextra -pedantic)
 target_compile_definitions(rv3_tool PRIVATE RV3_VERSION="${PROJECT_VERSION}")

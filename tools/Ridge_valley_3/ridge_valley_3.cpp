@@ -2,7 +2,7 @@
 // Exit codes: 0 success, 1 processing failure, 2 bad command line or parameter, 3 unreadable or
 // malformed input, 4 an output cannot be written. Outputs are written through temporary files.
 
-#include <rv3_tool/blurred_mesh_sample.h>
+#include <rv3_samples/blurred_mesh_sample.h>
 #include <rv3_tool/options.h>
 #include <rv3_tool/outputs.h>
 #include <rv3_tool/pictures.h>
@@ -74,9 +74,9 @@ private:
   void sample()
   {
     Progress_bar bar("sampling the mesh", o_.quiet);
-    Blurred_sample s;
+    rv3_samples::Blurred_sample s;
     try {
-      s = sample_blurred_mesh(o_.input, o_.sample_points, o_.blur, o_.seed);
+      s = rv3_samples::sample_blurred_mesh(o_.input, o_.sample_points, o_.blur, o_.seed);
     } catch (const std::runtime_error& e) {
       throw Input_error(e.what());
     }

@@ -54,9 +54,9 @@
 #include "detection_quality.h"
 #include "detection_quality_baselines.h"
 
-#include <rv3_tool/blurred_surface.h>
-#include <rv3_tool/random_rounded_box.h>
-#include <rv3_tool/scan_lines.h>
+#include <rv3_samples/blurred_surface.h>
+#include <rv3_samples/random_rounded_box.h>
+#include <rv3_samples/scan_lines.h>
 
 namespace {
 
@@ -222,7 +222,7 @@ quality::Case box_case(CGAL::Random& rnd)
 }
 
 // the samples of a rounded box of fillet radius R, with their analytic mean curvature
-std::vector<bench::Sample> box_samples(const rv3_tool::Rounded_box_sample& sample, double R)
+std::vector<bench::Sample> box_samples(const rv3_samples::Rounded_box_sample& sample, double R)
 {
   std::vector<bench::Sample> out;
   for (std::size_t i = 0; i < sample.points.size(); ++i) {
@@ -235,14 +235,14 @@ std::vector<bench::Sample> box_samples(const rv3_tool::Rounded_box_sample& sampl
 }
 
 // The rounded box 2 x 1.5 x 1 with fillets of radius 0.1, N points at random by area
-// (rv3_tool/random_rounded_box.h): the same object at every N, its fillets 6.5 rho wide at 2 10^4
+// (rv3_samples/random_rounded_box.h): the same object at every N, its fillets 6.5 rho wide at 2 10^4
 // points, 14.5 rho at 10^5, 45 rho at 10^6.
 quality::Case random_box_case(std::size_t N, unsigned int seed)
 {
   const double R = 0.1, A[3] = {1. - R, 0.75 - R, 0.5 - R};
   quality::Case c;
   c.name = "random_box_" + std::to_string(N);
-  c.samples = box_samples(rv3_tool::random_rounded_box(A, R, N, seed), R);
+  c.samples = box_samples(rv3_samples::random_rounded_box(A, R, N, seed), R);
   add_box_lines(A, R, c);
   // the corner octants are umbilic (the same curvature in every direction): no crest there, the arcs
   // of add_box_lines() only a convention that the lines' junctions need not follow once R spans many rho
@@ -254,7 +254,7 @@ quality::Case random_box_case(std::size_t N, unsigned int seed)
   return c;
 }
 
-// The same rounded box as a scan-line cloud of about N points (rv3_tool/scan_lines.h): planes oblique
+// The same rounded box as a scan-line cloud of about N points (rv3_samples/scan_lines.h): planes oblique
 // to the axes, G times rho_even apart, rho_even = sqrt(area / N) the spacing of N points spread evenly,
 // which is also the tolerance of the scores (the mean distance to the 6 nearest points measures the
 // spacing along the lines: about 0.6 rho_even at G = 3). Along a line the points are rho_even / G apart
@@ -263,7 +263,7 @@ quality::Case scan_box_case(std::size_t N, double G, unsigned int seed)
 {
   const double R = 0.1, A[3] = {1. - R, 0.75 - R, 0.5 - R};
   double rho_even = 0.;
-  const rv3_tool::Rounded_box_sample sample = rv3_tool::scan_line_rounded_box(A, R, N, G, seed, rho_even);
+  const rv3_samples::Rounded_box_sample sample = rv3_samples::scan_line_rounded_box(A, R, N, G, seed, rho_even);
   quality::Case c = random_box_case(0, seed);
   c.name = "scan_box_" + std::to_string(N) + "_gap" + std::to_string(G).substr(0, 3);
   c.samples = box_samples(sample, R);
@@ -272,18 +272,18 @@ quality::Case scan_box_case(std::size_t N, double G, unsigned int seed)
 }
 
 // A CAD mesh of CGAL's data set (RV3_CGAL_DATA_DIR/NAME.off), sampled with N area-uniform random
-// points and blurred by a Gaussian of `blur` rho over its surface (rv3_tool/blurred_surface.h): the
+// points and blurred by a Gaussian of `blur` rho over its surface (rv3_samples/blurred_surface.h): the
 // samples carry the exact normals of the blurred surface; the true lines are the images of the
 // mesh's sharp edges (dihedral angle above 30 degrees), ridges where convex.
 // scan_gap > 0: a scan-line cloud of about N points instead, planes scan_gap rho_even apart
-// (rv3_tool::scan_line_blurred_sample(); rho_even = sqrt(area / N), the scores' tolerance)
+// (rv3_samples::scan_line_blurred_sample(); rho_even = sqrt(area / N), the scores' tolerance)
 quality::Case mesh_case(const std::string& name, std::size_t N, double blur, unsigned int seed, double scan_gap = 0.)
 {
-  const rv3_tool::Reference_mesh mesh(std::string(RV3_CGAL_DATA_DIR) + "/" + name + ".off");
-  const rv3_tool::Random_blurred_sample sample = scan_gap > 0.
-    ? rv3_tool::scan_line_blurred_sample(mesh, N, scan_gap, blur, seed) : rv3_tool::random_blurred_sample(mesh, N, blur, seed);
+  const rv3_samples::Reference_mesh mesh(std::string(RV3_CGAL_DATA_DIR) + "/" + name + ".off");
+  const rv3_samples::Random_blurred_sample sample = scan_gap > 0.
+    ? rv3_samples::scan_line_blurred_sample(mesh, N, scan_gap, blur, seed) : rv3_samples::random_blurred_sample(mesh, N, blur, seed);
   const double rho = sample.spacing;
-  const rv3_tool::Gaussian_blur& gb = *sample.blur;
+  const rv3_samples::Gaussian_blur& gb = *sample.blur;
   quality::Case c;
   c.name = name + "_blur" + std::to_string(blur).substr(0, 3);
   if (scan_gap > 0.) {
@@ -300,27 +300,27 @@ quality::Case mesh_case(const std::string& name, std::size_t N, double blur, uns
   if (sample.left_out > 0)
     std::printf("# %zu of %zu samples did not reach the blurred surface (left out)\n", sample.left_out,
                 sample.left_out + sample.points.size());
-  std::vector<rv3_tool::Vec3> no_crest;
-  const std::vector<rv3_tool::Crest_line> crests = rv3_tool::blurred_crest_lines(mesh, gb, rho, &no_crest);
+  std::vector<rv3_samples::Vec3> no_crest;
+  const std::vector<rv3_samples::Crest_line> crests = rv3_samples::blurred_crest_lines(mesh, gb, rho, &no_crest);
   if (!no_crest.empty())
     std::printf("# %zu samples of the sharp edges have no crest on the blurred surface (not scored around)\n", no_crest.size());
-  for (const rv3_tool::Vec3& q : no_crest) c.ignore.push_back(quality::Line{{P3{q[0], q[1], q[2]}}});
-  for (const rv3_tool::Crest_line& l : crests) {
+  for (const rv3_samples::Vec3& q : no_crest) c.ignore.push_back(quality::Line{{P3{q[0], q[1], q[2]}}});
+  for (const rv3_samples::Crest_line& l : crests) {
     quality::Line line;
-    for (const rv3_tool::Vec3& p : l.points) line.pts.push_back(P3{p[0], p[1], p[2]});
+    for (const rv3_samples::Vec3& p : l.points) line.pts.push_back(P3{p[0], p[1], p[2]});
     line.type = l.ridge ? quality::RIDGE : quality::VALLEY;
     line.chain = int(l.chain);
     c.lines.push_back(line);
   }
-  const rv3_tool::Reference_mesh creases(std::string(RV3_CGAL_DATA_DIR) + "/" + name + ".off", 4.);
-  for (const rv3_tool::Sharp_edge& e : creases.sharp_edges()) {
+  const rv3_samples::Reference_mesh creases(std::string(RV3_CGAL_DATA_DIR) + "/" + name + ".off", 4.);
+  for (const rv3_samples::Sharp_edge& e : creases.sharp_edges()) {
     if (e.angle >= 30.) continue;
     quality::Line line;
     line.pts = {P3{e.pa[0], e.pa[1], e.pa[2]}, P3{e.pb[0], e.pb[1], e.pb[2]}};
     c.ignore.push_back(line);
   }
   c.ignore_radius = (blur + 1.) * rho;
-  for (const rv3_tool::Vec3& q : mesh.corners()) c.corners.push_back(P3{q[0], q[1], q[2]});
+  for (const rv3_samples::Vec3& q : mesh.corners()) c.corners.push_back(P3{q[0], q[1], q[2]});
   c.corner_radius = (2. * blur + 1.) * rho;
   c.open = false;
   c.blur = blur;

@@ -9,10 +9,10 @@
 // whose ground truth does not come from the package:
 //   box:     bench::rounded_box() (half sides 1, 0.7, 0.5, fillet radius 3 steps, about 100k points);
 //            truth = the sharp box [-(A + R), A + R] and its 12 edges;
-//   fandisk: CGAL's fandisk.off sampled and blurred over 3 rho by rv3_tool::sample_blurred_mesh()
+//   fandisk: CGAL's fandisk.off sampled and blurred over 3 rho by rv3_samples::sample_blurred_mesh()
 //            (80k points); truth = the mesh (AABB tree) and its sharp edges (dihedral angle > 30 degrees);
 //   mesh:NAME: RV3_CGAL_DATA_DIR/NAME.off sampled at random by area (--mesh-n points, default 20k) and moved
-//            onto the mesh blurred by a Gaussian of --blur rho (default 2) by rv3_tool::random_blurred_sample(),
+//            onto the mesh blurred by a Gaussian of --blur rho (default 2) by rv3_samples::random_blurred_sample(),
 //            with the exact normals of the blurred surface (the clouds of bench_detection_quality's
 //            mesh:NAME cases); truth as for fandisk;
 // each clean and with isotropic Gaussian noise of 0.1 rho per coordinate (normals then re-estimated by
@@ -79,8 +79,8 @@
 #include <vector>
 
 #include "bench_surfaces.h"
-#include <rv3_tool/blurred_mesh_sample.h>
-#include <rv3_tool/blurred_surface.h>
+#include <rv3_samples/blurred_mesh_sample.h>
+#include <rv3_samples/blurred_surface.h>
 
 namespace {
 
@@ -162,20 +162,20 @@ struct Box_truth : Truth
   }
 };
 
-Point pt(const rv3_tool::Vec3& v) { return Point(v[0], v[1], v[2]); }
-rv3_tool::Vec3 v3(const Point& p) { return rv3_tool::Vec3{{p.x(), p.y(), p.z()}}; }
-Vector vec(const rv3_tool::Vec3& v) { return Vector(v[0], v[1], v[2]); }
+Point pt(const rv3_samples::Vec3& v) { return Point(v[0], v[1], v[2]); }
+rv3_samples::Vec3 v3(const Point& p) { return rv3_samples::Vec3{{p.x(), p.y(), p.z()}}; }
+Vector vec(const rv3_samples::Vec3& v) { return Vector(v[0], v[1], v[2]); }
 
 struct Mesh_truth : Truth
 {
-  std::unique_ptr<rv3_tool::Reference_mesh> mesh;
-  explicit Mesh_truth(const std::string& file) : mesh(new rv3_tool::Reference_mesh(file, 30.))
+  std::unique_ptr<rv3_samples::Reference_mesh> mesh;
+  explicit Mesh_truth(const std::string& file) : mesh(new rv3_samples::Reference_mesh(file, 30.))
   {
-    for (const rv3_tool::Sharp_edge& e : mesh->sharp_edges()) edges.push_back(std::make_pair(pt(e.pa), pt(e.pb)));
+    for (const rv3_samples::Sharp_edge& e : mesh->sharp_edges()) edges.push_back(std::make_pair(pt(e.pa), pt(e.pb)));
   }
   double distance(const Point& p, Vector* face_normal) const override
   {
-    rv3_tool::Vec3 fn;
+    rv3_samples::Vec3 fn;
     const double d = mesh->distance(v3(p), &fn);
     if (face_normal) *face_normal = vec(fn);
     return d;
@@ -255,8 +255,8 @@ Input make_box(std::size_t n_target, double noise, unsigned int seed)
 }
 
 /// an input of a mesh: the given positions and normals, the mesh as truth, noise oriented like `reference`
-Input mesh_input(const std::string& name, const std::vector<rv3_tool::Vec3>& points, const std::vector<rv3_tool::Vec3>& normals,
-                 const std::vector<rv3_tool::Vec3>& reference, double rho, std::shared_ptr<Mesh_truth> truth, double noise,
+Input mesh_input(const std::string& name, const std::vector<rv3_samples::Vec3>& points, const std::vector<rv3_samples::Vec3>& normals,
+                 const std::vector<rv3_samples::Vec3>& reference, double rho, std::shared_ptr<Mesh_truth> truth, double noise,
                  unsigned int seed)
 {
   Input in;
@@ -276,7 +276,7 @@ Input mesh_input(const std::string& name, const std::vector<rv3_tool::Vec3>& poi
 Input make_fandisk(const std::string& file, std::size_t n, double noise, unsigned int seed)
 {
   std::shared_ptr<Mesh_truth> truth = std::make_shared<Mesh_truth>(file);
-  const rv3_tool::Blurred_sample s = rv3_tool::sample_blurred_mesh(*truth->mesh, n, 3., 1);
+  const rv3_samples::Blurred_sample s = rv3_samples::sample_blurred_mesh(*truth->mesh, n, 3., 1);
   Input in = mesh_input("fandisk", s.points, s.normals, s.face_normals, s.spacing, truth, noise, seed);
   std::printf("# fandisk: %zu points, rho %.5g, blur radius 3 rho; %zu sharp edges, length %.4g\n", in.points.size(), in.rho,
               truth->mesh->sharp_edges().size(), truth->mesh->sharp_edge_length());
@@ -286,7 +286,7 @@ Input make_fandisk(const std::string& file, std::size_t n, double noise, unsigne
 Input make_random_mesh(const std::string& name, std::size_t n, double blur, double noise, unsigned int seed)
 {
   std::shared_ptr<Mesh_truth> truth = std::make_shared<Mesh_truth>(std::string(RV3_CGAL_DATA_DIR) + "/" + name + ".off");
-  const rv3_tool::Random_blurred_sample s = rv3_tool::random_blurred_sample(*truth->mesh, n, blur, 1);
+  const rv3_samples::Random_blurred_sample s = rv3_samples::random_blurred_sample(*truth->mesh, n, blur, 1);
   Input in = mesh_input("mesh:" + name, s.points, s.normals, s.normals, s.spacing, truth, noise, seed);
   std::printf("# %s: %zu random points (%zu left out: thin parts), rho %.5g, Gaussian blur %.3g rho; %zu sharp edges, length %.4g\n",
               in.name.c_str(), in.points.size(), s.left_out, in.rho, blur, truth->mesh->sharp_edges().size(),

@@ -10,7 +10,7 @@
 #include <CGAL/disable_warnings.h>
 
 #include <CGAL/Ridge_valley_3/Feature_types.h>
-#include <CGAL/Ridge_valley_3/internal/Traits_check.h>
+#include <CGAL/Ridge_valley_3/internal/Input/Traits_check.h>
 
 #include <CGAL/Point_set_3.h>
 #include <CGAL/number_utils.h>

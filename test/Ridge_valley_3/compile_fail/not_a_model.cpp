@@ -1,6 +1,6 @@
 // Negative compile test of the concept RidgeValleyTraits_3: each case (RV3_CASE = 1, 2, ...) calls a
 // public function with a traits class that misses one requirement. The build must fail with the
-// message of internal/Traits_check.h that names it (test/Ridge_valley_3/CMakeLists.txt checks it).
+// message of internal/Input/Traits_check.h that names it (test/Ridge_valley_3/CMakeLists.txt checks it).
 
 #include <CGAL/estimate_mls_curvature.h>
 #include <CGAL/detect_ridge_valley_points.h>

@@ -105,7 +105,7 @@ struct Bytes
 bool finite(const Point& p) { return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()); }
 bool finite(const Vector& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 bool unit(const Vector& v) { return finite(v) && std::abs(std::sqrt(v.squared_length()) - 1.) < 1e-6; }
-/// the test of the package (internal/Point_cloud.h, copy_normals): what makes a normal valid
+/// the test of the package (internal/Input/Point_cloud.h, copy_normals): what makes a normal valid
 bool valid_normal(const Vector& v)
 {
   const double l = std::sqrt(v.squared_length());

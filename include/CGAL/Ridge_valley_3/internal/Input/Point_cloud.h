@@ -4,9 +4,9 @@
 #ifndef CGAL_RIDGE_VALLEY_3_INTERNAL_POINT_CLOUD_H
 #define CGAL_RIDGE_VALLEY_3_INTERNAL_POINT_CLOUD_H
 
-#include <CGAL/Ridge_valley_3/internal/Neighbor_query.h>
+#include <CGAL/Ridge_valley_3/internal/Search/Neighbor_query.h>
 
-#include <CGAL/Ridge_valley_3/internal/Orient_normals.h>
+#include <CGAL/Ridge_valley_3/internal/Input/Orient_normals.h>
 
 #include <CGAL/Eigen_svd.h>
 #include <Eigen/Eigenvalues>

@@ -25,11 +25,11 @@
 // (minus) the exact normal there. The crest line of a sharp edge is the curvature maximum of the level
 // set's cross-section in the plane orthogonal to the edge (Gaussian_blur::crest_across).
 
-#ifndef RV3_TOOL_BLURRED_SURFACE_H
-#define RV3_TOOL_BLURRED_SURFACE_H
+#ifndef RV3_SAMPLES_BLURRED_SURFACE_H
+#define RV3_SAMPLES_BLURRED_SURFACE_H
 
-#include <rv3_tool/blurred_mesh_sample.h>
-#include <rv3_tool/scan_lines.h>
+#include <rv3_samples/blurred_mesh_sample.h>
+#include <rv3_samples/scan_lines.h>
 
 #include <CGAL/Random.h>
 #include <CGAL/for_each.h>
@@ -44,7 +44,7 @@
 #include <numeric>
 #include <vector>
 
-namespace rv3_tool {
+namespace rv3_samples {
 
 /// a point on the mesh: its position and the face it lies on
 struct Surface_point
@@ -429,6 +429,6 @@ inline Random_blurred_sample scan_line_blurred_sample(const Reference_mesh& mesh
   return out;
 }
 
-} // namespace rv3_tool
+} // namespace rv3_samples
 
-#endif // RV3_TOOL_BLURRED_SURFACE_H
+#endif // RV3_SAMPLES_BLURRED_SURFACE_H

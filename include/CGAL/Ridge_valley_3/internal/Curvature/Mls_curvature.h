@@ -4,10 +4,10 @@
 #ifndef CGAL_RIDGE_VALLEY_3_INTERNAL_MLS_CURVATURE_H
 #define CGAL_RIDGE_VALLEY_3_INTERNAL_MLS_CURVATURE_H
 
-#include <CGAL/Ridge_valley_3/internal/Mls_surface.h>
-#include <CGAL/Ridge_valley_3/internal/Point_cloud.h>
+#include <CGAL/Ridge_valley_3/internal/Curvature/Mls_surface.h>
+#include <CGAL/Ridge_valley_3/internal/Input/Point_cloud.h>
 #include <CGAL/Ridge_valley_3/internal/Progress.h>
-#include <CGAL/Ridge_valley_3/internal/Slope_fit.h>
+#include <CGAL/Ridge_valley_3/internal/Curvature/Slope_fit.h>
 #include <CGAL/Ridge_valley_3/parameters.h>
 #include <CGAL/Ridge_valley_3/Feature_types.h>
 
@@ -56,7 +56,7 @@ inline Point_curvature curvature_in_units(Level_set_curvature c, double h)
   return out;
 }
 
-/// the slope fit of internal/Slope_fit.h at point `i`, in the units of the input
+/// the slope fit of internal/Curvature/Slope_fit.h at point `i`, in the units of the input
 inline Point_curvature slope_fit_curvature_at(const Point_cloud& cloud, std::size_t i, const Mls_settings& s,
                                               std::vector<std::size_t>& idx, Slope_fit_buffers& buffers)
 {

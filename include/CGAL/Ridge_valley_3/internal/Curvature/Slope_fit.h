@@ -4,7 +4,7 @@
 #ifndef CGAL_RIDGE_VALLEY_3_INTERNAL_SLOPE_FIT_H
 #define CGAL_RIDGE_VALLEY_3_INTERNAL_SLOPE_FIT_H
 
-#include <CGAL/Ridge_valley_3/internal/Mls_surface.h>
+#include <CGAL/Ridge_valley_3/internal/Curvature/Mls_surface.h>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>

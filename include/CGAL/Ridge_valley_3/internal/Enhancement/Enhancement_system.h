@@ -16,8 +16,8 @@
 // The achieved normal of a moved point is the least-variance direction of the new positions of the
 // point and those neighbours, oriented along the expected normal.
 
-#include <CGAL/Ridge_valley_3/internal/Enhancement_targets.h>
-#include <CGAL/Ridge_valley_3/internal/Enhancement_solver.h>
+#include <CGAL/Ridge_valley_3/internal/Enhancement/Enhancement_targets.h>
+#include <CGAL/Ridge_valley_3/internal/Enhancement/Enhancement_solver.h>
 #include <CGAL/Ridge_valley_3/internal/Progress.h>
 
 #include <Eigen/Eigenvalues>

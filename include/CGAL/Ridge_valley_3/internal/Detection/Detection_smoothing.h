@@ -4,9 +4,9 @@
 #ifndef CGAL_RIDGE_VALLEY_3_INTERNAL_DETECTION_SMOOTHING_H
 #define CGAL_RIDGE_VALLEY_3_INTERNAL_DETECTION_SMOOTHING_H
 
-#include <CGAL/Ridge_valley_3/internal/Detection_scales.h>
-#include <CGAL/Ridge_valley_3/internal/Mls_surface.h>
-#include <CGAL/Ridge_valley_3/internal/Point_cloud.h>
+#include <CGAL/Ridge_valley_3/internal/Detection/Detection_scales.h>
+#include <CGAL/Ridge_valley_3/internal/Curvature/Mls_surface.h>
+#include <CGAL/Ridge_valley_3/internal/Input/Point_cloud.h>
 
 #include <CGAL/for_each.h>
 

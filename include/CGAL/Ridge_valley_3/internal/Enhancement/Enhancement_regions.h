@@ -8,7 +8,7 @@
 // are not already points of the cloud), the affiliation of every item to its nearest node and the
 // enhance / maintain regions of Fig. 3 of the paper.
 
-#include <CGAL/Ridge_valley_3/internal/Neighbor_query.h>
+#include <CGAL/Ridge_valley_3/internal/Search/Neighbor_query.h>
 
 #include <CGAL/for_each.h>
 #include <CGAL/Iterator_range.h>

@@ -8,7 +8,7 @@
 // reads a cloud leaves them out of all neighbourhoods, so that no fit, plane sample or target
 // rests on them, and reports nothing for them.
 
-#include <CGAL/Ridge_valley_3/internal/Point_cloud.h>
+#include <CGAL/Ridge_valley_3/internal/Input/Point_cloud.h>
 
 #include <CGAL/for_each.h>
 #include <CGAL/Iterator_range.h>

@@ -4,7 +4,7 @@
 #ifndef CGAL_RIDGE_VALLEY_3_INTERNAL_ORIENT_NORMALS_H
 #define CGAL_RIDGE_VALLEY_3_INTERNAL_ORIENT_NORMALS_H
 
-#include <CGAL/Ridge_valley_3/internal/Neighbor_query.h>
+#include <CGAL/Ridge_valley_3/internal/Search/Neighbor_query.h>
 
 #include <cmath>
 #include <functional>

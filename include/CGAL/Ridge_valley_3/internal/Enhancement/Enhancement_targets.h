@@ -21,7 +21,7 @@
 // only move along z.
 
 #include <CGAL/Ridge_valley_3/parameters.h>
-#include <CGAL/Ridge_valley_3/internal/Enhancement_regions.h>
+#include <CGAL/Ridge_valley_3/internal/Enhancement/Enhancement_regions.h>
 
 #include <Eigen/Dense>
 

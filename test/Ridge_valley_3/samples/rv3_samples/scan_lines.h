@@ -7,15 +7,15 @@
 // direction . x = k gap: along a line the points are spread at random, about
 // 1 / (density width) apart, the lines gap / sin(angle between the surface and the planes) apart.
 
-#ifndef RV3_TOOL_SCAN_LINES_H
-#define RV3_TOOL_SCAN_LINES_H
+#ifndef RV3_SAMPLES_SCAN_LINES_H
+#define RV3_SAMPLES_SCAN_LINES_H
 
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <vector>
 
-namespace rv3_tool {
+namespace rv3_samples {
 
 /// indices of the `points` within width / 2 of a plane direction . x = k gap (direction: unit vector)
 inline std::vector<std::size_t> scan_line_indices(const std::vector<std::array<double, 3> >& points,
@@ -56,6 +56,6 @@ inline std::array<double, 3> oblique_scan_direction()
   return {{d[0] / l, d[1] / l, d[2] / l}};
 }
 
-} // namespace rv3_tool
+} // namespace rv3_samples
 
-#endif // RV3_TOOL_SCAN_LINES_H
+#endif // RV3_SAMPLES_SCAN_LINES_H

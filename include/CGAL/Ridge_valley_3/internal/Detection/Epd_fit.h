@@ -4,9 +4,9 @@
 #ifndef CGAL_RIDGE_VALLEY_3_INTERNAL_EPD_FIT_H
 #define CGAL_RIDGE_VALLEY_3_INTERNAL_EPD_FIT_H
 
-#include <CGAL/Ridge_valley_3/internal/Mls_curvature.h>
-#include <CGAL/Ridge_valley_3/internal/Neighbor_screening.h>
-#include <CGAL/Ridge_valley_3/internal/Point_cloud.h>
+#include <CGAL/Ridge_valley_3/internal/Curvature/Mls_curvature.h>
+#include <CGAL/Ridge_valley_3/internal/Detection/Neighbor_screening.h>
+#include <CGAL/Ridge_valley_3/internal/Input/Point_cloud.h>
 
 #include <Eigen/Dense>
 

@@ -15,8 +15,8 @@
 //    averaging of the positions of neighbours; and re-estimates the normals by jet fitting, oriented
 //    like the face normal of each sample.
 
-#ifndef RV3_TOOL_BLURRED_MESH_SAMPLE_H
-#define RV3_TOOL_BLURRED_MESH_SAMPLE_H
+#ifndef RV3_SAMPLES_BLURRED_MESH_SAMPLE_H
+#define RV3_SAMPLES_BLURRED_MESH_SAMPLE_H
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Random.h>
@@ -49,7 +49,7 @@
 #include <utility>
 #include <vector>
 
-namespace rv3_tool {
+namespace rv3_samples {
 
 typedef std::array<double, 3> Vec3;
 
@@ -524,6 +524,6 @@ inline Blurred_sample sample_blurred_mesh(const std::string& off_file, std::size
   return sample_blurred_mesh(mesh, n_points, blur_radius_in_spacings, seed);
 }
 
-} // namespace rv3_tool
+} // namespace rv3_samples
 
-#endif // RV3_TOOL_BLURRED_MESH_SAMPLE_H
+#endif // RV3_SAMPLES_BLURRED_MESH_SAMPLE_H

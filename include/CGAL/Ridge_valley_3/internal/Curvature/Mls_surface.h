@@ -4,7 +4,7 @@
 #ifndef CGAL_RIDGE_VALLEY_3_INTERNAL_MLS_SURFACE_H
 #define CGAL_RIDGE_VALLEY_3_INTERNAL_MLS_SURFACE_H
 
-#include <CGAL/Ridge_valley_3/internal/Jet.h>
+#include <CGAL/Ridge_valley_3/internal/Input/Jet.h>
 
 #include <cmath>
 #include <vector>

@@ -8,7 +8,7 @@
 // from farther away, a mesh refined elsewhere), the finest scale's lengths (r = 3 rho, h = rho) are
 // too short for it, and the scales of the detection are offset there (Detection_scales.h).
 
-#include <CGAL/Ridge_valley_3/internal/Point_cloud.h>
+#include <CGAL/Ridge_valley_3/internal/Input/Point_cloud.h>
 
 #include <CGAL/for_each.h>
 #include <CGAL/Iterator_range.h>

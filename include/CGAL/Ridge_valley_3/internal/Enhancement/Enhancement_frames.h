@@ -17,8 +17,8 @@
 //   sum_a rho^2 dtheta_a^2 + sum_q sum_{c = a-1, a+1} (z_a(q) + y_a(q) dtheta_a - z_c(q) - y_c(q) dtheta_c)^2,
 // a linear least-squares problem solved with the same sparse solver as the enhancement.
 
-#include <CGAL/Ridge_valley_3/internal/Enhancement_regions.h>
-#include <CGAL/Ridge_valley_3/internal/Enhancement_solver.h>
+#include <CGAL/Ridge_valley_3/internal/Enhancement/Enhancement_regions.h>
+#include <CGAL/Ridge_valley_3/internal/Enhancement/Enhancement_solver.h>
 
 #include <cmath>
 #include <cstddef>

@@ -8,10 +8,10 @@
 // 45 degrees between its two faces; at a fixed R the same object sampled at more points makes the
 // fillet span more sample spacings.
 
-#ifndef RV3_TOOL_RANDOM_ROUNDED_BOX_H
-#define RV3_TOOL_RANDOM_ROUNDED_BOX_H
+#ifndef RV3_SAMPLES_RANDOM_ROUNDED_BOX_H
+#define RV3_SAMPLES_RANDOM_ROUNDED_BOX_H
 
-#include <rv3_tool/scan_lines.h>
+#include <rv3_samples/scan_lines.h>
 
 #include <CGAL/Random.h>
 
@@ -21,7 +21,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace rv3_tool {
+namespace rv3_samples {
 
 struct Rounded_box_sample
 {
@@ -102,6 +102,6 @@ inline Rounded_box_sample scan_line_rounded_box(const double* A, double R, std::
   return out;
 }
 
-} // namespace rv3_tool
+} // namespace rv3_samples
 
-#endif // RV3_TOOL_RANDOM_ROUNDED_BOX_H
+#endif // RV3_SAMPLES_RANDOM_ROUNDED_BOX_H

@@ -5,11 +5,11 @@
 #define CGAL_RIDGE_VALLEY_3_INTERNAL_INPUT_H
 
 #include <CGAL/Ridge_valley_3/parameters.h>
-#include <CGAL/Ridge_valley_3/internal/Density_levels.h>
-#include <CGAL/Ridge_valley_3/internal/Mls_curvature.h>
-#include <CGAL/Ridge_valley_3/internal/Point_cloud.h>
-#include <CGAL/Ridge_valley_3/internal/Stray_points.h>
-#include <CGAL/Ridge_valley_3/internal/Traits_check.h>
+#include <CGAL/Ridge_valley_3/internal/Input/Density_levels.h>
+#include <CGAL/Ridge_valley_3/internal/Curvature/Mls_curvature.h>
+#include <CGAL/Ridge_valley_3/internal/Input/Point_cloud.h>
+#include <CGAL/Ridge_valley_3/internal/Input/Stray_points.h>
+#include <CGAL/Ridge_valley_3/internal/Input/Traits_check.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Kernel_traits.h>
@@ -50,7 +50,7 @@ struct Prepared_input
   // the lengths the user gave (0: not given)
   double user_spacing = 0., user_radius = 0., user_width = 0.;
   Density_levels density;  // asked for by the detection only (empty levels: none, or a uniform cloud)
-  // stray points (internal/Stray_points.h) are not in the cloud: cloud point k is input point
+  // stray points (internal/Input/Stray_points.h) are not in the cloud: cloud point k is input point
   // input_index[k], input point i is cloud point cloud_index[i] (no_cloud_point for a stray one);
   // both empty when the cloud holds every input point
   std::vector<std::size_t> input_index, cloud_index;
@@ -97,9 +97,9 @@ inline void set_default_lengths(Prepared_input& in)
 /*
   Reads the points (and normals if a normal map is given), builds the shared kd-tree and resolves
   the data-dependent defaults: rho = average spacing, r = 3 rho, h = r / 3 (a Gaussian cut at 2h biases curvature by ~20 %, at 3h by ~1 %), normal radius = r.
-  Stray points (internal/Stray_points.h) are left out of the cloud, and rho is measured without them.
+  Stray points (internal/Input/Stray_points.h) are left out of the cloud, and rho is measured without them.
   With `max_density_level` > 0 (the detection) the points' density levels are measured
-  (internal/Density_levels.h); where some point is above level 0, rho is the level-0 points' spacing
+  (internal/Input/Density_levels.h); where some point is above level 0, rho is the level-0 points' spacing
   (unless given) and an estimated normal takes the default radius times its region's spacing over rho.
   Normals absent from the input are estimated and oriented. Throws std::invalid_argument on
   an empty range, non-finite coordinates, bad normals or negative/non-finite lengths.

@@ -4,7 +4,7 @@
 #ifndef CGAL_RIDGE_VALLEY_3_INTERNAL_NEIGHBOR_SCREENING_H
 #define CGAL_RIDGE_VALLEY_3_INTERNAL_NEIGHBOR_SCREENING_H
 
-#include <CGAL/Ridge_valley_3/internal/Point_cloud.h>
+#include <CGAL/Ridge_valley_3/internal/Input/Point_cloud.h>
 
 #include <algorithm>
 #include <cstddef>
