@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # README command 2: installs what is missing, builds everything and runs every test with ctest (Release),
-# then replays the fuzz targets' kept inputs built with AddressSanitizer + UndefinedBehaviorSanitizer.
+# builds the manual (Doxygen: any warning fails), then replays the fuzz targets' kept inputs built with
+# AddressSanitizer + UndefinedBehaviorSanitizer.
 #   run_tests.sh          that (about 20 minutes from cold on 2 cores; CI runs this)
 #   run_tests.sh --full   also the package's tests under the sanitizers and a fixed-seed fuzzing run of
 #                         each libFuzzer target (clang): about 60 minutes more, before a release
@@ -21,9 +22,11 @@ phase() {  # phase NAME COMMAND...: runs COMMAND and records its wall time
   phases+=("$name $((SECONDS - start)) s")
 }
 phase install bash "$top/scripts/install_dependencies.sh"
-phase configure bash "$top/scripts/configure.sh" -DBUILD_TESTING=ON -DRIDGE_VALLEY_3_BUILD_EXAMPLES=ON
+phase configure bash "$top/scripts/configure.sh" -DBUILD_TESTING=ON -DRIDGE_VALLEY_3_BUILD_EXAMPLES=ON \
+  -DRIDGE_VALLEY_3_BUILD_DOC=ON
 phase build cmake --build "$top/build" -j "$(nproc)"
 phase test bash -c "cd '$top/build' && ctest --output-on-failure -j $(nproc) --timeout 1500"
+phase doc cmake --build "$top/build" --target doc
 if [ "$full" -eq 0 ]; then
   phase sanitizers bash "$top/scripts/run_sanitizer_tests.sh"
 else

@@ -1,0 +1,25 @@
+# Run after Doxygen by the `doc` target: every page with a formula loads MathJax from a copy that
+# exists (a file:// location must hold MathJax.js), so that the formulas render where the manual is read.
+# Usage: cmake -DHTML_DIR=<html folder> -P check_formulas.cmake
+file(GLOB pages "${HTML_DIR}/*.html")
+set(with_formulas 0)
+foreach(page IN LISTS pages)
+  file(READ "${page}" html)
+  if(NOT html MATCHES "\\\\\\(|\\\\\\[")  # no \( or \[ : no formula on this page
+    continue()
+  endif()
+  math(EXPR with_formulas "${with_formulas} + 1")
+  if(NOT html MATCHES "<script [^>]*src=\"([^\"]*MathJax\\.js)[^\"]*\"")
+    message(FATAL_ERROR "${page}: formulas, but no MathJax script")
+  endif()
+  set(script "${CMAKE_MATCH_1}")
+  if(script MATCHES "^file://(.*)$")
+    if(NOT EXISTS "${CMAKE_MATCH_1}")  # (a separate if: CMAKE_MATCH_1 is expanded before the test runs)
+      message(FATAL_ERROR "${page}: MathJax is loaded from ${script}, which does not exist")
+    endif()
+  endif()
+endforeach()
+if(with_formulas EQUAL 0)
+  message(FATAL_ERROR "no page of ${HTML_DIR} has a formula: the manual was not built as expected")
+endif()
+message(STATUS "formulas on ${with_formulas} pages, MathJax from ${script}")
