@@ -62,115 +62,27 @@ FT no_epd_value()
    of section 3 of Nie et al., and writes one `CGAL::Ridge_valley_3::Feature_point` per detected
    point in `output`, in the order of the source points in `points`.
 
-   The mean curvature \f$ c \f$ of every point is first estimated on the MLS surface, as
-   `CGAL::estimate_mls_curvature()` does. Then, for every point \f$ p \f$:
-   - a local frame is set with origin \f$ p \f$, \f$ z \f$ the MLS normal of \f$ p \f$ (on the side of its
-     normal), \f$ x \f$ the direction of the principal curvature of largest magnitude (across the
-     feature) and \f$ y = z \times x \f$; local coordinates are divided by the average spacing \f$ \rho \f$;
-   - the neighbours within `neighbor_radius` \f$ r \f$ are screened as in Fig. 4 of the paper (if
-     `neighbor_screening` is `true`): those whose mean curvature sign differs from that of \f$ p \f$
-     are dropped, then only those connected to \f$ p \f$ by region growing with links shorter than
-     \f$ 2\rho \f$ are kept;
-   - the least-squares fit \f$ c \approx b_0 x^2 + b_1 y^2 + b_2 xy + b_3 x + b_4 y + b_5 \f$ of the
-     neighbours' mean curvatures gives the curvature profile across the feature
-     \f$ f(x) = b_0 x^2 + b_3 x + b_5 \f$, its extremum \f$ x_{max} = -b_3 / (2 b_0) \f$ and the
-     EPD \f$ d = |x_{max}| \f$;
-   - \f$ p \f$ is a feature point when the extremum is a peak of \f$ |c| \f$ (\f$ b_0 \f$ and
-     \f$ f(x_{max}) \f$ have opposite signs: a ridge is a maximum of positive curvature, a valley a
-     minimum of negative curvature; a curvature minimum between two ridges is no feature) and
-     \f$ d < \tau \f$ (`epd_threshold`);
-   - its position is \f$ (x_{max}, 0) \f$ lifted onto the height quadric
-     \f$ z = a_0 x^2 + a_1 y^2 + a_2 xy + a_3 x + a_4 y + a_5 \f$ fitted to the same neighbours' positions.
+   For every point \f$ p \f$, the mean curvatures of its neighbours within \f$ r \f$ (`neighbor_radius`),
+   estimated on the MLS surface as `CGAL::estimate_mls_curvature()` does and screened by sign and
+   connectivity (Fig. 4 of the paper), are fitted by a quadric in a local frame whose \f$ x \f$-axis runs
+   across the feature. \f$ p \f$ is a feature point when the extremum of the fitted profile across the
+   feature is a peak of \f$ |c| \f$ (a ridge: a maximum of positive curvature; a valley: a minimum of a
+   negative one) at a distance \f$ d < \tau \f$ (`epd_threshold`) from \f$ p \f$; its position is that
+   extremum lifted onto the height quadric of the same neighbours (User Manual, \ref RV3_detection_epd).
 
-   The paper's test \f$ d < \tau \f$ alone turns any estimation noise on a surface of nearly constant
-   curvature into feature points. A point is therefore a feature point only if its fit is sound and
-   its peak is resolved at the scale \f$ r \f$; otherwise its fit is called degenerate (\f$ b_0 \approx 0 \f$),
-   it gets no EPD and never gives a feature point:
-   - at least 10 neighbours remain after screening, and the design matrix is well conditioned
-     (ratio of extreme singular values below \f$ 10^6 \f$, in coordinates divided by \f$ \rho \f$);
-   - \f$ p \f$ is not near an open border of the cloud: in each of 16 directions of the tangent plane some
-     neighbour lies at least \f$ r/2 \f$ ahead of \f$ p \f$ (one-sided neighbourhoods bias the MLS curvature
-     and the fits; the centroid of the neighbourhood, also a border sign, wanders by more than \f$ r/10 \f$
-     at half the points of a random sample);
-   - contrast: the fitted profile drops by at least 10 % at the distance \f$ r \f$ from the extremum,
-     \f$ |b_0| r^2 \geq 0.1\, |f(x_{max})| \f$;
-   - significance: \f$ |b_0| \f$ is at least 3 standard errors of \f$ b_0 \f$ (from the residuals of the
-     curvature fit), and the bending \f$ |a_0| \f$ of the height quadric across the feature is at least
-     10 standard errors of \f$ a_0 \f$ (from the residuals of the height fit, i.e.\ the position noise);
-   - the curvature radius at the extremum is below \f$ 100 r \f$, \f$ |f(x_{max})|\, r \geq 0.01 \f$
-     (flatter is flat);
-   - the extremum is bracketed by data: at least 3 neighbours lie on each side of it, farther than
-     \f$ \rho/2 \f$ along \f$ x \f$.
+   Beyond the paper, and without parameters:
+   - acceptance rules (enough data, not at a border, contrast, significance, bracketed extremum) keep
+     planes, spheres and cylinders free of feature points (\ref RV3_detection_rules);
+   - the test is repeated on coarser grid subsamples of spacing about \f$ 2^k\rho \f$ (`number_of_scales`),
+     so that the features of dense, irregular or noisy clouds are found at the scale that resolves them,
+     once (\ref RV3_detection_scales);
+   - noisy positions are detected, smoothed and fitted at a wider scale; stray points are left out;
+     regions sampled more sparsely start at their own scale; scan lines need no parameter
+     (\ref RV3_detection_noise).
 
-   These rules keep planes, spheres and cylinders free of feature points. Their price is a limit of
-   resolution at one scale: a ridge whose curvature varies by less than 10 % across the
-   neighbourhood is not found, and the noise of the curvature estimate must stay below the
-   variation of the curvature across the feature. As \f$ r = 3\rho \f$ shrinks with the density, a
-   single scale would lose the features of dense clouds (the paper's sine surface: 270 feature
-   points at 23k points, 1 at 92k). The test is therefore repeated at coarser scales
-   (`number_of_scales`): scale \f$ k \f$ works on a grid subsample of the cloud of spacing about
-   \f$ 2^k\rho \f$, with \f$ r \f$, the Gaussian width, \f$ \tau \f$ and the screening link multiplied by the
-   subsample's spacing ratio, and with the MLS curvature of the subsample's points computed from all
-   input points (which averages noise over more points). A feature point of scale \f$ k > 0 \f$ is kept
-   only where no feature point of the same type from a finer scale lies within its neighbourhood
-   radius; its `spacing` tells its scale, and its position is accurate to a fraction of that spacing.
-   A feature whose curvature is a plateau across many \f$ \rho \f$ (a fillet of constant radius) is
-   taken by the first scale that sees it whole, a peak whose data drop on both sides: the finer
-   scales' points there, shoulders of the plateau that do not, are left out, and the coarse point moves
-   to the middle of the plateau that the finest curvature shows (manual, "Several Scales").
-   Coarser scales also find the features of irregular or noisy samples (Gaussian noise of
-   \f$ 0.2\rho \f$) that the finest scale cannot resolve.
-
-   Noisy input is detected and handled without parameters. The noise of the positions along the
-   normals is estimated first, as the median over the points of the residual standard deviation of
-   a height quadric fitted within \f$ 2\rho \f$ (clean or jittered samples give a few thousandths
-   of \f$ \rho \f$). Above \f$ \sigma_0 = 0.05\rho \f$:
-   - the positions are smoothed before the curvature step (the paper smooths first, its Fig. 13(b)):
-     three times, every point moves along its normal onto the height quadric fitted to its
-     neighbours within \f$ 3\rho \f$ with Gaussian weights of width \f$ 1.5\rho \f$; estimated normals
-     are replaced by the quadric's; the normals and curvatures of the output and of
-     `curvature_map` are those of the smoothed cloud;
-   - unless `neighbor_radius` or `gaussian_width` is given, the finest scale grows with the noise
-     \f$ \sigma \f$: \f$ h = (1 + 0.6\,t)\rho \f$, MLS radius \f$ 3h \f$, EPD radius
-     \f$ r = (3 + 4\,t)\rho \f$, with \f$ t = \min(1, (\sigma - \sigma_0) / 0.1\rho) \f$ (so
-     \f$ r = 7\rho \f$ and \f$ h = 1.6\rho \f$ from \f$ 0.15\rho \f$ of noise on; the coarser
-     scales are multiplied from these);
-   - the contrast rule asks \f$ |c| \f$ to drop by 25 % across \f$ r \f$ (10 % on clean input), and
-     significance also asks the bending \f$ |a_0| \f$ to be at least 3 standard errors of
-     \f$ a_0 \f$ computed with the estimated noise \f$ \sigma \f$ (after smoothing the residuals are
-     correlated and understate it);
-   - the feature points of the widened scale move across their line to the extremum of the EPD fit
-     at \f$ h = \rho \f$, \f$ r = 3\rho \f$ (the shifts averaged along the line within \f$ 5\rho \f$,
-     none beyond \f$ \tau \f$): wide fits shift asymmetric features such as the feet of a bump;
-   - the scales finer than the first one whose feature points the next scale confirms (at least 40 %
-     with a feature point of the same type within that scale's spacing) are left out: on dense clouds
-     the finest scales see the noise only (noisy sine surface at 10^5-10^6 points: precision 0.05-0.31
-     without this rule, 1.00 with it); a scale whose feature points form lines (at least 85 % of them
-     with two others of their type along their tangent within 3 spacings) is kept all the same, as
-     where the next scale's radius spans several close lines and cannot confirm them;
-   - a feature point of the finest scale kept whose place is uncertain (standard error of its
-     extremum at least 0.1 spacing) takes the inverse-variance mean of its place across the line and
-     that of the nearest feature point of the same type of the next scale (at most 1.5 spacings
-     across): between the two regimes the finest scale finds the lines but the next one places them
-     (noisy sine surface at 30k / 50k / 70k points: precision 0.89 / 0.69 / 0.63 -> 0.98 / 0.85 / 0.76);
-   - the feature points are put back on their line and on the surface: each moves by the mean offset,
-     across its tangent, of the feature points of its type within 1.5 spacings whose tangent is
-     within 30 degrees of its own (twice), then along its normal onto the height quadric of the
-     unsmoothed positions within \f$ 3\rho \f$ (wide fits and smoothing both cut into convex
-     features).
-   On the package's quality benchmark (Gaussian noise of \f$ 0.2\rho \f$ on four analytic surfaces)
-   this raises F1 from 0.02-0.68 to 0.95-1.00 (0.91-1.00 over three noise seeds); a noisy cloud costs
-   about 2-4 times a clean one of the same size (the neighbourhoods of the EPD fits hold about 5 times
-   more points), a clean one a few percent more than without the noise estimate. A `neighbor_radius`
-   given on noisy input switches the widening off (see the manual, "Noisy and Irregular Data").
-
-   Curvature signs, hence ridge versus valley, refer to the normals: with consistently oriented
-   outward normals, ridges are convex and valleys concave. Each neighbour's curvature is expressed
-   with respect to the orientation of \f$ p \f$'s normal, so unoriented normals do not break the fits, but
-   then the type of a feature point is only relative to its source's normal.
-
-   Several source points near a feature line give feature points at nearly the same position (about
-   two per sampling interval along the line); `CGAL::extract_ridge_valley_lines()` merges them.
+   Types refer to the normals: with consistently oriented outward normals, ridges are convex and valleys
+   concave. A feature line is reported by several source points, about two per sampling step along it;
+   `CGAL::extract_ridge_valley_lines()` merges them.
 
    \tparam ConcurrencyTag enables sequential versus parallel algorithm. Possible values are
            `Sequential_tag`, `Parallel_tag`, and `Parallel_if_available_tag`. The output is the
@@ -197,81 +109,55 @@ FT no_epd_value()
        \cgalParamDescription{a property map associating normals to the elements of the point set `points`}
        \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type
                       of the iterator of `PointRange` and whose value type is `geom_traits::Vector_3`}
-       \cgalParamDefault{none: normals are estimated by jet fitting within `normal_radius` and
-                         oriented by a minimum spanning tree}
-       \cgalParamExtra{normals need not be unit length but must not be zero; they should be
-                       consistently oriented (outward) for ridge and valley types to be meaningful}
+       \cgalParamDefault{none: normals are estimated (jet fitting within `normal_radius`) and oriented}
+       \cgalParamExtra{not zero; consistently oriented (outward) for the types to be meaningful}
      \cgalParamNEnd
      \cgalParamNBegin{neighbor_radius}
-       \cgalParamDescription{the radius \f$ r \f$ of the spherical neighbourhoods of the MLS curvature
-                             and of the EPD fits, in the unit of the point coordinates}
+       \cgalParamDescription{the radius \f$ r \f$ of the MLS curvature and of the EPD fits}
        \cgalParamType{floating scalar value}
-       \cgalParamDefault{`3 * average_spacing` (section 6.1 of the paper)}
-       \cgalParamExtra{where fewer than 10 points lie within \f$ r \f$, the 10 nearest points are used}
+       \cgalParamDefault{`3 * average_spacing` (section 6.1 of the paper); on noisy input, up to
+                         `7 * average_spacing` (\ref RV3_detection_noise)}
      \cgalParamNEnd
      \cgalParamNBegin{average_spacing}
-       \cgalParamDescription{(package parameter) the sampling density \f$ \rho \f$: unit of the local
-                             coordinates, link length of the screening (\f$ 2\rho \f$) and default of the
-                             radii and of `epd_threshold`}
+       \cgalParamDescription{(package parameter) the sampling density \f$ \rho \f$, the unit of every default length}
        \cgalParamType{floating scalar value}
-       \cgalParamDefault{the mean distance of a point to its 6 nearest other points, stray points
-                         left out (as for `CGAL::estimate_mls_curvature()`); on a cloud with sparser
-                         regions, that of its densest region, the others starting at coarser scales
-                         (the manual's "Density jumps")}
+       \cgalParamDefault{the mean distance of a point to its 6 nearest other points, stray points left
+                         out; with sparser regions, that of the densest one (\ref RV3_def_cloud)}
      \cgalParamNEnd
      \cgalParamNBegin{gaussian_width}
-       \cgalParamDescription{(package parameter) the width \f$ h \f$ of the Gaussian weight of the MLS
-                             surface, in the unit of the point coordinates}
+       \cgalParamDescription{(package parameter) the width \f$ h \f$ of the Gaussian weight of the MLS surface}
        \cgalParamType{floating scalar value}
        \cgalParamDefault{`neighbor_radius / 3`}
-       \cgalParamExtra{setting it apart from `neighbor_radius` lets a large fitting radius keep a sharp
-                       curvature estimate}
      \cgalParamNEnd
      \cgalParamNBegin{normal_radius}
-       \cgalParamDescription{(package parameter) the neighbourhood radius of normal estimation when
-                             no normal map is given; a larger value smooths noise (the paper uses \f$ 6\rho \f$
-                             on noisy scans)}
+       \cgalParamDescription{(package parameter) the radius of normal estimation when no normal map is given}
        \cgalParamType{floating scalar value}
        \cgalParamDefault{`neighbor_radius`}
      \cgalParamNEnd
      \cgalParamNBegin{epd_threshold}
-       \cgalParamDescription{(package parameter) the EPD threshold \f$ \tau \f$: a point is a feature point
-                             when its curvature peak lies closer than \f$ \tau \f$ along the direction of
-                             maximum curvature, in the unit of the point coordinates}
+       \cgalParamDescription{(package parameter) the EPD threshold \f$ \tau \f$}
        \cgalParamType{floating scalar value}
-       \cgalParamDefault{`average_spacing` (the paper's choice: the feature points found lie within
-                         \f$ \rho \f$ of the true line); `0` also selects it}
+       \cgalParamDefault{`average_spacing` (the paper's choice); `0` also selects it}
      \cgalParamNEnd
      \cgalParamNBegin{neighbor_screening}
-       \cgalParamDescription{(package parameter) whether the neighbours of each EPD fit are screened by
-                             curvature sign and connectivity (Fig. 4 of the paper)}
+       \cgalParamDescription{(package parameter) whether the neighbours of each EPD fit are screened
+                             (Fig. 4 of the paper, \ref RV3_detection_screening)}
        \cgalParamType{Boolean}
        \cgalParamDefault{`true`}
-       \cgalParamExtra{without screening, a neighbourhood that reaches an adjacent feature line mixes
-                       two extrema in one quadric and misplaces or misses feature points (Fig. 8(c) of the paper)}
      \cgalParamNEnd
      \cgalParamNBegin{number_of_scales}
-       \cgalParamDescription{(package parameter) the number of scales tested: `1` is the paper's single
-                             scale \f$ r \f$; scale \f$ k \f$ tests a grid subsample of spacing about \f$ 2^k \rho \f$}
+       \cgalParamDescription{(package parameter) the number of scales tested; `1` is the paper's single scale}
        \cgalParamType{unsigned int}
-       \cgalParamDefault{`0`: as many as the cloud affords (each coarser scale keeps at least 1000 points,
-                         at most 8 scales)}
-       \cgalParamExtra{each coarser scale costs about as much as the curvature step of the finest one}
+       \cgalParamDefault{`0`: as many as the cloud affords (at least 1000 points per scale, at most 8)}
      \cgalParamNEnd
      \cgalParamNBegin{epd_map}
        \cgalParamDescription{(package parameter) receives the EPD of every input point at the finest
-                             scale (the heat map of Fig. 5(d)), in the unit of the point coordinates}
+                             scale (Fig. 5(d) of the paper)}
        \cgalParamType{a model of `WritablePropertyMap` with the value type of `PointRange` as key type
                       and `geom_traits::FT` as value type}
        \cgalParamDefault{none}
-       \cgalParamExtra{points without a curvature peak (degenerate fit, or an extremum that is a
-                       minimum of \f$ |c| \f$) receive \f$ +\infty \f$ if `geom_traits::FT` has an infinity
-                       (`double`), otherwise the largest finite `double`}
-       \cgalParamExtra{the points of a region sampled much more sparsely than the densest one (the
-                       manual's "Density jumps") receive the same: the finest scale does not test them}
-       \cgalParamExtra{it is the finest scale's map also on a dense noisy cloud whose finest scale sees
-                       noise only and gives no feature point (see the manual's section on noisy input):
-                       there it shows the noise, and the feature points come from coarser scales}
+       \cgalParamExtra{\f$ +\infty \f$ (or the largest `double`) where the finest scale has no peak
+                       (\ref RV3_detection_rules)}
      \cgalParamNEnd
      \cgalParamNBegin{curvature_map}
        \cgalParamDescription{(package parameter) receives the MLS curvature of every input point, as
@@ -280,10 +166,15 @@ FT no_epd_value()
                       and `CGAL::Ridge_valley_3::Mls_curvature<geom_traits>` as value type}
        \cgalParamDefault{none}
      \cgalParamNEnd
+     \cgalParamNBegin{curvature_estimator}
+       \cgalParamDescription{(package parameter) the curvature estimator, as for `CGAL::estimate_mls_curvature()`}
+       \cgalParamType{`CGAL::Ridge_valley_3::Curvature_estimator`}
+       \cgalParamDefault{`CGAL::Ridge_valley_3::Curvature_estimator::SLOPE_FIT`}
+     \cgalParamNEnd
      \cgalParamNBegin{fit_status_map}
        \cgalParamDescription{(package parameter) receives the outcome of the curvature fit at every
-                             input point, as for `CGAL::estimate_mls_curvature()`: among others
-                             `Fit_status::STRAY_POINT` for a stray point, which the detection leaves out}
+                             input point, as for `CGAL::estimate_mls_curvature()` (`Fit_status::STRAY_POINT`:
+                             left out)}
        \cgalParamType{a model of `WritablePropertyMap` with the value type of `PointRange` as key type
                       and `CGAL::Ridge_valley_3::Fit_status` as value type}
        \cgalParamDefault{none}
@@ -293,17 +184,12 @@ FT no_epd_value()
                              while it's running and to interrupt it if needed}
        \cgalParamType{an instance of `std::function<bool(double)>`.}
        \cgalParamDefault{unused}
-       \cgalParamExtra{It is called regularly when the algorithm is running: the current advancement
-                       (between 0. and 1.) is passed as parameter. If it returns `true`, then the
-                       algorithm continues its execution normally; if it returns `false`, the
-                       algorithm is stopped, nothing is written to `output`, `epd_map`, `curvature_map`
-                       nor `fit_status_map`, and `output` is returned unchanged.}
-       \cgalParamExtra{The callback is called from worker threads, one call at a time, when
-                       `ConcurrencyTag` is `Parallel_tag`.}
+       \cgalParamExtra{called with the advancement (between 0 and 1), one call at a time; if it returns
+                       `false`, the algorithm stops, writes nothing and returns `output` unchanged}
      \cgalParamNEnd
      \cgalParamNBegin{geom_traits}
        \cgalParamDescription{an instance of a geometric traits class}
-       \cgalParamType{a model of `Kernel`}
+       \cgalParamType{a model of `RidgeValleyTraits_3` (every \cgal kernel is one)}
        \cgalParamDefault{a \cgal Kernel deduced from the point type, using `CGAL::Kernel_traits`}
      \cgalParamNEnd
    \cgalNamedParamsEnd
@@ -311,10 +197,8 @@ FT no_epd_value()
    \pre `points` is not empty, has finite coordinates and, if given, non-zero normals; lengths are
         finite and non-negative (violations throw `std::invalid_argument`, and nothing is written)
 
-   Complexity: one kd-tree construction shared by all steps, then \f$ O(N (\log N + m^2)) \f$ for
-   \f$ N \f$ points with \f$ m \f$ neighbours each (the screening compares pairs of neighbours), plus,
-   per coarser scale \f$ k \f$, a kd-tree over its subsample and \f$ O(N m) \f$ for its MLS
-   curvatures up to scale 2, \f$ O(4^{2-k} N m) \f$ beyond (their support is the scale \f$ k - 2 \f$).
+   Complexity: \f$ O(N (\log N + m^2)) \f$ for \f$ N \f$ points with \f$ m \f$ neighbours each, plus
+   about one curvature pass per coarser scale (\ref RV3_performance).
 
    \return the output iterator past the last feature point written
 */

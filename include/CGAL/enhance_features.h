@@ -83,70 +83,25 @@ template <typename GT> struct Feature_line_traits<Feature_line<GT> > { typedef G
    points near the lines and sets their normals by solving the position and normal least-squares
    problem of equation (7) of Nie et al. (sections 4 and 5 of the paper).
 
-   <b>Regions (Fig. 3).</b> Every point within the maintain radius \f$ R_m \f$ of the polylines is
-   affiliated to its nearest node (the nearer end of the nearest segment). Its distance \f$ d \f$ to the
-   polylines puts it in the <em>enhance region</em> (\f$ d < R_e \f$: the point may move), or in the
-   <em>maintain region</em> (\f$ R_e \leq d < R_m \f$: position and normal are kept and act as the
-   boundary condition of the solve). Points outside are never read for the solve nor written.
+   Every point within the maintain radius \f$ R_m \f$ of the lines is affiliated to its nearest node;
+   those closer than \f$ R_e \f$ form the <em>enhance region</em> and move, the others keep their position
+   and normal as the boundary condition (Fig. 3 of the paper). The nodes are unknowns too: a node that
+   coincides with a point (after `CGAL::Ridge_valley_3::augment_point_set()` with the same lines) is
+   carried by it, the others are added internally. With the expected positions \f$ \tilde p_i \f$ and
+   normals \f$ \tilde n_i \f$ of the enhance region, and \f$ j \f$ the 8 nearest points on the same side of
+   the line, the new positions minimise
+   \f[ \sum_i \lambda\, w_i \| \hat p_i - \tilde p_i \|^2 + \frac{1 - \lambda}{k_i} \sum_j \big( \tilde n_i \cdot (\hat p_i - \hat p_j) \big)^2 \f]
+   a sparse linear least-squares problem solved with `sparse_linear_solver` (User Manual,
+   \ref RV3_enhancement_objective). The expected positions and normals come from the mode
+   (`CGAL::Ridge_valley_3::Enhancement_mode`, \ref RV3_enhancement_modes): `CONFORMAL` raises ridges and
+   deepens valleys by \f$ \delta \f$, `SHARPEN` and `CAD` restore the edge where the planes on its two
+   sides meet. By default each point moves along the normal of its node only (`Z_ONLY`), in frames
+   turned by the rotation optimisation of equations (8)-(9) (\ref RV3_enhancement_parameterization).
 
-   <b>Objective.</b> With \f$ \tilde p_i \f$ and \f$ \tilde n_i \f$ the expected positions and normals of
-   the points of the enhance regions, and \f$ j \f$ the `8` nearest points on the same side of the line
-   as \f$ i \f$ (or on the line):
-   \f[ \min \sum_i \lambda\, w_i \| \hat p_i - \tilde p_i \|^2 + \frac{1 - \lambda}{k_i} \sum_j \big( \tilde n_i \cdot (\hat p_i - \hat p_j) \big)^2 \f]
-   a sparse linear least-squares problem solved through its normal equations with `sparse_linear_solver`.
-   \f$ w_i = 1 \f$ for the points that have an expected position (the nodes; every point in CAD mode),
-   \f$ w_i = 10^{-3} \f$ otherwise (a weak anchor to the input position, which keeps the system definite).
-
-   <b>Seeds.</b> The nodes of the lines are unknowns of the system. A node that coincides with a point
-   of `points` (as after `CGAL::Ridge_valley_3::augment_point_set()` with the same lines) is carried by
-   that point, which thus ends on the restored feature line; the other nodes are added internally and
-   discarded at the end, so the function also works on the plain cloud.
-
-   <b>Modes</b> (`enhancement_mode`, see `CGAL::Ridge_valley_3::Enhancement_mode`):
-   - `CONFORMAL`: each node is expected at \f$ v + s\,\delta\, n \f$ (\f$ s = +1 \f$ on ridges, \f$ -1 \f$ on
-     valleys, so ridges rise and valleys deepen for \f$ \delta > 0 \f$ and a negative \f$ \delta \f$ attenuates
-     the feature), the input normals are the expected normals. The displacement spreads from the
-     nodes to zero at \f$ R_e \f$.
-   - `SHARPEN` (sharp feature recovery): the points of each side of a node, in a slice across the line
-     at distances \f$ [R_e/2, R_m] \f$, give the side's mean plane (mean position, mean normal). The node
-     is expected on the intersection line of its two planes (automatic amplitude, when
-     `enhancement_amplitude` is \f$ 0 \f$) or at \f$ v + s\,\delta\, n \f$; the expected normal of a point
-     blends its side plane normal (at \f$ d = 0 \f$) into its input normal (at \f$ d = R_e \f$) linearly.
-   - `CAD` (restoration of CAD parts): the mean planes are fitted to the points \f$ 3\rho \f$ to \f$ 5\rho \f$
-     from the line only (the blurred band is ignored); every point of the enhance region is expected
-     on its side's plane with the plane's normal, the nodes on the intersection line.
-   Side planes are fitted to points affiliated to the same line, not beyond an open end of it, and
-   leave out points whose normal faces away from the node's (the back of a thin part); a node without
-   a plane on one side borrows the one of the nearest node of its line that has one, within its
-   maintain radius \f$ R_m \f$ (farther along the line the plane describes another part of the surface),
-   and otherwise its points on that side are expected at their input positions with their input normals.
-   <b>Only where the planes meet as a rounded edge</b> (`SHARPEN` with automatic amplitude, `CAD`): an
-   edge of turning angle \f$ \varphi \f$ (between the plane normals) rounded inside the start
-   \f$ b \f$ of the fitting band (\f$ R_e/2 \f$, or \f$ 3\rho \f$) lies at most \f$ b \tan(\varphi/4) \f$ from
-   the corner of its planes. A node whose target is farther than twice that (two edges closer than the
-   fitting band, such as a narrow step blurred into one bump, whose planes are nearly parallel and meet
-   far away; or a curved side) has no corner to restore: it and its points keep their positions and
-   normals. The solved displacement of every point of a node's region is bounded by the same distance.
-
-   <b>Parameterization (section 5).</b> Every node has a frame (x: tangent, z: normal); the line is
-   unrolled by its arc length so that the affiliated points of the nodes form a height field. With
-   `Enhancement_parameterization::Z_ONLY` (default) only the heights are unknown: each point moves along
-   the z axis of its node only (one unknown per point; the tangential coordinates are kept exactly, no
-   gap opens). Expected positions are then taken on that axis (the point of the axis on the target
-   plane, or nearest to the intersection line). Before, with `rotation_optimization`, the frames turn
-   about their tangents by the angles of the linearised problem (8)-(9):
-   \f$ \min \sum_a \rho^2 \Delta\theta_a^2 + \sum_q \sum_{c = a \pm 1} (z_a(q) + y_a(q) \Delta\theta_a - z_c(q) - y_c(q) \Delta\theta_c)^2 \f$
-   over the points \f$ q \f$ of the enhance region affiliated to node \f$ a \f$: the heights of a point in the
-   frames of neighbouring nodes agree, which removes the strip folds that noisy node normals cause.
-
-   <b>Output.</b> The points of the enhance regions receive their solved positions and, as normals, the
-   <em>achieved</em> surface normals: the least-variance direction of the new positions of the point and
-   its same-side neighbours, oriented along the expected normal (the expected normal where that fit
-   is degenerate). Nothing else is written.
-
-   <b>All or nothing.</b> If the input is invalid, there is nothing to enhance, the solver fails or the
+   The points of the enhance regions receive their solved positions and, as normals, the normals of
+   the new surface; nothing else is written. If there is nothing to enhance, the solver fails or the
    callback interrupts the computation, no point and no normal is written (bitwise unchanged) and the
-   returned status says why.
+   returned status says why (\ref RV3_enhancement_output).
 
    \tparam ConcurrencyTag enables sequential versus parallel algorithm (affiliation of the points).
            Possible values are `Sequential_tag`, `Parallel_tag`, and `Parallel_if_available_tag`. The result
@@ -174,8 +129,7 @@ template <typename GT> struct Feature_line_traits<Feature_line<GT> > { typedef G
        \cgalParamType{a model of `ReadWritePropertyMap` whose key type is the value type
                       of the iterator of `PointRange` and whose value type is `geom_traits::Vector_3`}
        \cgalParamDefault{none: this parameter is required (a `static_assert` says so)}
-       \cgalParamExtra{normals must be non-zero and consistently oriented (outward); they need not be unit
-                       length. Moved points receive unit normals.}
+       \cgalParamExtra{non-zero and consistently oriented (outward); moved points receive unit normals}
      \cgalParamNEnd
      \cgalParamNBegin{enhancement_mode}
        \cgalParamDescription{(package parameter) the kind of enhancement}
@@ -197,8 +151,6 @@ template <typename GT> struct Feature_line_traits<Feature_line<GT> > { typedef G
                              normal term of equation (7)}
        \cgalParamType{floating scalar value in \f$ (0, 1] \f$ (otherwise `INVALID_INPUT`)}
        \cgalParamDefault{`0.5`}
-       \cgalParamExtra{with \f$ \lambda = 1 \f$ only the expected positions count; small values let the
-                       normal term dominate and the nodes fall short of their expected positions}
      \cgalParamNEnd
      \cgalParamNBegin{enhance_radius}
        \cgalParamDescription{(package parameter) the radius \f$ R_e \f$ of the enhance region around the lines,
@@ -214,13 +166,10 @@ template <typename GT> struct Feature_line_traits<Feature_line<GT> > { typedef G
      \cgalParamNEnd
      \cgalParamNBegin{adaptive_regions}
        \cgalParamDescription{(package parameter) dense feature lines (Fig. 8(e) and 12 of the paper): each node
-                             takes \f$ r \f$, the largest distance from it of its affiliated points (those within
-                             `maintain_radius`, by default \f$ 25\rho/3 \f$ here, that have it as nearest node), on the
-                             side of the line where it is smaller (a close line bounds the cells there), and uses
-                             the amplitude \f$ r/5 \f$ (with the sign of `enhancement_amplitude`, whose value is
-                             otherwise ignored; in `CONFORMAL` mode, and in `SHARPEN` mode instead of the automatic
-                             amplitude), the enhance radius \f$ r/3 \f$ and the maintain radius \f$ r \f$, so that the
-                             regions of close lines do not overlap; `enhance_radius` is ignored}
+                             takes the amplitude \f$ r/5 \f$ (with the sign of `enhancement_amplitude`), the enhance
+                             radius \f$ r/3 \f$ and the maintain radius \f$ r \f$ from the extent \f$ r \f$ of its
+                             affiliated points, so that the regions of close lines do not overlap
+                             (\ref RV3_enhancement_dense)}
        \cgalParamType{Boolean}
        \cgalParamDefault{`false`}
      \cgalParamNEnd
@@ -236,11 +185,9 @@ template <typename GT> struct Feature_line_traits<Feature_line<GT> > { typedef G
        \cgalParamDefault{`true`}
      \cgalParamNEnd
      \cgalParamNBegin{average_spacing}
-       \cgalParamDescription{(package parameter) the sampling density \f$ \rho \f$ of `points`: unit of the default radii,
-                             of the CAD fitting band and of the rotation regularisation}
+       \cgalParamDescription{(package parameter) the sampling density \f$ \rho \f$ of `points`, the unit of the default lengths}
        \cgalParamType{floating scalar value}
-       \cgalParamDefault{the mean distance of a point to its 6 nearest other points, stray points left out
-                         (as for the other functions of the package); pass the value given to the detection}
+       \cgalParamDefault{as for the detection (\ref RV3_def_cloud); pass the value given to the detection}
      \cgalParamNEnd
      \cgalParamNBegin{sparse_linear_solver}
        \cgalParamDescription{an instance of the sparse linear solver used for the normal equations (symmetric
@@ -255,14 +202,12 @@ template <typename GT> struct Feature_line_traits<Feature_line<GT> > { typedef G
                              while it's running and to interrupt it if needed}
        \cgalParamType{an instance of `std::function<bool(double)>`.}
        \cgalParamDefault{unused}
-       \cgalParamExtra{It is called regularly when the algorithm is running: the current advancement
-                       (between 0. and 1.) is passed as parameter. If it returns `true`, then the
-                       algorithm continues its execution normally; if it returns `false`, the
-                       algorithm is stopped, `points` are left unchanged and the status is `CANCELLED`.}
+       \cgalParamExtra{called with the advancement (between 0 and 1); if it returns `false`, the
+                       algorithm stops, `points` are left unchanged and the status is `CANCELLED`}
      \cgalParamNEnd
      \cgalParamNBegin{geom_traits}
        \cgalParamDescription{an instance of a geometric traits class}
-       \cgalParamType{a model of `Kernel`}
+       \cgalParamType{a model of `RidgeValleyTraits_3` (every \cgal kernel is one)}
        \cgalParamDefault{a \cgal Kernel deduced from the point type, using `CGAL::Kernel_traits`}
      \cgalParamNEnd
    \cgalNamedParamsEnd
@@ -270,8 +215,8 @@ template <typename GT> struct Feature_line_traits<Feature_line<GT> > { typedef G
    \warning A solver may fail, or be inaccurate, on very ill-conditioned systems (huge regions with tiny
             `position_weight`); the status then is `SOLVER_FAILED` and nothing is changed.
 
-   Complexity: two kd-trees (points, nodes), one sparse solve with \f$ U \f$ unknowns (one per point of the
-   enhance regions and per inserted node in `Z_ONLY` mode, three in `FREE_3D`), and one with one unknown per node.
+   Complexity: one sparse solve with one unknown per point of the enhance regions and per inserted node
+   (three in `FREE_3D`), and one with one unknown per node.
 
    \return an `Enhancement_result` with the status, the counts and a message
 */

@@ -51,18 +51,15 @@ Mls_curvature<GeomTraits> to_user_curvature(const Point_curvature& pc)
 /**
    \ingroup PkgRidgeValley3Algorithms
    estimates the mean, Gaussian and principal curvatures and the principal directions of every
-   point of `points` on the implicit moving-least-squares surface of equation (1) of Nie et al.,
-   and writes them in `curvature_map`.
+   point of `points` on a moving-least-squares surface fitted to its neighbours within the radius
+   \f$ r \f$, with Gaussian weights \f$ \theta(d) = e^{-d^2/h^2} \f$, and writes them in `curvature_map`.
 
-   For a point \f$ p \f$ with neighbours \f$ p_i \f$ (unit normals \f$ n_i \f$) within the radius
-   \f$ r \f$, the function
-   \f$ g(x) = n(x)^T \partial e(y, n(x)) / \partial y |_{y = x} \f$ with
-   \f$ e(y, n) = \sum_i ((y - p_i) \cdot n)^2 \theta(\|y - p_i\|) \f$,
-   \f$ \theta(d) = e^{-d^2/h^2} \f$ and \f$ n(x) \f$ the \f$ \theta \f$-weighted average normal,
-   is differentiated exactly (second-order automatic differentiation) at \f$ x = p \f$; curvatures
-   are those of the level set of \f$ g \f$ through \f$ p \f$ (equation (2), with the factor 1/2
-   that gives \f$ 1/R \f$ on a sphere of radius \f$ R \f$). Each neighbourhood is recentred on
-   \f$ p \f$ and scaled by \f$ 1/h \f$ before the fit, so large coordinate offsets cost no precision.
+   By default (`Curvature_estimator::SLOPE_FIT`) the surface is a cubic height function fitted to the
+   slopes that the neighbours' normals give, which irregular samples do not bias; with
+   `Curvature_estimator::IMPLICIT_MLS` it is the implicit MLS surface of equation (1) of Nie et al.,
+   differentiated exactly at the point, with the curvature of its equation (2) (User Manual,
+   \ref RV3_curvature_what, with the measured accuracy of both). Each neighbourhood is recentred on
+   the point before the fit, so large coordinate offsets cost no precision.
 
    Normals: if a normal map is given, its normals are used; they should be consistently oriented,
    and each neighbour's normal is flipped to agree with the query point's, so an unoriented input
@@ -128,6 +125,11 @@ Mls_curvature<GeomTraits> to_user_curvature(const Point_curvature& pc)
                          distances but divides by 7, so it returns 6/7 of this value; stray points,
                          whose own mean exceeds 10 times the median, are left out of the mean}
      \cgalParamNEnd
+     \cgalParamNBegin{curvature_estimator}
+       \cgalParamDescription{(package parameter) the local surface whose curvature is taken}
+       \cgalParamType{`CGAL::Ridge_valley_3::Curvature_estimator`}
+       \cgalParamDefault{`CGAL::Ridge_valley_3::Curvature_estimator::SLOPE_FIT`}
+     \cgalParamNEnd
      \cgalParamNBegin{fit_status_map}
        \cgalParamDescription{(package parameter) receives the outcome of the fit at each point}
        \cgalParamType{a model of `WritablePropertyMap` with the value type of `PointRange` as key type
@@ -139,16 +141,12 @@ Mls_curvature<GeomTraits> to_user_curvature(const Point_curvature& pc)
                              while it's running and to interrupt it if needed}
        \cgalParamType{an instance of `std::function<bool(double)>`.}
        \cgalParamDefault{unused}
-       \cgalParamExtra{It is called regularly when the algorithm is running: the current advancement
-                       (between 0. and 1.) is passed as parameter. If it returns `true`, then the
-                       algorithm continues its execution normally; if it returns `false`, the
-                       algorithm is stopped and `curvature_map` is left untouched.}
-       \cgalParamExtra{The callback is called from worker threads, one call at a time, when
-                       `ConcurrencyTag` is `Parallel_tag`.}
+       \cgalParamExtra{called with the advancement (between 0 and 1), one call at a time; if it returns
+                       `false`, the algorithm stops and `curvature_map` is left untouched}
      \cgalParamNEnd
      \cgalParamNBegin{geom_traits}
        \cgalParamDescription{an instance of a geometric traits class}
-       \cgalParamType{a model of `Kernel`}
+       \cgalParamType{a model of `RidgeValleyTraits_3` (every \cgal kernel is one)}
        \cgalParamDefault{a \cgal Kernel deduced from the point type, using `CGAL::Kernel_traits`}
      \cgalParamNEnd
    \cgalNamedParamsEnd
