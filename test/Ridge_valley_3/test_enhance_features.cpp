@@ -37,6 +37,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -1007,12 +1008,33 @@ bool test_api()
   }
   std::cout << "  cancellation: input unchanged" << std::endl;
 
-  // bad input: the documented status, nothing changed
+  // bad input throws std::invalid_argument (the package's error policy), valid input without work
+  // returns NOTHING_TO_ENHANCE; in both cases nothing changed
   auto expect = [&](const std::vector<RV::Feature_line<Sc> >& lines, const auto& params, RV::Enhancement_status st) {
     std::vector<PN> p = rc.pts;
     const auto res = CGAL::enhance_features(p, lines, params);
     if (res.status != st || !(p == rc.pts)) {
       std::cerr << "unexpected status " << int(res.status) << ": " << res.message << std::endl;
+      return false;
+    }
+    return true;
+  };
+  // true when the call throws std::invalid_argument (and nothing else)
+  auto throws = [](auto&& call) {
+    try {
+      call();
+    } catch (const std::invalid_argument&) {
+      return true;
+    } catch (...) {
+      return false;
+    }
+    return false;
+  };
+  auto rejected = [&](const std::vector<RV::Feature_line<Sc> >& lines, const auto& params) {
+    std::vector<PN> p = rc.pts;
+    const bool thrown = throws([&] { CGAL::enhance_features(p, lines, params); });
+    if (!thrown || !(p == rc.pts)) {
+      std::cerr << "bad input not rejected, or the points changed" << std::endl;
       return false;
     }
     return true;
@@ -1024,30 +1046,29 @@ bool test_api()
   short_line[0].nodes.resize(1);
   std::vector<RV::Feature_line<Sc> > zero_normal = rc.lines;
   zero_normal[0].nodes[3].normal = Vector(0., 0., 0.);
-  const RV::Enhancement_status NOTHING = RV::Enhancement_status::NOTHING_TO_ENHANCE, BAD = RV::Enhancement_status::INVALID_INPUT;
+  const RV::Enhancement_status NOTHING = RV::Enhancement_status::NOTHING_TO_ENHANCE;
   CHECK(expect(none, np, NOTHING));
   CHECK(expect(far, np, NOTHING));
-  CHECK(expect(short_line, np, BAD));
-  CHECK(expect(zero_normal, np, BAD));
-  CHECK(expect(rc.lines, np.enhancement_mode(RV::Enhancement_mode::SHARPEN).enhancement_amplitude(-delta), BAD));
-  CHECK(expect(rc.lines, np.position_weight(0.), BAD));
-  CHECK(expect(rc.lines, np.position_weight(1.5), BAD));
-  CHECK(expect(rc.lines, np.position_weight(-0.1), BAD));
-  CHECK(expect(rc.lines, RV_np::point_map(Pmap()).normal_map(Nmap()), BAD));  // conformal without amplitude
-  CHECK(expect(rc.lines, np.enhance_radius(0.3).maintain_radius(0.2), BAD));
-  CHECK(expect(rc.lines, np.average_spacing(-1.), BAD));
+  CHECK(rejected(short_line, np));
+  CHECK(rejected(zero_normal, np));
+  CHECK(rejected(rc.lines, np.enhancement_mode(RV::Enhancement_mode::SHARPEN).enhancement_amplitude(-delta)));
+  CHECK(rejected(rc.lines, np.position_weight(0.)));
+  CHECK(rejected(rc.lines, np.position_weight(1.5)));
+  CHECK(rejected(rc.lines, np.position_weight(-0.1)));
+  CHECK(rejected(rc.lines, RV_np::point_map(Pmap()).normal_map(Nmap())));  // conformal without amplitude
+  CHECK(rejected(rc.lines, np.enhance_radius(0.3).maintain_radius(0.2)));
+  CHECK(rejected(rc.lines, np.average_spacing(-1.)));
   {
     std::vector<PN> empty;
-    CHECK(CGAL::enhance_features(empty, rc.lines, np).status == BAD);
+    CHECK(throws([&] { CGAL::enhance_features(empty, rc.lines, np); }));
     std::vector<PN> p = rc.pts;
     p[5].second = Vector(0., 0., 0.);
     const std::vector<PN> copy = p;
-    CHECK(CGAL::enhance_features(p, rc.lines, np).status == BAD && p == copy);
+    CHECK(throws([&] { CGAL::enhance_features(p, rc.lines, np); }) && p == copy);
     std::vector<PN> q = rc.pts;
     q[5].first = Point(std::nan(""), 0., 0.);
     const std::vector<PN> q_copy = q;
-    const auto res = CGAL::enhance_features(q, rc.lines, np);
-    CHECK(res.status == BAD && q.size() == q_copy.size());
+    CHECK(throws([&] { CGAL::enhance_features(q, rc.lines, np); }) && q.size() == q_copy.size());
     for (std::size_t i = 0; i < q.size(); ++i)  // NaN != NaN: compare the bits
       CHECK(std::memcmp(&q[i], &q_copy[i], sizeof(PN)) == 0);
   }
@@ -1060,7 +1081,7 @@ bool test_api()
       worst = (std::max)(worst, std::abs(p[i].first.z() - rc.pts[i].first.z() - delta));
     CHECK(worst < 1e-6 * delta);
   }
-  std::cout << "  bad input: documented statuses, input unchanged" << std::endl;
+  std::cout << "  bad input: std::invalid_argument or the documented status, input unchanged" << std::endl;
   return true;
 }
 

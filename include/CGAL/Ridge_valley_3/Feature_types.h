@@ -15,6 +15,7 @@
 #include <array>
 #include <cstddef>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -123,6 +124,33 @@ struct Feature_line
   std::size_t start_junction = no_junction;          ///< junction at `nodes.front()`, or `no_junction`
   std::size_t end_junction = no_junction;            ///< junction at `nodes.back()`, or `no_junction`
   bool is_closed = false;  ///< `true` for a loop: the last node connects back to the first (not repeated)
+};
+
+/// \ingroup PkgRidgeValley3Algorithms
+/// Outcome of `CGAL::enhance_features()` on valid input (invalid input throws `std::invalid_argument`).
+enum class Enhancement_status
+{
+  SUCCESS,             ///< the points of the enhance regions were moved and their normals set
+  NOTHING_TO_ENHANCE,  ///< no feature line, or no point within the enhance region of any line: nothing changed
+  SOLVER_FAILED,       ///< the sparse solver failed or gave a non-finite solution: nothing changed
+  CANCELLED            ///< the callback asked to stop: nothing changed
+};
+
+/// \ingroup PkgRidgeValley3Algorithms
+/// What `CGAL::enhance_features()` did.
+template <typename GeomTraits>
+struct Enhancement_result
+{
+  typedef typename GeomTraits::FT FT;
+  Enhancement_status status = Enhancement_status::NOTHING_TO_ENHANCE;  ///< outcome
+  std::size_t enhanced_points = 0;   ///< points of the range in the enhance regions (moved, normals set)
+  std::size_t maintained_points = 0; ///< points of the range in the maintain regions (kept unchanged)
+  std::size_t inserted_nodes = 0;    ///< feature-line nodes that are not points of the range and were added to the system as seeds
+  std::size_t unknowns = 0;          ///< unknowns of the linear system (one or three per moving point or seed)
+  FT mean_amplitude = FT(0);         ///< mean over the nodes of the expected node displacement (\f$ |\delta| \f$, automatic or adaptive)
+  std::string message;               ///< a human-readable explanation
+  /// `true` if `status == SUCCESS`
+  bool success() const { return status == Enhancement_status::SUCCESS; }
 };
 
 /// \cond SKIP_IN_MANUAL

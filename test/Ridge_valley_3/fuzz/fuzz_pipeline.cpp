@@ -591,6 +591,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Progress_check enhancement_progress;
   if (s.cancel_enhancement) enhancement_progress.budget = s.calls_before_cancel;
   RV::Enhancement_result<Kernel> result;
+  bool rejected = false;
   try {
     result = CGAL::enhance_features<Concurrency_tag>(
       ps, lines,
@@ -606,8 +607,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                        .rotation_optimization(s.rotation)
                        .average_spacing(s.enhance_spacing)
                        .callback(enhancement_progress.callback())));
+  } catch (const std::invalid_argument& e) {  // bad input: the package's error policy
+    rejected = true;
+    if (verbose()) std::fprintf(stderr, "enhancement: rejected: %s\n", e.what());
   } catch (const std::exception& e) {
-    finding(std::string("enhancement: exception (it reports by status): ") + e.what());
+    finding(std::string("enhancement: exception other than std::invalid_argument: ") + e.what());
+  }
+  // (other inputs may be rejected too: a zero amplitude in CONFORMAL mode, radii that contradict each other)
+  if (enhancement_invalid) FUZZ_CHECK(rejected, "enhancement: invalid parameter accepted");
+  if (rejected) {
+    FUZZ_CHECK(before.same(ps), "enhancement: rejected but changed the points or normals");
+    return 0;
   }
   if (verbose())
     std::fprintf(stderr, "enhancement: status %d: %s\n", int(result.status), result.message.c_str());
@@ -616,12 +626,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     FUZZ_CHECK(result.status == RV::Enhancement_status::CANCELLED, "enhancement: cancelled but not CANCELLED");
   else
     FUZZ_CHECK(result.status != RV::Enhancement_status::CANCELLED, "enhancement: CANCELLED without a cancel");
-  if (enhancement_invalid)
-    FUZZ_CHECK(result.status == RV::Enhancement_status::INVALID_INPUT, "enhancement: invalid parameter accepted");
-  if (lines.empty() && !enhancement_invalid)
-    FUZZ_CHECK(result.status == RV::Enhancement_status::NOTHING_TO_ENHANCE ||
-                 result.status == RV::Enhancement_status::INVALID_INPUT,
-               "enhancement: no line but a status other than NOTHING_TO_ENHANCE / INVALID_INPUT");
+  if (lines.empty())
+    FUZZ_CHECK(result.status == RV::Enhancement_status::NOTHING_TO_ENHANCE,
+               "enhancement: no line but a status other than NOTHING_TO_ENHANCE");
   if (!result.success()) {
     FUZZ_CHECK(before.same(ps), "enhancement: failed but changed the points or normals");
     return 0;
