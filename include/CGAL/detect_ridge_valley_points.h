@@ -11,14 +11,8 @@
 
 #include <CGAL/Ridge_valley_3/parameters.h>
 #include <CGAL/Ridge_valley_3/Feature_types.h>
-#include <CGAL/Ridge_valley_3/internal/Input/Density_levels.h>
-#include <CGAL/Ridge_valley_3/internal/Detection/Detection_scales.h>
-#include <CGAL/Ridge_valley_3/internal/Detection/Detection_smoothing.h>
-#include <CGAL/Ridge_valley_3/internal/Detection/Plateau_centres.h>
-#include <CGAL/Ridge_valley_3/internal/Detection/Epd_fit.h>
 #include <CGAL/Ridge_valley_3/internal/Input/Input.h>
-#include <CGAL/Ridge_valley_3/internal/Curvature/Mls_curvature.h>
-#include <CGAL/Ridge_valley_3/internal/Progress.h>
+#include <CGAL/Ridge_valley_3/internal/Detection/Detection_engine.h>
 #include <CGAL/estimate_mls_curvature.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -239,120 +233,23 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   const CurvatureMap curvature_map = choose_parameter<CurvatureMap>(get_parameter(np, RV::internal_np::curvature));
   const StatusMap status_map = choose_parameter<StatusMap>(get_parameter(np, RV::internal_np::fit_status));
 
-  const double threshold = CGAL::to_double(user_threshold);
-  RVI::check_length_parameter(threshold, "epd_threshold", "detect_ridge_valley_points()");
+  RVI::Detection_parameters par;
+  par.threshold = CGAL::to_double(user_threshold);
+  par.screening = screening;
+  par.scales = user_scales;
+  RVI::check_length_parameter(par.threshold, "epd_threshold", "detect_ridge_valley_points()");
 
   RVI::Prepared_input in;
   // sparser regions start at a coarser scale, and rho is the densest region's (internal/Input/Density_levels.h)
   RVI::prepare_input<ConcurrencyTag>(points, np, "detect_ridge_valley_points()", in,
                                      (user_scales > 0 ? user_scales : RVI::max_number_of_scales) - 1);
-  const unsigned int affordable = RVI::affordable_scales(in.cloud.size(), in.density.level);
-  const unsigned int scales = user_scales > 0 ? (std::min)(user_scales, affordable) : affordable;
-  const RVI::Density_levels& density = in.density;
-  RVI::limit_levels(scales - 1, in.density.level);
-  const std::vector<unsigned char>& density_level = density.level;
-  // noisy input (internal/Detection/Detection_smoothing.h): smoothed positions, and a larger scale of the
-  // finest level unless the user set it
-  const RVI::Smoothing_settings smoothing;
-  RVI::Raw_positions raw;
-  const double noise = RVI::smooth_if_noisy<ConcurrencyTag>(in.cloud, smoothing, density_level, raw);  // in rho
-  const bool noisy = noise > smoothing.min_noise;
-  double epd_radius = in.mls.radius;
-  const RVI::Mls_settings narrow_mls = in.mls;  // the scale before any widening
-  const bool widened = noisy && in.user_radius == 0. && in.user_width == 0.;
-  if (widened) {
-    RVI::widen_for_noise(in.cloud.spacing > 0. ? in.cloud.spacing : 1., noise, smoothing, in.mls, epd_radius);
-    in.cloud.query->build_grid(epd_radius);  // the queries' radius (the grid serves radii >= half a cell)
-  }
-  const RVI::Point_cloud& cloud = in.cloud;
-  const std::size_t n = cloud.size();
-
-  // progress: curvature and EPD of the finest scale, then each coarser scale (about as much work
-  // as the finest curvature step: 4^-k points with 4^k neighbours each)
   RVI::Progress progress(callback);
-  const double coarse_share = scales > 1 ? 0.3 : 0.;
-  progress.start_stage(n, 0., 0.3 * (1. - coarse_share));
-  std::vector<RVI::Point_curvature> curvatures;
-  if (!RVI::compute_mls_curvatures<ConcurrencyTag>(cloud, in.mls, curvatures, progress))
+  RVI::Detection_outcome out;
+  if (!RVI::detect_features<ConcurrencyTag>(in, par, progress, out))
     return output;
-
-  RVI::Epd_settings settings;
-  settings.spacing = cloud.spacing > 0. ? cloud.spacing : 1.;
-  settings.radius = epd_radius;
-  settings.threshold = threshold > 0. ? threshold : settings.spacing;
-  settings.link_length = 2. * settings.spacing;
-  settings.screening = screening;
-  if (noisy) {
-    settings.noise = noise * settings.spacing;
-    // the smoothed noise leaves curvature bumps of 10-20 % on surfaces of constant curvature: a noisy
-    // cylinder gave 85 false ridge points at the clean 0.1, 27 at 0.25 (all near its open ends), with
-    // the F1 of the quality benchmark's noisy surfaces unchanged to 0.002
-    settings.min_contrast = 0.25;
-  }
-
-  progress.start_stage(n, 0.3 * (1. - coarse_share), 0.7 * (1. - coarse_share));
-  std::vector<RVI::Epd_point> result(n);
-  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
-    thread_local RVI::Epd_buffers buffers;
-    if (RVI::undersampled(density_level, i, 0)) result[i].status = RVI::Epd_point::UNDERSAMPLED;
-    else result[i] = RVI::epd_at(cloud, curvatures, i, settings, buffers);
-    return progress.step();
-  });
-  if (progress.interrupted())
-    return output;
-
-  // coarser scales: nested grid subsamples of spacing ~2^k rho (see internal/Detection/Detection_scales.h)
-  std::vector<RVI::Scale_result> scale_results(1);
-  scale_results[0].results = std::move(result);
-  scale_results[0].settings = settings;
-  std::vector<std::unique_ptr<RVI::Scale_level> > levels;  // levels[k - 1]: the subsample of scale k
-  for (unsigned int k = 1; k < scales; ++k) {
-    std::unique_ptr<RVI::Scale_level> level(new RVI::Scale_level);
-    const RVI::Scale_level* finer = levels.empty() ? nullptr : levels.back().get();
-    const RVI::Point_cloud& support = finer ? finer->cloud : cloud;
-    RVI::subsample_on_grid(support, finer ? &finer->source : nullptr, std::ldexp(settings.spacing, int(k)), density_level, k,
-                           *level);
-    if (level->cloud.size() < RVI::min_points_per_scale) break;
-    RVI::build_search_structure<ConcurrencyTag>(level->cloud, 0.);
-    const double factor =
-      level->cloud.spacing > 0. ? level->cloud.spacing / settings.spacing : std::ldexp(1., int(k));
-    RVI::Scale_result sr;
-    sr.settings = RVI::scaled(settings, factor);
-    // scale k takes half of what is left (the last one all of it)
-    progress.start_stage(2 * level->cloud.size(), 1. - coarse_share * std::ldexp(1., 1 - int(k)),
-                         coarse_share * std::ldexp(1., -int(k)) * (k + 1 == scales ? 2. : 1.));
-    // the MLS curvatures of scale k come from the points of scale k - mls_support_lag (see Detection_scales.h)
-    const RVI::Scale_level* mls_support =
-      k > RVI::mls_support_lag ? levels[k - RVI::mls_support_lag - 1].get() : nullptr;
-    const std::vector<RVI::Scale_settings> by_level =
-      RVI::lengths_by_level(RVI::Scale_settings{RVI::scaled(in.mls, factor), sr.settings},
-                            RVI::Scale_settings{narrow_mls, settings}, density.spacing, k, widened ? noise : 0., smoothing);
-    if (!RVI::detect_at_scale<ConcurrencyTag>(mls_support ? mls_support->cloud : cloud,
-                                              mls_support ? &mls_support->source : nullptr, *level, by_level,
-                                              density_level, k, sr.results, progress))
-      return output;
-    sr.source = level->source;
-    scale_results.push_back(std::move(sr));
-    levels.push_back(std::move(level));
-  }
-  std::vector<RVI::Scaled_feature> features;
-  const std::size_t first_scale = RVI::first_kept_scale(scale_results, noisy);
-  RVI::merge_scales(cloud.points, scale_results, first_scale, density_level, features);
-  RVI::centre_on_plateaus<ConcurrencyTag>(cloud, curvatures, settings.radius / settings.spacing, features);
-  if (noisy) {
-    if (epd_radius != narrow_mls.radius) {  // widened: the clean scale locates what the widened one found
-      RVI::Epd_settings narrow = settings;
-      narrow.radius = narrow_mls.radius;
-      RVI::refine_noisy_positions<ConcurrencyTag>(cloud, narrow_mls, narrow, settings.threshold,
-                                                  5. * settings.spacing, features);
-      if (!density_level.empty())
-        RVI::refine_sparser_regions<ConcurrencyTag>(levels, scale_results, density_level, narrow_mls, narrow,
-                                                    settings.threshold, 5. * settings.spacing, features);
-    }
-    RVI::pool_with_next_scale(scale_results, first_scale, features);
-    RVI::settle_noisy_features(raw, settings.spacing, features, density_level);
-  }
-  const std::vector<RVI::Epd_point>& finest = scale_results[0].results;
+  const RVI::Point_cloud& cloud = in.cloud;
+  const std::vector<RVI::Point_curvature>& curvatures = out.curvatures;
+  const std::vector<RVI::Epd_point>& finest = out.scales[0].results;
 
   // sequential emission in index order: identical output for every concurrency tag
   const FT no_epd = RVI::no_epd_value<FT>();
@@ -372,7 +269,7 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
     put(curvature_map, item, RV::internal::to_user_curvature<Geom_traits>(curvatures[k]));
     put(status_map, item, curvatures[k].status);
   }
-  for (const RVI::Scaled_feature& sf : features) {
+  for (const RVI::Scaled_feature& sf : out.features) {
     const RVI::Epd_point& e = sf.epd;
     RV::Feature_point<Geom_traits> f;
     const RVI::Dpoint w = cloud.to_world(e.position);

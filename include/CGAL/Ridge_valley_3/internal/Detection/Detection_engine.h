@@ -1,0 +1,243 @@
+// Copyright (c) 2026 The Ridge_valley_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_RIDGE_VALLEY_3_INTERNAL_DETECTION_ENGINE_H
+#define CGAL_RIDGE_VALLEY_3_INTERNAL_DETECTION_ENGINE_H
+
+#include <CGAL/Ridge_valley_3/internal/Input/Density_levels.h>
+#include <CGAL/Ridge_valley_3/internal/Input/Input.h>
+#include <CGAL/Ridge_valley_3/internal/Curvature/Mls_curvature.h>
+#include <CGAL/Ridge_valley_3/internal/Detection/Detection_scales.h>
+#include <CGAL/Ridge_valley_3/internal/Detection/Detection_smoothing.h>
+#include <CGAL/Ridge_valley_3/internal/Detection/Epd_fit.h>
+#include <CGAL/Ridge_valley_3/internal/Detection/Plateau_centres.h>
+#include <CGAL/Ridge_valley_3/internal/Progress.h>
+
+#include <CGAL/for_each.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+/*
+  The engine of CGAL::detect_ridge_valley_points(), called after prepare_input(): the noise model
+  (Noise_model, resolved once), the finest scale (curvature and EPD of every point), the coarser
+  scales (Scale_loop), and the merge of their feature points with the noisy input's refinements.
+*/
+
+namespace CGAL {
+namespace Ridge_valley_3 {
+namespace internal {
+
+/// the detection's own named parameters (the lengths are in Prepared_input)
+struct Detection_parameters
+{
+  double threshold = 0.;      // epd_threshold (0: rho)
+  bool screening = true;      // neighbor_screening
+  unsigned int scales = 0;    // number_of_scales (0: as many as the cloud affords)
+};
+
+/*
+  What the noise of the input changes, resolved once (internal/Detection/Detection_smoothing.h):
+  above Smoothing_settings::min_noise the positions are smoothed (their raw copy kept), the finest
+  scale is widened unless the user gave a length, the EPD fits ask more contrast and significance,
+  and the feature points found are located at the clean scale and settled on the raw surface.
+*/
+struct Noise_model
+{
+  Smoothing_settings smoothing;
+  double noise = 0.;       // estimated, in rho
+  bool noisy = false;
+  bool widened = false;    // the finest scale grew with the noise
+  Mls_settings narrow_mls;  // the finest scale's MLS lengths before any widening
+  double epd_radius = 0.;   // the finest scale's EPD radius (widened or not)
+  Raw_positions raw;        // the positions before smoothing
+
+  /// estimates the noise of `in`'s cloud and smooths and widens it when it is noisy
+  template <typename ConcurrencyTag>
+  void resolve(Prepared_input& in, const std::vector<unsigned char>& levels)
+  {
+    noise = smooth_if_noisy<ConcurrencyTag>(in.cloud, smoothing, levels, raw);
+    noisy = noise > smoothing.min_noise;
+    epd_radius = in.mls.radius;
+    narrow_mls = in.mls;
+    widened = noisy && in.user_radius == 0. && in.user_width == 0.;
+    if (widened) {
+      widen_for_noise(in.cloud.spacing > 0. ? in.cloud.spacing : 1., noise, smoothing, in.mls, epd_radius);
+      in.cloud.query->build_grid(epd_radius);  // the queries' radius (the grid serves radii >= half a cell)
+    }
+  }
+
+  /// the EPD acceptance of a noisy cloud
+  void adjust(Epd_settings& settings) const
+  {
+    if (!noisy) return;
+    settings.noise = noise * settings.spacing;
+    // the smoothed noise leaves curvature bumps of 10-20 % on surfaces of constant curvature: a noisy
+    // cylinder gave 85 false ridge points at the clean 0.1, 27 at 0.25 (all near its open ends), with
+    // the F1 of the quality benchmark's noisy surfaces unchanged to 0.002
+    settings.min_contrast = 0.25;
+  }
+
+  /// the noise part of the coarser scales' lengths (0: the scales are not widened)
+  double widening() const { return widened ? noise : 0.; }
+};
+
+/// the EPD settings of the finest scale
+inline Epd_settings finest_scale_settings(const Point_cloud& cloud, const Detection_parameters& p,
+                                          const Noise_model& model)
+{
+  Epd_settings settings;
+  settings.spacing = cloud.spacing > 0. ? cloud.spacing : 1.;
+  settings.radius = model.epd_radius;
+  settings.threshold = p.threshold > 0. ? p.threshold : settings.spacing;
+  settings.link_length = 2. * settings.spacing;
+  settings.screening = p.screening;
+  model.adjust(settings);
+  return settings;
+}
+
+/// every scale's results, the subsamples of the coarser ones and the merged feature points
+struct Detection_outcome
+{
+  std::vector<Point_curvature> curvatures;  // of the finest scale, per cloud point
+  std::vector<Scale_result> scales;         // scales[0]: the finest
+  std::vector<std::unique_ptr<Scale_level> > levels;  // levels[k - 1]: the subsample of scale k
+  std::vector<Scaled_feature> features;
+};
+
+/*
+  The coarser scales: nested grid subsamples of spacing about 2^k rho (internal/Detection/Detection_scales.h),
+  each tested with the lengths of the finest scale multiplied by its spacing ratio; the loop stops at
+  `scales` or where a subsample gets too small. Returns false when the callback interrupted it.
+*/
+template <typename ConcurrencyTag>
+class Scale_loop
+{
+  const Prepared_input& m_in;
+  const Noise_model& m_model;
+  const Epd_settings& m_finest;
+  const unsigned int m_scales;
+  const double m_coarse_share;  // the share of the progress of the coarser scales
+
+public:
+  Scale_loop(const Prepared_input& in, const Noise_model& model, const Epd_settings& finest, unsigned int scales,
+             double coarse_share)
+    : m_in(in), m_model(model), m_finest(finest), m_scales(scales), m_coarse_share(coarse_share)
+  {}
+
+  bool run(Detection_outcome& out, Progress& progress) const
+  {
+    const std::vector<unsigned char>& density_level = m_in.density.level;
+    for (unsigned int k = 1; k < m_scales; ++k) {
+      std::unique_ptr<Scale_level> level(new Scale_level);
+      const Scale_level* finer = out.levels.empty() ? nullptr : out.levels.back().get();
+      const Point_cloud& support = finer ? finer->cloud : m_in.cloud;
+      subsample_on_grid(support, finer ? &finer->source : nullptr, std::ldexp(m_finest.spacing, int(k)), density_level,
+                        k, *level);
+      if (level->cloud.size() < min_points_per_scale) break;
+      build_search_structure<ConcurrencyTag>(level->cloud, 0.);
+      const double factor =
+        level->cloud.spacing > 0. ? level->cloud.spacing / m_finest.spacing : std::ldexp(1., int(k));
+      Scale_result sr;
+      sr.settings = scaled(m_finest, factor);
+      // scale k takes half of what is left (the last one all of it)
+      progress.start_stage(2 * level->cloud.size(), 1. - m_coarse_share * std::ldexp(1., 1 - int(k)),
+                           m_coarse_share * std::ldexp(1., -int(k)) * (k + 1 == m_scales ? 2. : 1.));
+      // the MLS curvatures of scale k come from the points of scale k - mls_support_lag (see Detection_scales.h)
+      const Scale_level* mls_support = k > mls_support_lag ? out.levels[k - mls_support_lag - 1].get() : nullptr;
+      const std::vector<Scale_settings> by_level =
+        lengths_by_level(Scale_settings{scaled(m_in.mls, factor), sr.settings},
+                         Scale_settings{m_model.narrow_mls, m_finest}, m_in.density.spacing, k, m_model.widening(),
+                         m_model.smoothing);
+      if (!detect_at_scale<ConcurrencyTag>(mls_support ? mls_support->cloud : m_in.cloud,
+                                           mls_support ? &mls_support->source : nullptr, *level, by_level,
+                                           density_level, k, sr.results, progress))
+        return false;
+      sr.source = level->source;
+      out.scales.push_back(std::move(sr));
+      out.levels.push_back(std::move(level));
+    }
+    return true;
+  }
+};
+
+/// the curvature and the EPD of every point of the finest scale; false when interrupted
+template <typename ConcurrencyTag>
+bool detect_finest_scale(const Prepared_input& in, const Epd_settings& settings, double share, Progress& progress,
+                         Detection_outcome& out)
+{
+  const Point_cloud& cloud = in.cloud;
+  const std::size_t n = cloud.size();
+  progress.start_stage(n, 0., 0.3 * share);
+  if (!compute_mls_curvatures<ConcurrencyTag>(cloud, in.mls, out.curvatures, progress)) return false;
+  progress.start_stage(n, 0.3 * share, 0.7 * share);
+  std::vector<Epd_point> result(n);
+  const std::vector<unsigned char>& density_level = in.density.level;
+  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
+    thread_local Epd_buffers buffers;
+    if (undersampled(density_level, i, 0)) result[i].status = Epd_point::UNDERSAMPLED;
+    else result[i] = epd_at(cloud, out.curvatures, i, settings, buffers);
+    return progress.step();
+  });
+  if (progress.interrupted()) return false;
+  out.scales.resize(1);
+  out.scales[0].results = std::move(result);
+  out.scales[0].settings = settings;
+  return true;
+}
+
+/// the feature points of the scales merged; on a noisy cloud located at the clean scale and settled
+template <typename ConcurrencyTag>
+void merge_feature_points(const Prepared_input& in, const Noise_model& model, const Epd_settings& settings,
+                          Detection_outcome& out)
+{
+  const Point_cloud& cloud = in.cloud;
+  const std::vector<unsigned char>& density_level = in.density.level;
+  const std::size_t first_scale = first_kept_scale(out.scales, model.noisy);
+  merge_scales(cloud.points, out.scales, first_scale, density_level, out.features);
+  centre_on_plateaus<ConcurrencyTag>(cloud, out.curvatures, settings.radius / settings.spacing, out.features);
+  if (!model.noisy) return;
+  if (model.epd_radius != model.narrow_mls.radius) {  // widened: the clean scale locates what the widened one found
+    Epd_settings narrow = settings;
+    narrow.radius = model.narrow_mls.radius;
+    refine_noisy_positions<ConcurrencyTag>(cloud, model.narrow_mls, narrow, settings.threshold, 5. * settings.spacing,
+                                           out.features);
+    if (!density_level.empty())
+      refine_sparser_regions<ConcurrencyTag>(out.levels, out.scales, density_level, model.narrow_mls, narrow,
+                                             settings.threshold, 5. * settings.spacing, out.features);
+  }
+  pool_with_next_scale(out.scales, first_scale, out.features);
+  settle_noisy_features(model.raw, settings.spacing, out.features, density_level);
+}
+
+/*
+  The detection on a prepared input (prepare_input() with the density levels asked for): the scales
+  afforded, the noise model, the finest scale, the coarser ones and the merge. Returns false when the
+  callback interrupted it.
+*/
+template <typename ConcurrencyTag>
+bool detect_features(Prepared_input& in, const Detection_parameters& p, Progress& progress, Detection_outcome& out)
+{
+  const unsigned int affordable = affordable_scales(in.cloud.size(), in.density.level);
+  const unsigned int scales = p.scales > 0 ? (std::min)(p.scales, affordable) : affordable;
+  limit_levels(scales - 1, in.density.level);
+  Noise_model model;
+  model.resolve<ConcurrencyTag>(in, in.density.level);
+  const Epd_settings settings = finest_scale_settings(in.cloud, p, model);
+  // progress: the finest scale, then each coarser one (about as much work as the finest curvature
+  // step: 4^-k points with 4^k neighbours each)
+  const double coarse_share = scales > 1 ? 0.3 : 0.;
+  if (!detect_finest_scale<ConcurrencyTag>(in, settings, 1. - coarse_share, progress, out)) return false;
+  if (!Scale_loop<ConcurrencyTag>(in, model, settings, scales, coarse_share).run(out, progress)) return false;
+  merge_feature_points<ConcurrencyTag>(in, model, settings, out);
+  return true;
+}
+
+} // namespace internal
+} // namespace Ridge_valley_3
+} // namespace CGAL
+
+#endif // CGAL_RIDGE_VALLEY_3_INTERNAL_DETECTION_ENGINE_H
