@@ -452,6 +452,29 @@ bool test_unoriented_normals()
   return true;
 }
 
+// Estimated normals on a cloud of two separate parts (two unit spheres 3 apart, 4000 points each):
+// each part is oriented from its own highest point, so the normals point outward and H = +1 on both.
+// CGAL::mst_orient_normals() orients the part of its seed only (on this pair, 5000 of 10000 points
+// of a random sample), which is why the package orients each connected part itself. Bound: the sign
+// of H right at >= 99 % of the points of each sphere (measured: every point).
+bool test_estimated_normals_on_separate_parts()
+{
+  std::vector<test::Sample> s = test::sphere(4000, 1.);
+  const std::size_t half = s.size();
+  for (std::size_t i = 0; i < half; ++i) {
+    test::Sample copy = s[i];
+    copy.p[0] += 3.;
+    s.push_back(copy);
+  }
+  const std::vector<Result> r = run<Sc>(s, false);
+  std::size_t right[2] = {0, 0};
+  for (std::size_t i = 0; i < s.size(); ++i) right[i < half ? 0 : 1] += r[i].mean > 0. ? 1 : 0;
+  std::cout << "  two spheres, estimated normals: H > 0 at " << right[0] << " and " << right[1] << " of " << half
+            << " points" << std::endl;
+  CHECK(double(right[0]) >= 0.99 * double(half) && double(right[1]) >= 0.99 * double(half));
+  return true;
+}
+
 // The curvature map is written only when the computation completes.
 bool test_callback()
 {
@@ -625,6 +648,7 @@ int main()
   ok = test::report("sequential vs parallel", test_concurrency()) && ok;
   ok = test::report("estimated normals and noise", test_estimated_normals_and_noise()) && ok;
   ok = test::report("estimated normals match exact ones", test_estimated_normals_match_exact()) && ok;
+  ok = test::report("estimated normals on separate parts", test_estimated_normals_on_separate_parts()) && ok;
   ok = test::report("unoriented normals", test_unoriented_normals()) && ok;
   ok = test::report("callback", test_callback()) && ok;
   ok = test::report("bad input", test_bad_input()) && ok;
