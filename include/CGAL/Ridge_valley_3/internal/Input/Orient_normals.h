@@ -23,6 +23,9 @@ struct Point_cloud;
   neighbour graph with edge cost 1 - |n_i . n_j|, flipping each newly reached normal to agree with
   its parent. Each connected component is seeded at its highest point, whose normal is turned to
   +z (as CGAL::mst_orient_normals does for the whole cloud).
+  Why not CGAL::mst_orient_normals itself: it orients the component of its seed only and reorders
+  the range (two spheres 3 apart, 10000 random points: 5000 oriented; test_estimate_mls_curvature,
+  "estimated normals on separate parts").
 */
 template <typename Cloud>
 void orient_normals_by_mst(Cloud& cloud, std::size_t k)
