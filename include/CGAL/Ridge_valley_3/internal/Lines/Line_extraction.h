@@ -15,7 +15,6 @@
 #include <limits>
 #include <numeric>
 #include <tuple>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -51,44 +50,6 @@ struct Line_result
   std::size_t start_junction = (std::numeric_limits<std::size_t>::max)();
   std::size_t end_junction = (std::numeric_limits<std::size_t>::max)();
   bool closed = false;
-};
-
-/// Uniform hash grid for fixed-radius queries (radius <= cell size), deterministic answers.
-class Point_grid
-{
-  double m_cell;
-  std::unordered_map<std::uint64_t, std::vector<std::size_t> > m_cells;
-  const std::vector<Dpoint>& m_points;
-
-  static std::uint64_t key(std::int64_t i, std::int64_t j, std::int64_t k)
-  {
-    const std::uint64_t m = (std::uint64_t(1) << 21) - 1;
-    return ((std::uint64_t(i) & m) << 42) | ((std::uint64_t(j) & m) << 21) | (std::uint64_t(k) & m);
-  }
-  std::int64_t index(double v) const { return std::int64_t(std::floor(v / m_cell)); }
-
-public:
-  Point_grid(const std::vector<Dpoint>& points, double cell) : m_cell(cell), m_points(points)
-  {
-    for (std::size_t i = 0; i < points.size(); ++i)
-      m_cells[key(index(points[i].x()), index(points[i].y()), index(points[i].z()))].push_back(i);
-  }
-
-  /// indices of the points within `radius` (<= cell size) of q, in increasing order
-  void query(const Dpoint& q, double radius, std::vector<std::size_t>& out) const
-  {
-    out.clear();
-    const std::int64_t ci = index(q.x()), cj = index(q.y()), ck = index(q.z());
-    for (std::int64_t i = ci - 1; i <= ci + 1; ++i)
-      for (std::int64_t j = cj - 1; j <= cj + 1; ++j)
-        for (std::int64_t k = ck - 1; k <= ck + 1; ++k) {
-          const auto it = m_cells.find(key(i, j, k));
-          if (it == m_cells.end()) continue;
-          for (std::size_t p : it->second)
-            if (CGAL::squared_distance(q, m_points[p]) <= radius * radius) out.push_back(p);
-        }
-    std::sort(out.begin(), out.end());
-  }
 };
 
 inline Dvector unit_or(const Dvector& v, const Dvector& fallback)
@@ -140,9 +101,9 @@ class Feature_graph
     std::vector<std::size_t> near;
     for (int it = 0; it < 3; ++it) {
       for (std::size_t i = 0; i < pts.size(); ++i) pos[i] = pts[i].p;
-      const Point_grid grid(pos, h);
+      const Closed_ball_query balls(pos);
       for (std::size_t i = 0; i < pts.size(); ++i) {
-        grid.query(pos[i], h, near);
+        balls.query(pos[i], h, near);
         Eigen::Vector3d c = Eigen::Vector3d::Zero();
         double wsum = 0.;
         for (std::size_t j : near) {
@@ -177,12 +138,12 @@ class Feature_graph
   {
     std::vector<Dpoint> pts;
     for (const Line_input_point& q : in) pts.push_back(q.p);
-    const Point_grid grid(pts, (std::max)(m_s.merge_distance, 1e-300));
+    const Closed_ball_query balls(pts);
     std::vector<char> used(in.size(), 0);
     std::vector<std::size_t> near;
     for (std::size_t i = 0; i < in.size(); ++i) {
       if (used[i]) continue;
-      grid.query(in[i].p, m_s.merge_distance, near);
+      balls.query(in[i].p, m_s.merge_distance, near);
       Dvector sp = CGAL::NULL_VECTOR, sn = CGAL::NULL_VECTOR, st = CGAL::NULL_VECTOR;
       double count = 0.;
       for (std::size_t j : near) {
@@ -207,12 +168,12 @@ class Feature_graph
   {
     std::vector<Dpoint> pts;
     for (const Node& v : m_nodes) pts.push_back(v.p);
-    const Point_grid grid(pts, m_s.link_length);
+    const Closed_ball_query balls(pts);
     typedef std::tuple<double, std::size_t, std::size_t> Edge;
     std::vector<Edge> edges;
     std::vector<std::size_t> near;
     for (std::size_t i = 0; i < m_nodes.size(); ++i) {
-      grid.query(m_nodes[i].p, m_s.link_length, near);
+      balls.query(m_nodes[i].p, m_s.link_length, near);
       for (std::size_t j : near) {
         if (j <= i || m_nodes[j].type != m_nodes[i].type) continue;  // ridges and valleys never joined
         const Dvector d = m_nodes[j].p - m_nodes[i].p;
@@ -366,7 +327,7 @@ class Feature_graph
     std::vector<Dpoint> pts;
     for (const Node& v : m_nodes) pts.push_back(v.p);
     const double reach = 1.5 * m_s.link_length;
-    const Point_grid grid(pts, reach);
+    const Closed_ball_query balls(pts);
     std::vector<std::size_t> near, own;
     for (std::size_t e = 0; e < m_nodes.size(); ++e) {
       if (!m_nodes[e].alive || m_nodes[e].adj.size() != 1) continue;
@@ -383,7 +344,7 @@ class Feature_graph
           cur = nxt;
         }
       }
-      grid.query(m_nodes[e].p, reach, near);
+      balls.query(m_nodes[e].p, reach, near);
       std::size_t best = m_nodes.size();
       std::pair<int, double> best_score(2, 0.);
       for (std::size_t x : near) {

@@ -371,6 +371,31 @@ public:
   }
 };
 
+/*
+  The points within a closed ball (distance <= radius), in increasing index order, on the kd-tree of
+  Neighbor_query: for the small point sets of the line extraction, whose steps visit neighbours in
+  index order so that their results depend neither on the search structure nor on the threads.
+*/
+class Closed_ball_query
+{
+  const std::vector<Dpoint>& m_points;
+  const Neighbor_query m_query;
+
+public:
+  explicit Closed_ball_query(const std::vector<Dpoint>& points) : m_points(points), m_query(points) {}
+
+  void query(const Dpoint& q, double radius, std::vector<std::size_t>& out) const
+  {
+    // the kd-tree's sphere is open: a slightly larger one, then the closed test
+    m_query.in_radius(q, radius * (1. + 1e-9) + (std::numeric_limits<double>::min)(), out);
+    const double r2 = radius * radius;
+    out.erase(std::remove_if(out.begin(), out.end(),
+                             [&](std::size_t i) { return CGAL::squared_distance(q, m_points[i]) > r2; }),
+              out.end());
+    std::sort(out.begin(), out.end());
+  }
+};
+
 } // namespace internal
 } // namespace Ridge_valley_3
 } // namespace CGAL
