@@ -1,11 +1,13 @@
-// The JSON summary of a run: a flat writer for nested objects of numbers, strings and Booleans.
+// The JSON summary of a run: nested objects of numbers, strings and Booleans, in the order they are
+// written, on nlohmann::json (Debian: nlohmann-json3-dev).
 
 #ifndef RV3_TOOL_JSON_WRITER_H
 #define RV3_TOOL_JSON_WRITER_H
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
-#include <cstdio>
-#include <sstream>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -14,51 +16,40 @@ namespace rv3_tool {
 class Json_writer
 {
 public:
-  Json_writer() { out_ << "{"; first_.push_back(true); }
+  Json_writer() : open_{&root_} {}
 
-  void begin(const std::string& key) { separate(); out_ << quoted(key) << ": {"; first_.push_back(true); }
-  void end() { first_.pop_back(); out_ << "\n" << indent() << "}"; }
-  void value(const std::string& key, const std::string& v) { separate(); out_ << quoted(key) << ": " << quoted(v); }
-  void value(const std::string& key, const char* v) { value(key, std::string(v)); }
-  void value(const std::string& key, bool v) { separate(); out_ << quoted(key) << ": " << (v ? "true" : "false"); }
+  /// opens the object `key` in the current one; end() closes it
+  void begin(const std::string& key)
+  {
+    nlohmann::ordered_json& object = current()[key];
+    object = nlohmann::ordered_json::object();
+    open_.push_back(&object);
+  }
+  void end() { open_.pop_back(); }
+
+  void value(const std::string& key, const std::string& v) { current()[key] = v; }
+  void value(const std::string& key, const char* v) { current()[key] = std::string(v); }
+  void value(const std::string& key, bool v) { current()[key] = v; }
   void value(const std::string& key, double v)
   {
-    separate();
-    out_ << quoted(key) << ": ";
-    if (!std::isfinite(v)) { out_ << "null"; return; }  // JSON has no infinity
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.10g", v);
-    out_ << buffer;
+    if (std::isfinite(v)) current()[key] = v;
+    else current()[key] = nullptr;  // JSON has no infinity
   }
-  void value(const std::string& key, std::size_t v) { separate(); out_ << quoted(key) << ": " << v; }
-  void value(const std::string& key, int v) { separate(); out_ << quoted(key) << ": " << v; }
-  void value(const std::string& key, unsigned int v) { value(key, static_cast<std::size_t>(v)); }
+  void value(const std::string& key, std::size_t v) { current()[key] = v; }
+  void value(const std::string& key, int v) { current()[key] = v; }
+  void value(const std::string& key, unsigned int v) { current()[key] = v; }
 
-  std::string str() const { return out_.str() + "\n}\n"; }
+  /// the summary, indented by 2; bytes of a string that are no UTF-8 (a file name) become U+FFFD
+  std::string str() const
+  {
+    return root_.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
+  }
 
 private:
-  void separate()
-  {
-    out_ << (first_.back() ? "\n" : ",\n") << indent();
-    first_.back() = false;
-  }
-  std::string indent() const { return std::string(2 * first_.size(), ' '); }
-  static std::string quoted(const std::string& s)
-  {
-    std::string q = "\"";
-    for (const char c : s) {
-      if (c == '"' || c == '\\') { q += '\\'; q += c; }
-      else if (static_cast<unsigned char>(c) < 0x20) {
-        char buffer[8];
-        std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-        q += buffer;
-      } else q += c;
-    }
-    return q + "\"";
-  }
+  nlohmann::ordered_json& current() { return *open_.back(); }
 
-  std::ostringstream out_;
-  std::vector<bool> first_;
+  nlohmann::ordered_json root_ = nlohmann::ordered_json::object();
+  std::vector<nlohmann::ordered_json*> open_;  // the objects begun and not ended, root first
 };
 
 } // namespace rv3_tool
