@@ -162,10 +162,10 @@ inline Epd_settings scaled(const Epd_settings& s, double factor)
   points for k <= mls_support_lag): the Gaussian of scale k still averages about 16 times more points
   than the subsample of scale k holds (about 500 at the default radius), while each coarser scale
   costs a quarter of the one before instead of a full pass over the input. At 10^6 points the seven
-  coarser scales took more time than the finest one when each read every input point. A lag of 2
-  instead of 3 (scale 3 from scale 1): sine surface at 10^6 points, 175 instead of 166 feature points,
-  precision 1.000 instead of 0.994, scale 3 0.72 -> 0.19 s with 2 threads; unchanged at 10^5 and
-  3.65 10^5 points (a lag of 1 lost the lines: 13 instead of 261 points at 3.65 10^5).
+  coarser scales take more time than the finest one when each reads every input point. A lag of 2
+  against 3 (scale 3 from scale 1 or from the input): sine surface at 10^6 points, 175 against 166
+  feature points, precision 1.000 against 0.994, scale 3 in 0.19 s against 0.72 s with 2 threads; the
+  same at 10^5 and 3.65 10^5 points (a lag of 1 loses the lines: 13 against 261 points at 3.65 10^5).
 */
 constexpr unsigned int mls_support_lag = 2;
 

@@ -258,8 +258,8 @@ double smooth_if_noisy(Point_cloud& cloud, const Smoothing_settings& s, const st
   answered that question. The noise of the narrow fits is averaged out along the line: each point
   moves by the mean shift of the points of its line within `mean_radius` (5 rho: about ten points
   on each side), which keeps a bias, shared along the line, and cancels the scatter (a shift per
-  point, not averaged, lowered the coverage of the noisy sine of test_detect_ridge_valley_points
-  from 0.926 to 0.896; averaged within 3 / 5 rho: 0.904 / 0.909).
+  point, not averaged, gives the noisy sine of test_detect_ridge_valley_points a coverage of 0.896
+  against 0.926 without the narrow location; averaged within 3 / 5 rho: 0.904 / 0.909).
   Why: the widened fit leaves the feet of a curved ridge outward by about half a rho and scatters
   them as much; with the narrow location the quality benchmark's noisy curved ridge and two ridges
   gain 0.005-0.06 in F1 (estimated normals, seeds 1-3) and the sine and box keep theirs within 0.007.
@@ -371,9 +371,9 @@ void refine_sparser_regions(const std::vector<std::unique_ptr<Scale_level> >& le
   nearest feature point of the same type of the next scale (within 2 of that scale's spacings, at
   most `max_offset` spacings across); the coarser variance gets a floor of (`bias_floor` spacing)^2
   for what its residuals do not show (its wider window sees the neighbouring feature: the quality
-  benchmark's two ridges 9 rho apart, pooled without floor nor bounds: F1 0.988 -> 0.971).
+  benchmark's two ridges 9 rho apart: F1 0.988 with the floor and bounds, 0.971 without).
   Why: on the noisy sine of `sine_ridge()` (analytic normals, precision within the spacing) the
-  pooling lifts the precision at 20k-70k points from 0.63-0.97 to 0.76-0.99 (from 100k on the
+  pooling gives a precision of 0.76-0.99 at 20k-70k points, against 0.63-0.97 without (from 100k on the
   finest scale is left out and nothing changes); the quality benchmark's noisy rows move by at most
   0.016. The bounds are the price of the two ridges: without them (any offset within 2 spacings,
   every point) the sine at 50k / 70k reaches 0.92 / 0.96 but the two ridges fall from 0.99 to 0.97.
