@@ -160,6 +160,14 @@ FT no_epd_value()
                       and `CGAL::Ridge_valley_3::Mls_curvature<geom_traits>` as value type}
        \cgalParamDefault{none}
      \cgalParamNEnd
+     \cgalParamNBegin{detection_criterion}
+       \cgalParamDescription{(package parameter) `Detection_criterion::PAPER` runs the paper's criterion alone: one
+                             scale, \f$ d < \tau \f$ at every sound fit, the implicit MLS curvature, no acceptance
+                             rule, no noise handling; `epd_map` then holds the EPD of every point
+                             (\ref RV3_detection_paper)}
+       \cgalParamType{`CGAL::Ridge_valley_3::Detection_criterion`}
+       \cgalParamDefault{`CGAL::Ridge_valley_3::Detection_criterion::DEFAULT`}
+     \cgalParamNEnd
      \cgalParamNBegin{curvature_estimator}
        \cgalParamDescription{(package parameter) the curvature estimator, as for `CGAL::estimate_mls_curvature()`}
        \cgalParamType{`CGAL::Ridge_valley_3::Curvature_estimator`}
@@ -237,12 +245,17 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
   par.threshold = CGAL::to_double(user_threshold);
   par.screening = screening;
   par.scales = user_scales;
+  par.paper = choose_parameter(get_parameter(np, RV::internal_np::detection_criterion),
+                               RV::Detection_criterion::DEFAULT) == RV::Detection_criterion::PAPER;
   RVI::check_length_parameter(par.threshold, "epd_threshold", "detect_ridge_valley_points()");
 
   RVI::Prepared_input in;
   // sparser regions start at a coarser scale, and rho is the densest region's (internal/Input/Density_levels.h)
   RVI::prepare_input<ConcurrencyTag>(points, np, "detect_ridge_valley_points()", in,
-                                     (user_scales > 0 ? user_scales : RVI::max_number_of_scales) - 1);
+                                     par.paper ? 0u : (user_scales > 0 ? user_scales : RVI::max_number_of_scales) - 1);
+  // the paper's criterion on the paper's curvature (equations (1)-(2)), unless the user chose one
+  if (par.paper && parameters::is_default_parameter<NamedParameters, RV::internal_np::curvature_estimator_t>::value)
+    in.mls.estimator = RV::Curvature_estimator::IMPLICIT_MLS;
   RVI::Progress progress(callback);
   RVI::Detection_outcome out;
   if (!RVI::detect_features<ConcurrencyTag>(in, par, progress, out))

@@ -418,6 +418,47 @@ bool test_sine_surface(double jitter, double radius_factor, const std::string& l
   return true;
 }
 
+// The paper's criterion alone (Detection_criterion::PAPER: one scale, r = 3 rho, tau = rho, screening,
+// the implicit MLS curvature of equation (1), no acceptance rule, no noise handling) on the paper's
+// surface of Fig. 5 (step 0.04, jitter 0.1, analytic normals). What section 3 promises, against the
+// analytic lines: the lines are found whole (coverage within rho >= 0.95 on both, the border band of r
+// left out, as for the default); and the EPD map of Fig. 5(d) is the distance to the curvature extremum
+// across the line: defined at every sound fit (at >= 90 % of the points outside the border band; the
+// default keeps it only at the accepted peaks), and within rho / 2 of the true distance across for
+// >= 90 % of the points within 2 rho of a line. Then the default must place its points better than the
+// paper's test alone (precision within rho), which is what its acceptance rules are for.
+bool test_paper_criterion()
+{
+  const std::vector<Sample> samples = sine_surface(0.04, 0.1, 1);
+  const double rho = spacing_of(samples), r = 3. * rho;
+  const std::vector<True_line> lines = sine_surface_lines();
+  const Run paper = run<Sc>(samples, true, RV_np::detection_criterion(RV::Detection_criterion::PAPER));
+  const Run defaults = run<Sc>(samples, true);
+  const double cov = ridge_valley_coverage(lines, paper.features, rho, r, rho / 4.);
+  std::size_t inside = 0, defined = 0, near = 0, near_right = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const double x = samples[i].p[0], y = samples[i].p[1];
+    if (x < r || x > 2. * PI - r || y < r || y > PI - r) continue;
+    ++inside;
+    const double e = paper.epd[i];
+    if (std::isfinite(e) && e < 1e300) ++defined;
+    const double across = (std::min)(std::abs(x - PI / 2.), std::abs(x - 3. * PI / 2.));
+    if (across > 2. * rho) continue;
+    ++near;
+    if (std::abs(e - across) <= 0.5 * rho) ++near_right;
+  }
+  const double p_paper = precision(paper.features, lines, rho), p_default = precision(defaults.features, lines, rho);
+  std::cout << "  paper's criterion: " << paper.features.size() << " feature points, coverage " << cov << ", precision "
+            << p_paper << " (default " << p_default << ", " << defaults.features.size() << " points); EPD defined at "
+            << defined << " of " << inside << " points, within rho/2 of the distance across at " << near_right << " of "
+            << near << " points within 2 rho of a line" << std::endl;
+  CHECK(cov >= 0.95);
+  CHECK(double(defined) >= 0.9 * double(inside));
+  CHECK(double(near_right) >= 0.9 * double(near));
+  CHECK(p_default > p_paper);
+  return true;
+}
+
 // The same surface four times denser (step 0.02: 92k points, rho ~ 0.0225). At r = 3 rho the curvature
 // drop across the neighbourhood is four times smaller than at step 0.04 and sinks below the curvature
 // noise, so the paper's single scale finds (almost) nothing; the coarser scales must recover the
@@ -1775,6 +1816,7 @@ int main()
   ok = test_sine_surface(0.1, 0., "sine_j01") && ok;
   ok = test_sine_surface(0.3, 6., "sine_j03_r6") && ok;
   ok = test_sine_surface_dense() && ok;
+  ok = test_paper_criterion() && ok;
   ok = test_close_ridges() && ok;
   ok = test_noisy_close_ridges() && ok;
   ok = test_far_outliers() && ok;

@@ -354,7 +354,7 @@ quality::Cloud make_cloud(const quality::Case& c, double noise, unsigned int see
 // Prints a "# diag" line: how many points got an EPD at all (a sound, significant fit), how many of the
 // points near a true line did, and the error of the MLS mean curvature against the analytic one.
 quality::Row run_epd(const quality::Case& c, const quality::Cloud& cl, bool with_normals, double radius_factor = 0.,
-                     double width_factor = 0., double normal_factor = 6.)
+                     double width_factor = 0., double normal_factor = 6., bool paper = false)
 {
   namespace RV = CGAL::Ridge_valley_3;
   namespace RV_np = CGAL::Ridge_valley_3::parameters;
@@ -379,6 +379,11 @@ quality::Row run_epd(const quality::Case& c, const quality::Cloud& cl, bool with
       ps, std::back_inserter(found),
       RV_np::combine(ps.parameters(), RV_np::epd_map(epd).curvature_map(curv).neighbor_radius(radius_factor * c.rho)
                                         .normal_radius(normal_factor * c.rho)));
+  else if (paper)  // the paper's criterion alone (section 3), with its curvature
+    CGAL::detect_ridge_valley_points<CGAL::Parallel_if_available_tag>(
+      ps, std::back_inserter(found),
+      RV_np::combine(ps.parameters(), RV_np::epd_map(epd).curvature_map(curv)
+                                        .detection_criterion(RV::Detection_criterion::PAPER)));
   else
     CGAL::detect_ridge_valley_points<CGAL::Parallel_if_available_tag>(
       ps, std::back_inserter(found), RV_np::combine(ps.parameters(), RV_np::epd_map(epd).curvature_map(curv)));
@@ -397,7 +402,7 @@ quality::Row run_epd(const quality::Case& c, const quality::Cloud& cl, bool with
     for (const quality::Line& l : c.lines)
       if (l.type == d.type && quality::line_distance(d.p, l) <= c.rho) { ++b.second; break; }
   }
-  std::string method = with_normals ? "epd_exact_normals" : "epd_estimated_normals";
+  std::string method = std::string(paper ? "epd_paper" : "epd") + (with_normals ? "_exact_normals" : "_estimated_normals");
   std::ostringstream setting;
   setting << "r=" << radius_factor << "rho," << (width_factor > 0. ? "h=" : "") << (width_factor > 0. ? std::to_string(width_factor).substr(0, 4) + "rho," : "")
           << "nr=" << normal_factor << "rho";
@@ -609,6 +614,10 @@ int main(int argc, char** argv)
       if (has(methods, "epd")) {
         all.push_back(run_epd(c, cl, false));
         all.push_back(run_epd(c, cl, true));
+      }
+      if (has(methods, "epd_paper")) {  // Detection_criterion::PAPER, its own defaults
+        all.push_back(run_epd(c, cl, false, 0., 0., 6., true));
+        all.push_back(run_epd(c, cl, true, 0., 0., 6., true));
       }
       for (double f : {6., 9.})  // not the defaults: for diagnosis only
         if (has(methods, "epd_r" + std::to_string(int(f)))) {

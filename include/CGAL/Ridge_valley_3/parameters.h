@@ -24,6 +24,14 @@ enum class Curvature_estimator
 };
 
 /// \ingroup PkgRidgeValley3NamedParameters
+/// Criteria of `CGAL::detect_ridge_valley_points()` (named parameter `detection_criterion`).
+enum class Detection_criterion
+{
+  DEFAULT,  ///< the EPD criterion with the package's acceptance rules, several scales and the handling of noisy and irregular input
+  PAPER     ///< the paper's criterion alone (section 3): one scale, screening, \f$ d < \tau \f$ at every sound fit, the implicit MLS curvature unless `curvature_estimator` says otherwise, no noise handling
+};
+
+/// \ingroup PkgRidgeValley3NamedParameters
 /// Enhancement modes of `CGAL::enhance_features()` (section 4 of the paper).
 enum class Enhancement_mode
 {

@@ -35,6 +35,7 @@ expect 0 '^$' --help
 expect 2 'missing STEP' 
 expect 2 'missing INPUT' all
 expect 2 "unknown step 'smooth'" smooth "$sine"
+expect 2 'expected default or paper' detect "$sine" --criterion thesis
 expect 2 "unknown option '--frobnicate'" all "$sine" --frobnicate
 expect 2 'needs a value' all "$sine" --radius
 expect 2 'must not be negative' all "$sine" --radius -1
@@ -141,6 +142,10 @@ for f in points.ply features.ply lines.polylines.txt lines.ply augmented.ply enh
 done
 no_partial "$work/run"
 summary="$work/run/sine_surface_summary.json"
+# the paper's criterion alone: runs, and the summary says which criterion gave the points
+"$tool" detect "$sine" -o "$work/paper" --criterion paper --quiet > /dev/null 2>&1 || { echo "FAIL: detect --criterion paper"; failures=$((failures + 1)); }
+grep -q '"detection_criterion": "paper"' "$work/paper/sine_surface_summary.json" 2>/dev/null \
+  || { echo "FAIL: the summary does not name the paper's criterion"; failures=$((failures + 1)); }
 python3 - "$summary" "$work/run/sine_surface_lines.polylines.txt" <<'EOF' || failures=$((failures + 1))
 import json, math, sys
 s = json.load(open(sys.argv[1]))

@@ -18,6 +18,7 @@ CGAL_RV3_add_named_parameter(neighbor_screening_t, neighbor_screening, neighbor_
 CGAL_RV3_add_named_parameter(number_of_scales_t, number_of_scales, number_of_scales)
 CGAL_RV3_add_named_parameter(curvature_t, curvature, curvature_map)
 CGAL_RV3_add_named_parameter(epd_t, epd, epd_map)
+CGAL_RV3_add_named_parameter(detection_criterion_t, detection_criterion, detection_criterion)
 
 // enhance_features()
 CGAL_RV3_add_named_parameter(enhancement_mode_t, enhancement_mode, enhancement_mode)

@@ -47,6 +47,7 @@ struct Options
   Length spacing, radius, gaussian_width, normal_radius, epd_threshold;
   unsigned int scales = 0;
   bool screening = true;
+  bool paper_criterion = false;  // --criterion paper
   // lines
   Length max_link, min_spur, min_line, merge_distance;
   // enhancement
@@ -99,6 +100,8 @@ inline const char* usage_text()
     "  --epd-threshold L        EPD threshold tau (default rho)\n"
     "  --scales N               number of scales (default 0: automatic; 1: the paper's single scale)\n"
     "  --no-screening           no convexity/connectivity screening of the EPD neighbours\n"
+    "  --criterion C            default, or paper: the paper's test alone (one scale, no acceptance rule,\n"
+    "                           implicit MLS curvature, no noise handling)\n"
     "Lines\n"
     "  (defaults in multiples of s, the spacing of the scales that found the points, often rho)\n"
     "  --max-link L             longest spanning-tree edge (default 4s)\n"
@@ -237,6 +240,11 @@ inline Options parse_options(int argc, char** argv, bool& help, bool& version)
       o.scales = static_cast<unsigned int>(s);
     }
     else if (a == "--no-screening") o.screening = false;
+    else if (a == "--criterion") {
+      const std::string c = value();
+      if (c != "default" && c != "paper") throw Usage_error("option --criterion: expected default or paper");
+      o.paper_criterion = c == "paper";
+    }
     else if (a == "--max-link") o.max_link = parse_length(a, value());
     else if (a == "--min-spur") o.min_spur = parse_length(a, value());
     else if (a == "--min-line") o.min_line = parse_length(a, value());

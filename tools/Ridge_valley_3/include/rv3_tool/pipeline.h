@@ -139,9 +139,11 @@ public:
     json_.value("epd_threshold", tau);
     json_.value("number_of_scales", o_.scales);
     json_.value("neighbor_screening", o_.screening);
-    json_.value("radius_adapts_to_noise", !o_.radius.set && !o_.gaussian_width.set);
+    json_.value("detection_criterion", o_.paper_criterion ? "paper" : "default");
+    json_.value("radius_adapts_to_noise", !o_.paper_criterion && !o_.radius.set && !o_.gaussian_width.set);
     json_.end();
-    if (!o_.radius.set && !o_.gaussian_width.set) say() << " (up to 7 rho on noisy input)";
+    if (!o_.paper_criterion && !o_.radius.set && !o_.gaussian_width.set) say() << " (up to 7 rho on noisy input)";
+    if (o_.paper_criterion) say() << ", the paper's criterion";
     say() << ", tau = " << tau << ", scales = " << (o_.scales == 0 ? std::string("auto") : std::to_string(o_.scales))
           << ", screening " << (o_.screening ? "on" : "off") << "\n";
 
@@ -155,6 +157,8 @@ public:
       curvature_parameters(r, RV::parameters::epd_threshold(tau)
                                 .number_of_scales(o_.scales)
                                 .neighbor_screening(o_.screening)
+                                .detection_criterion(o_.paper_criterion ? RV::Detection_criterion::PAPER
+                                                                        : RV::Detection_criterion::DEFAULT)
                                 .curvature_map(curvature_map)
                                 .epd_map(epd_map)
                                 .fit_status_map(status)

@@ -37,6 +37,7 @@ struct Detection_parameters
   double threshold = 0.;      // epd_threshold (0: rho)
   bool screening = true;      // neighbor_screening
   unsigned int scales = 0;    // number_of_scales (0: as many as the cloud affords)
+  bool paper = false;         // Detection_criterion::PAPER: one scale, the paper's test alone, no noise handling
 };
 
 /*
@@ -70,6 +71,13 @@ struct Noise_model
     }
   }
 
+  /// no noise handling (the paper's criterion): the lengths as prepared
+  void keep_as_is(const Prepared_input& in)
+  {
+    epd_radius = in.mls.radius;
+    narrow_mls = in.mls;
+  }
+
   /// the EPD acceptance of a noisy cloud
   void adjust(Epd_settings& settings) const
   {
@@ -96,6 +104,7 @@ inline Epd_settings finest_scale_settings(const Point_cloud& cloud, const Detect
   settings.link_length = 2. * settings.spacing;
   settings.screening = p.screening;
   model.adjust(settings);
+  if (p.paper) use_paper_criterion(settings);
   return settings;
 }
 
@@ -222,10 +231,11 @@ template <typename ConcurrencyTag>
 bool detect_features(Prepared_input& in, const Detection_parameters& p, Progress& progress, Detection_outcome& out)
 {
   const unsigned int affordable = affordable_scales(in.cloud.size(), in.density.level);
-  const unsigned int scales = p.scales > 0 ? (std::min)(p.scales, affordable) : affordable;
+  const unsigned int scales = p.paper ? 1u : p.scales > 0 ? (std::min)(p.scales, affordable) : affordable;
   limit_levels(scales - 1, in.density.level);
   Noise_model model;
-  model.resolve<ConcurrencyTag>(in, in.density.level);
+  if (p.paper) model.keep_as_is(in);
+  else model.resolve<ConcurrencyTag>(in, in.density.level);
   const Epd_settings settings = finest_scale_settings(in.cloud, p, model);
   // progress: the finest scale, then each coarser one (about as much work as the finest curvature
   // step: 4^-k points with 4^k neighbours each)

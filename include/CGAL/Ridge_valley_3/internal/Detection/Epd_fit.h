@@ -44,7 +44,22 @@ struct Epd_settings
   double min_curvature = 0.01;     // |f(x_max)| r >= 0.01: a curvature radius above 100 r is flat
   double noise = 0.;               // estimated noise of the input positions (unit of the coordinates), 0: clean
   double min_noise_bending_t = 3.; // |a0| >= 3 standard errors of a0 under that noise (when noise > 0)
+  bool require_peak = true;        // the extremum must be a peak of |c| (false: the paper's test d < tau alone)
 };
+
+/// the paper's criterion alone (Detection_criterion::PAPER): every fit that can be solved gives an
+/// EPD, and d < tau decides; no border, contrast, significance, flatness nor bracketing rule
+inline void use_paper_criterion(Epd_settings& s)
+{
+  s.min_reach = 0.;
+  s.min_side_points = 0;
+  s.min_contrast = 0.;
+  s.min_curvature_t = 0.;
+  s.min_bending_t = 0.;
+  s.min_curvature = 0.;
+  s.noise = 0.;
+  s.require_peak = false;
+}
 
 /// Outcome of the EPD test at one point, in the recentred frame of the cloud.
 struct Epd_point
@@ -273,7 +288,7 @@ inline Epd_point epd_at(const Point_cloud& cloud, const std::vector<Point_curvat
   const double fm = b5 - b3 * b3 / (4. * b0);  // f(x_max)
   if (!std::isfinite(xm) || !std::isfinite(fm) || !(fm != 0.)) return out;
   out.contrast = std::abs(b0) * scale * scale / std::abs(fm);
-  if (!(b0 * fm < 0.)) { out.status = Epd_point::NO_PEAK; return out; }  // a minimum of |c|
+  if (s.require_peak && !(b0 * fm < 0.)) { out.status = Epd_point::NO_PEAK; return out; }  // a minimum of |c|
 
   // b0 ~ 0: the profile is too flat at the scale r, or its bending is lost in the noise
   out.status = Epd_point::NOT_SIGNIFICANT;
