@@ -155,6 +155,10 @@ OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIt
     q.n = RVI::to_double_vector(f.normal);
     q.t = RVI::to_double_vector(f.tangent);
     q.type = RVI::sign_of(f.type);
+    for (int k = 0; k < 2; ++k) {  // a side normal that is not finite counts as none
+      const RVI::Dvector v = RVI::to_double_vector(f.side_normals[std::size_t(k)]);
+      if (std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z())) q.side[k] = v;
+    }
     for (int c = 0; c < 3; ++c)
       if (!std::isfinite(q.p[c]))
         throw std::invalid_argument(std::string(caller) + ": a feature point has a NaN or infinite coordinate");
@@ -261,6 +265,10 @@ OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIt
       node.tangent = Vector_3(FT(l.t[i].x()), FT(l.t[i].y()), FT(l.t[i].z()));
       node.normal = Vector_3(FT(l.n[i].x()), FT(l.n[i].y()), FT(l.n[i].z()));
       node.arc_length = FT(l.s[i]);
+      for (std::size_t k = 0; k < 2; ++k) {
+        const RVI::Dvector& v = l.side[i][k];
+        node.side_normals[k] = Vector_3(FT(v.x()), FT(v.y()), FT(v.z()));
+      }
       line.nodes.push_back(node);
     }
     *lines++ = line;

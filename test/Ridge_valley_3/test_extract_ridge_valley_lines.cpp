@@ -354,6 +354,12 @@ std::vector<PN> rounded_box(const double* A, double R, double s, unsigned int se
   return test::rounded_box(A, R, s, seed).pts;
 }
 
+double median_of(std::vector<double> v)
+{
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
 // Bounds of check_rounded_box_lines(), in the unit of the coordinates.
 struct Box_line_bounds
 {
@@ -394,6 +400,15 @@ bool check_rounded_box_lines(const std::vector<PN>& pts, const double* A, double
   std::vector<int> edge_hits(edges.size(), 0);
   bool all_ridges = true, shared = true;
   double worst = 0.;
+  // twofold normals: on the side n x t (side 1) or -(n x t) (side 0) of a node lies the face of its
+  // edge whose outward normal has a positive component along that direction; each side normal must be
+  // nearer to that face's normal than to the other face's
+  std::size_t sides = 0, sides_right = 0;
+  std::vector<double> side_angles;
+  auto angle = [](const Vector& p, const Vector& q) {
+    return std::acos((std::max)(-1., (std::min)(1., p * q / std::sqrt(p.squared_length() * q.squared_length())))) *
+           180. / CGAL_PI;
+  };
   for (const auto& line : lines) {
     CHECK(basic_invariants(line));
     all_ridges = all_ridges && line.type == RV::Feature_type::RIDGE;
@@ -406,7 +421,26 @@ bool check_rounded_box_lines(const std::vector<PN>& pts, const double* A, double
     for (const auto& nd : line.nodes) {
       double to_corner = std::numeric_limits<double>::infinity();
       for (const Point& c : corners) to_corner = (std::min)(to_corner, std::sqrt(CGAL::squared_distance(nd.position, c)));
-      if (to_corner >= bounds.corner_zone) worst = (std::max)(worst, edges[best].distance(nd.position));
+      if (to_corner < bounds.corner_zone) continue;
+      worst = (std::max)(worst, edges[best].distance(nd.position));
+      Vector face[2];
+      int f = 0;
+      for (int q = 0; q < 3 && f < 2; ++q)
+        if (edges[best].u[q] == 0.) {
+          double m[3] = {0., 0., 0.};
+          m[q] = edges[best].a[q] > 0. ? 1. : -1.;
+          face[f++] = Vector(m[0], m[1], m[2]);
+        }
+      const Vector across = CGAL::cross_product(nd.normal, nd.tangent);
+      for (int k = 0; k < 2; ++k) {
+        const Vector dir = k == 1 ? across : -across;
+        const Vector& own = dir * face[0] > dir * face[1] ? face[0] : face[1];
+        const Vector& other = dir * face[0] > dir * face[1] ? face[1] : face[0];
+        const double a_own = angle(nd.side_normals[std::size_t(k)], own);
+        ++sides;
+        sides_right += a_own < angle(nd.side_normals[std::size_t(k)], other) ? 1 : 0;
+        side_angles.push_back(a_own);
+      }
     }
     for (int end = 0; end < 2; ++end) {
       const std::size_t j = end == 0 ? line.start_junction : line.end_junction;
@@ -429,13 +463,16 @@ bool check_rounded_box_lines(const std::vector<PN>& pts, const double* A, double
             << features.size() << " feature points -> " << lines.size() << " lines, " << junction_at.size()
             << " junctions (" << three << " of degree 3), max node distance to its edge " << worst / rho
             << " rho (beyond " << bounds.corner_zone / rho << " rho of the corners)"
-            << ", max junction distance to its corner " << worst_corner / rho << " rho" << std::endl;
+            << ", max junction distance to its corner " << worst_corner / rho << " rho; side normals nearer to their own face at "
+            << sides_right << " of " << sides << ", angle to it median "
+            << (side_angles.empty() ? 0. : median_of(side_angles)) << " deg" << std::endl;
   CHECK(all_ridges && shared);
   CHECK(lines.size() == 12);
   for (int h : edge_hits) CHECK(h == 1);  // one line per edge
   CHECK(junction_at.size() == 8 && three == 8);
   CHECK(worst < bounds.node);
   CHECK(worst_corner < bounds.junction);
+  CHECK(double(sides_right) >= 0.95 * double(sides));
   return true;
 }
 

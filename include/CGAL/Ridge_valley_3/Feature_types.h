@@ -87,7 +87,7 @@ struct Feature_point
   /// \f$ -(normal \times tangent) \f$, `side_normals[1]` on the side of \f$ normal \times tangent \f$.
   /// On a ridge they diverge (each leans away from the line), on a valley they converge. Equal to
   /// `normal` for a side without neighbours.
-  std::array<Vector_3, 2> side_normals;
+  std::array<Vector_3, 2> side_normals = {{Vector_3(0, 0, 0), Vector_3(0, 0, 0)}};
 };
 
 /*!
@@ -105,6 +105,11 @@ struct Feature_line_node
   Vector_3 tangent;          ///< unit tangent, oriented from the first node of the line to the last
   Vector_3 normal;           ///< unit surface normal, orthogonal to `tangent`
   FT arc_length = FT(0);     ///< length of the polyline from the first node to this one
+  /// the twofold normal of section 3 of the paper at this node: the mean `side_normals` of the feature
+  /// points merged into it, `side_normals[0]` on the side of \f$ -(normal \times tangent) \f$,
+  /// `side_normals[1]` on the side of \f$ normal \times tangent \f$ (unit vectors; `normal` where the
+  /// feature points carried none)
+  std::array<Vector_3, 2> side_normals = {{Vector_3(0, 0, 0), Vector_3(0, 0, 0)}};
 };
 
 /*!

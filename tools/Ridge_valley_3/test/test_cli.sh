@@ -142,6 +142,21 @@ for f in points.ply features.ply lines.polylines.txt lines.ply augmented.ply enh
 done
 no_partial "$work/run"
 summary="$work/run/sine_surface_summary.json"
+# the lines' PLY carries the twofold normal of every node: two unit vectors
+python3 - "$work/run/sine_surface_lines.ply" <<'EOF' || failures=$((failures + 1))
+import sys
+lines = open(sys.argv[1]).read().split("\n")
+end = lines.index("end_header")
+props = [l.split()[-1] for l in lines[:end] if l.startswith("property") and "vertex" not in l]
+n = int([l for l in lines if l.startswith("element vertex")][0].split()[-1])
+i0, i1 = props.index("side0_nx"), props.index("side1_nx")
+bad = 0
+for row in lines[end + 1:end + 1 + n]:
+    v = [float(x) for x in row.split()]
+    for i in (i0, i1):
+        if abs(sum(c * c for c in v[i:i + 3]) ** 0.5 - 1.) > 1e-3: bad += 1
+if bad: print("FAIL: %d side normals of the lines are not unit vectors" % bad); sys.exit(1)
+EOF
 # the paper's criterion alone: runs, and the summary says which criterion gave the points
 "$tool" detect "$sine" -o "$work/paper" --criterion paper --quiet > /dev/null 2>&1 || { echo "FAIL: detect --criterion paper"; failures=$((failures + 1)); }
 grep -q '"detection_criterion": "paper"' "$work/paper/sine_surface_summary.json" 2>/dev/null \

@@ -132,7 +132,8 @@ inline void write_polylines(const std::string& file, const Options& o, const Res
   write_text_atomically(file, o.input, out.str());
 }
 
-/// the lines as a PLY of vertices (normal, tangent, arc length, line index, type, colour) and edges
+/// the lines as a PLY of vertices (normal, tangent, arc length, the twofold normal side0/side1, line
+/// index, type, colour) and edges
 inline void write_lines_ply(const std::string& file, const Options& o, const Results& r)
 {
   std::size_t vertices = 0, edges = 0;
@@ -145,6 +146,8 @@ inline void write_lines_ply(const std::string& file, const Options& o, const Res
       << "ply\nformat ascii 1.0\ncomment Ridge_valley_3 feature lines\nelement vertex " << vertices
       << "\nproperty double x\nproperty double y\nproperty double z\nproperty float nx\nproperty float ny\n"
          "property float nz\nproperty float tx\nproperty float ty\nproperty float tz\nproperty float arc_length\n"
+         "property float side0_nx\nproperty float side0_ny\nproperty float side0_nz\n"
+         "property float side1_nx\nproperty float side1_ny\nproperty float side1_nz\n"
          "property int line\nproperty int feature_type\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
          "element edge "
       << edges << "\nproperty int vertex1\nproperty int vertex2\nend_header\n";
@@ -152,7 +155,8 @@ inline void write_lines_ply(const std::string& file, const Options& o, const Res
     const auto& line = r.lines[l];
     const Rgb c = feature_color(line.type);
     for (const auto& n : line.nodes)
-      out << n.position << " " << n.normal << " " << n.tangent << " " << n.arc_length << " " << l << " "
+      out << n.position << " " << n.normal << " " << n.tangent << " " << n.arc_length << " " << n.side_normals[0]
+          << " " << n.side_normals[1] << " " << l << " "
           << RV::internal::sign_of(line.type) << " " << int(c.r) << " " << int(c.g) << " "
           << int(c.b) << "\n";
   }

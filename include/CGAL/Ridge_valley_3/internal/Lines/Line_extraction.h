@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -28,6 +29,8 @@ struct Line_input_point
   Dpoint p;
   Dvector n, t;
   int type = 0;  // +1 ridge, -1 valley
+  // the twofold normal: side[0] on the side of -(n x t), side[1] on that of n x t (null: unknown)
+  Dvector side[2] = {CGAL::NULL_VECTOR, CGAL::NULL_VECTOR};
 };
 
 struct Line_settings
@@ -46,6 +49,7 @@ struct Line_result
   int type = 0;
   std::vector<Dpoint> p;
   std::vector<Dvector> t, n;
+  std::vector<std::array<Dvector, 2> > side;  // the twofold normal of each node, sides as in Line_input_point
   std::vector<double> s;
   std::size_t start_junction = (std::numeric_limits<std::size_t>::max)();
   std::size_t end_junction = (std::numeric_limits<std::size_t>::max)();
@@ -69,6 +73,7 @@ class Feature_graph
   {
     Dpoint p;
     Dvector n, t;
+    Dvector side[2];  // sides of -(n x t) and n x t
     int type;
     std::vector<std::size_t> adj;
     bool alive = true;
@@ -145,19 +150,30 @@ class Feature_graph
       if (used[i]) continue;
       balls.query(in[i].p, m_s.merge_distance, near);
       Dvector sp = CGAL::NULL_VECTOR, sn = CGAL::NULL_VECTOR, st = CGAL::NULL_VECTOR;
+      Dvector ss[2] = {CGAL::NULL_VECTOR, CGAL::NULL_VECTOR};
+      const Dvector across = CGAL::cross_product(in[i].n, in[i].t);
       double count = 0.;
       for (std::size_t j : near) {
         if (used[j] || in[j].type != in[i].type) continue;
         used[j] = 1;
         sp = sp + (in[j].p - CGAL::ORIGIN);
-        sn = sn + ((in[j].n * in[i].n) < 0. ? -in[j].n : in[j].n);
+        const bool flip_n = (in[j].n * in[i].n) < 0.;
+        sn = sn + (flip_n ? -in[j].n : in[j].n);
         st = st + ((in[j].t * in[i].t) < 0. ? -in[j].t : in[j].t);
+        // j's sides in i's frame: swapped when j's n x t points the other way
+        const bool swap = (CGAL::cross_product(in[j].n, in[j].t) * across) < 0.;
+        for (int k = 0; k < 2; ++k) {
+          const Dvector& v = in[j].side[swap ? 1 - k : k];
+          ss[k] = ss[k] + (flip_n ? -v : v);
+        }
         count += 1.;
       }
       Node node;
       node.p = CGAL::ORIGIN + sp / count;
       node.n = unit_or(sn, in[i].n);
       node.t = unit_or(st, in[i].t);
+      // the frame of the sides is i's, and the node's tangent and normal follow i's
+      for (int k = 0; k < 2; ++k) node.side[k] = unit_or(ss[k], node.n);
       node.type = in[i].type;
       m_nodes.push_back(node);
     }
@@ -507,10 +523,14 @@ public:
       for (std::size_t i = 0; i < n; ++i) {
         const std::size_t a = line.closed ? (i + n - 1) % n : (i == 0 ? 0 : i - 1);
         const std::size_t b = line.closed ? (i + 1) % n : (i + 1 == n ? n - 1 : i + 1);
-        const Dvector t = unit_or(line.p[b] - line.p[a], m_nodes[path[i]].t);
-        const Dvector nn = m_nodes[path[i]].n;
+        const Node& node = m_nodes[path[i]];
+        const Dvector t = unit_or(line.p[b] - line.p[a], node.t);
+        const Dvector nn = node.n;
         line.t.push_back(t);
         line.n.push_back(unit_or(nn - (nn * t) * t, nn));
+        // the node's sides in the line's frame (its tangent runs from the first node to the last)
+        const bool swap = (CGAL::cross_product(line.n.back(), t) * CGAL::cross_product(node.n, node.t)) < 0.;
+        line.side.push_back({{node.side[swap ? 1 : 0], node.side[swap ? 0 : 1]}});
         line.s.push_back(i == 0 ? 0. : line.s.back() + std::sqrt(CGAL::squared_distance(line.p[i - 1], line.p[i])));
       }
       lines.push_back(line);
