@@ -658,6 +658,25 @@ bool test_augmented_cloud()
   Point_set ps2 = before;
   CHECK(RV::augment_point_set(ps2, lines) == 5);
   CHECK(ps2.size() == 105);
+  // twofold normals: each feature point, or distinct node, as two points with its two side normals
+  const Vector s0(-0.6, 0., 0.8), s1(0.6, 0., 0.8);
+  for (auto& f : features) f.side_normals = {{s0, s1}};
+  for (auto& l : lines)
+    for (auto& nd : l.nodes) nd.side_normals = {{s0, s1}};
+  Point_set ps3 = before, ps4 = before;
+  CHECK(RV::augment_point_set(ps3, features, RV_np::twofold_normals(true)) == 20);
+  CHECK(RV::augment_point_set(ps4, lines, RV_np::twofold_normals(true)) == 10);
+  for (const Point_set* s : {&ps3, &ps4}) {
+    for (std::size_t k = before.size(); k < s->size(); k += 2) {
+      const auto a = *(s->begin() + std::ptrdiff_t(k)), b = *(s->begin() + std::ptrdiff_t(k + 1));
+      CHECK(s->point(a) == s->point(b) && s->normal(a) == s0 && s->normal(b) == s1);
+    }
+    std::size_t j = 0;
+    for (auto i : before) {  // the original points unchanged
+      const auto m = *(s->begin() + std::ptrdiff_t(j++));
+      CHECK(s->point(m) == before.point(i) && s->normal(m) == before.normal(i));
+    }
+  }
   return true;
 }
 

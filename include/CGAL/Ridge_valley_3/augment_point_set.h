@@ -10,6 +10,7 @@
 #include <CGAL/disable_warnings.h>
 
 #include <CGAL/Ridge_valley_3/Feature_types.h>
+#include <CGAL/Ridge_valley_3/parameters.h>
 #include <CGAL/Ridge_valley_3/internal/Input/Traits_check.h>
 
 #include <CGAL/Point_set_3.h>
@@ -85,11 +86,27 @@ struct Augment_converter
 
   \param point_set the point set, augmented in place
   \param features the feature points or feature lines
+  \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
+
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{twofold_normals}
+      \cgalParamDescription{(package parameter) insert each feature point or node as two points at its
+                            position, with the two normals of its `side_normals` (the twofold normal of
+                            section 3 of the paper: a sharp edge seen from its two faces, for rendering and
+                            reconstruction), instead of one point with its `normal`}
+      \cgalParamType{Boolean}
+      \cgalParamDefault{`false`}
+      \cgalParamExtra{`CGAL::enhance_features()` counts points at one position once: augment without
+                      this option for the enhancement}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
 
   \return the number of points inserted
 */
-template <typename Point, typename Vector, typename FeatureRange>
-std::size_t augment_point_set(CGAL::Point_set_3<Point, Vector>& point_set, const FeatureRange& features)
+template <typename Point, typename Vector, typename FeatureRange,
+          typename NamedParameters = parameters::Default_named_parameters>
+std::size_t augment_point_set(CGAL::Point_set_3<Point, Vector>& point_set, const FeatureRange& features,
+                              const NamedParameters& np = parameters::default_values())
 {
   typedef typename std::iterator_traits<typename FeatureRange::const_iterator>::value_type Value;
   typedef internal::Augment_value<Value> Kind;
@@ -108,16 +125,22 @@ std::size_t augment_point_set(CGAL::Point_set_3<Point, Vector>& point_set, const
   Type_map feature_type = point_set.template add_property_map<int>("feature_type", 0).first;
   const internal::Augment_converter<Point, Vector> conv;
 
+  const bool twofold = parameters::choose_parameter(
+    parameters::get_parameter(np, internal_np::twofold_normals), false);
   std::size_t inserted = 0;
-  auto insert = [&](const typename GT::Point_3& p, const typename GT::Vector_3& n, Feature_type type) {
+  auto insert_one = [&](const typename GT::Point_3& p, const typename GT::Vector_3& n, Feature_type type) {
     typename Point_set::iterator it = point_set.insert(conv.point(p), conv.vector(n));
     put(is_feature, *it, true);
     put(feature_type, *it, internal::sign_of(type));
     ++inserted;
   };
+  auto insert = [&](const auto& feature, Feature_type type) {
+    if (!twofold) { insert_one(feature.position, feature.normal, type); return; }
+    for (std::size_t k = 0; k < 2; ++k) insert_one(feature.position, feature.side_normals[k], type);
+  };
 
   if constexpr (Kind::kind == 1) {
-    for (const Value& f : features) insert(f.position, f.normal, f.type);
+    for (const Value& f : features) insert(f, f.type);
   } else {
     // junction nodes are exact copies in every line that ends there: insert each position once
     std::set<std::tuple<double, double, double, int> > seen;
@@ -126,7 +149,7 @@ std::size_t augment_point_set(CGAL::Point_set_3<Point, Vector>& point_set, const
         const std::tuple<double, double, double, int> key(
           CGAL::to_double(node.position.x()), CGAL::to_double(node.position.y()),
           CGAL::to_double(node.position.z()), internal::sign_of(line.type));
-        if (seen.insert(key).second) insert(node.position, node.normal, line.type);
+        if (seen.insert(key).second) insert(node, line.type);
       }
   }
   return inserted;

@@ -30,6 +30,9 @@ CGAL_RV3_add_named_parameter(adaptive_regions_t, adaptive_regions, adaptive_regi
 CGAL_RV3_add_named_parameter(enhancement_parameterization_t, enhancement_parameterization, enhancement_parameterization)
 CGAL_RV3_add_named_parameter(rotation_optimization_t, rotation_optimization, rotation_optimization)
 
+// augment_point_set()
+CGAL_RV3_add_named_parameter(twofold_normals_t, twofold_normals, twofold_normals)
+
 // extract_ridge_valley_lines()
 CGAL_RV3_add_named_parameter(maximum_link_length_t, maximum_link_length, maximum_link_length)
 CGAL_RV3_add_named_parameter(minimum_spur_length_t, minimum_spur_length, minimum_spur_length)
