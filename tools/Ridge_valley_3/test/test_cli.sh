@@ -36,6 +36,7 @@ expect 2 'missing STEP'
 expect 2 'missing INPUT' all
 expect 2 "unknown step 'smooth'" smooth "$sine"
 expect 2 'expected default or paper' detect "$sine" --criterion thesis
+expect 2 'expected slope or mls' curvature "$sine" --curvature-estimator jet
 expect 2 "unknown option '--frobnicate'" all "$sine" --frobnicate
 expect 2 'needs a value' all "$sine" --radius
 expect 2 'must not be negative' all "$sine" --radius -1
@@ -161,6 +162,8 @@ EOF
 "$tool" detect "$sine" -o "$work/paper" --criterion paper --quiet > /dev/null 2>&1 || { echo "FAIL: detect --criterion paper"; failures=$((failures + 1)); }
 grep -q '"detection_criterion": "paper"' "$work/paper/sine_surface_summary.json" 2>/dev/null \
   || { echo "FAIL: the summary does not name the paper's criterion"; failures=$((failures + 1)); }
+grep -q '"curvature_estimator": "implicit_mls"' "$work/paper/sine_surface_summary.json" 2>/dev/null \
+  || { echo "FAIL: the paper's criterion does not run on the implicit MLS curvature"; failures=$((failures + 1)); }
 python3 - "$summary" "$work/run/sine_surface_lines.polylines.txt" <<'EOF' || failures=$((failures + 1))
 import json, math, sys
 s = json.load(open(sys.argv[1]))

@@ -48,6 +48,7 @@ struct Options
   unsigned int scales = 0;
   bool screening = true;
   bool paper_criterion = false;  // --criterion paper
+  std::string curvature_estimator;  // --curvature-estimator slope|mls (empty: the package's default)
   // lines
   Length max_link, min_spur, min_line, merge_distance;
   // enhancement
@@ -102,6 +103,8 @@ inline const char* usage_text()
     "  --no-screening           no convexity/connectivity screening of the EPD neighbours\n"
     "  --criterion C            default, or paper: the paper's test alone (one scale, no acceptance rule,\n"
     "                           implicit MLS curvature, no noise handling)\n"
+    "  --curvature-estimator E  slope (the slope-fitted cubic, default) or mls (the implicit MLS of\n"
+    "                           equations (1)-(2), the default with --criterion paper)\n"
     "Lines\n"
     "  (defaults in multiples of s, the spacing of the scales that found the points, often rho)\n"
     "  --max-link L             longest spanning-tree edge (default 4s)\n"
@@ -240,6 +243,11 @@ inline Options parse_options(int argc, char** argv, bool& help, bool& version)
       o.scales = static_cast<unsigned int>(s);
     }
     else if (a == "--no-screening") o.screening = false;
+    else if (a == "--curvature-estimator") {
+      o.curvature_estimator = value();
+      if (o.curvature_estimator != "slope" && o.curvature_estimator != "mls")
+        throw Usage_error("option --curvature-estimator: expected slope or mls");
+    }
     else if (a == "--criterion") {
       const std::string c = value();
       if (c != "default" && c != "paper") throw Usage_error("option --criterion: expected default or paper");

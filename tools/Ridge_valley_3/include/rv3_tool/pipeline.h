@@ -93,6 +93,14 @@ public:
 
   }
 
+  /// the curvature estimator of --curvature-estimator, else the default of the criterion
+  RV::Curvature_estimator curvature_estimator() const
+  {
+    if (o_.curvature_estimator == "mls" || (o_.curvature_estimator.empty() && o_.paper_criterion))
+      return RV::Curvature_estimator::IMPLICIT_MLS;
+    return RV::Curvature_estimator::SLOPE_FIT;
+  }
+
   /// the named parameters shared by curvature and detection (lengths resolved against rho)
   template <typename Extra>
   auto curvature_parameters(const Results& r, const Extra& extra) const
@@ -100,6 +108,7 @@ public:
     return RV::parameters::combine(
       RV::parameters::combine(r.input.parameters(),
                               RV::parameters::average_spacing(r.rho)
+                                .curvature_estimator(curvature_estimator())
                                 // 0 unless --radius: the package's default, which detection widens on noisy input
                                 .neighbor_radius(o_.radius.resolve(r.rho))
                                 .gaussian_width(o_.gaussian_width.resolve(r.rho))
@@ -114,6 +123,8 @@ public:
     json_.value("average_spacing", r.rho);
     json_.value("neighbor_radius", radius_);
     json_.value("gaussian_width", h);
+    json_.value("curvature_estimator",
+                curvature_estimator() == RV::Curvature_estimator::IMPLICIT_MLS ? "implicit_mls" : "slope_fit");
     say() << "parameters: rho = " << r.rho << ", r = " << radius_ << " (" << radius_ / r.rho << " rho), h = " << h;
   }
 
