@@ -56,26 +56,25 @@ struct Noise_model
   double epd_radius = 0.;   // the finest scale's EPD radius (widened or not)
   Raw_positions raw;        // the positions before smoothing
 
-  /// estimates the noise of `in`'s cloud and smooths and widens it when it is noisy
-  template <typename ConcurrencyTag>
-  void resolve(Prepared_input& in, const std::vector<unsigned char>& levels)
-  {
-    noise = smooth_if_noisy<ConcurrencyTag>(in.cloud, smoothing, levels, raw);
-    noisy = noise > smoothing.min_noise;
-    epd_radius = in.mls.radius;
-    narrow_mls = in.mls;
-    widened = noisy && in.user_radius == 0. && in.user_width == 0.;
-    if (widened) {
-      widen_for_noise(in.cloud.spacing > 0. ? in.cloud.spacing : 1., noise, smoothing, in.mls, epd_radius);
-      in.cloud.query->build_grid(epd_radius);  // the queries' radius (the grid serves radii >= half a cell)
-    }
-  }
-
   /// no noise handling (the paper's criterion): the lengths as prepared
   void keep_as_is(const Prepared_input& in)
   {
     epd_radius = in.mls.radius;
     narrow_mls = in.mls;
+  }
+
+  /// estimates the noise of `in`'s cloud and smooths and widens it when it is noisy
+  template <typename ConcurrencyTag>
+  void resolve(Prepared_input& in)
+  {
+    noise = smooth_if_noisy<ConcurrencyTag>(in.cloud, smoothing, in.density.level, raw);
+    noisy = noise > smoothing.min_noise;
+    keep_as_is(in);
+    widened = noisy && in.user_radius == 0. && in.user_width == 0.;
+    if (widened) {
+      widen_for_noise(in.cloud.spacing > 0. ? in.cloud.spacing : 1., noise, smoothing, in.mls, epd_radius);
+      in.cloud.query->build_grid(epd_radius);  // the queries' radius (the grid serves radii >= half a cell)
+    }
   }
 
   /// the EPD acceptance of a noisy cloud
@@ -235,7 +234,7 @@ bool detect_features(Prepared_input& in, const Detection_parameters& p, Progress
   limit_levels(scales - 1, in.density.level);
   Noise_model model;
   if (p.paper) model.keep_as_is(in);
-  else model.resolve<ConcurrencyTag>(in, in.density.level);
+  else model.resolve<ConcurrencyTag>(in);
   const Epd_settings settings = finest_scale_settings(in.cloud, p, model);
   // progress: the finest scale, then each coarser one (about as much work as the finest curvature
   // step: 4^-k points with 4^k neighbours each)
