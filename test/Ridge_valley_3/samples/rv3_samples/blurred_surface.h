@@ -256,8 +256,8 @@ public:
     The crest of the level set across an edge: in the plane through `x` spanned by unit `along_normal`
     (the edge's bisector) and unit `across` (orthogonal to the edge), the level set is the curve of the
     points reached from x + t across along `along_normal`; its curvature d(theta)/ds, theta the angle of
-    the normal in that plane, is sampled every sigma / 4 for |t| <= 3 sigma, and its largest magnitude
-    refined by a parabola through the three samples around it. Where the curve ends within 3 sigma (a
+    the normal in that plane, is sampled every sigma / 4 for |t| <= 3 sigma, and the maximum of its
+    magnitude nearest to x refined by a parabola through the three samples around it. Where the curve ends within 3 sigma (a
     thin part next to the edge vanished in the blur), the samples up to its end are used, if they reach
     1.5 sigma on both sides. Returns false if the curve is broken nearer to x.
   */
@@ -288,8 +288,18 @@ public:
       if (!(ds > 0.)) return false;
       kappa[std::size_t(k - lo)] = std::abs(theta[std::size_t(k + 1)] - theta[std::size_t(k)]) / ds;
     }
-    std::size_t best = 1;
-    for (std::size_t k = 1; k + 1 < kappa.size(); ++k) if (kappa[k] > kappa[best]) best = k;
+    // the crest of this edge is the local maximum of the curvature nearest to the edge: where another
+    // feature lies within 3 sigma (a narrow step, the next edge of a thin face), the largest maximum
+    // can be that feature's, and taking it makes the line jump between the two crests from sample to
+    // sample. Maxima below `floor` are numerical ripples of a flat stretch.
+    const double floor = 0.05 / m_sigma;
+    const double centre = double(m - lo) - 0.5;  // the index of the midpoint at t = 0
+    std::size_t best = 0;
+    for (std::size_t k = 1; k + 1 < kappa.size(); ++k) {
+      if (!(kappa[k] >= kappa[k - 1] && kappa[k] > kappa[k + 1] && kappa[k] > floor)) continue;
+      if (best == 0 || std::abs(double(k) - centre) < std::abs(double(best) - centre)) best = k;
+    }
+    if (best == 0) return false;
     const double y0 = kappa[best - 1], y1 = kappa[best], y2 = kappa[best + 1];
     const double den = y0 - 2. * y1 + y2;
     const double shift = den < 0. ? (std::max)(-0.5, (std::min)(0.5, 0.5 * (y0 - y2) / den)) : 0.;
