@@ -257,9 +257,10 @@ public:
     (the edge's bisector) and unit `across` (orthogonal to the edge), the level set is the curve of the
     points reached from x + t across along `along_normal`; its curvature d(theta)/ds, theta the angle of
     the normal in that plane, is sampled every sigma / 4 for |t| <= 3 sigma, and the maximum of its
-    magnitude nearest to x refined by a parabola through the three samples around it. Where the curve ends within 3 sigma (a
-    thin part next to the edge vanished in the blur), the samples up to its end are used, if they reach
-    1.5 sigma on both sides. Returns false if the curve is broken nearer to x.
+    magnitude nearest to x refined by a parabola through the three samples around it. Where the curve
+    ends within 3 sigma (a thin part next to the edge vanished in the blur), the samples up to its end
+    are used, if they reach 1.5 sigma on both sides. Returns false if the curve is broken nearer to x,
+    or if the crest lies farther than 2 sigma from x.
   */
   bool crest_across(const Vec3& x, const Vec3& along_normal, const Vec3& across, Vec3& crest) const
   {
@@ -306,7 +307,13 @@ public:
     // the midpoint of samples lo + best and lo + best + 1 is at t = (lo + best + 0.5 - m) sigma / 4
     const double t = (double(lo) + double(best) + 0.5 + shift - m) * m_sigma / 4.;
     const Vec3 start{{x[0] + t * across[0], x[1] + t * across[1], x[2] + t * across[2]}};
-    return level_along(start, along_normal, crest);
+    if (!level_along(start, along_normal, crest)) return false;
+    // the blurred crest of an isolated edge lies 0.77 sigma from it at 90 degrees (the level 1/2 of
+    // the product of two Gaussian integrals on the bisector) and within 2 sigma down to a wedge of
+    // about 35 degrees: a crest farther away belongs to another feature (this edge's own vanished in
+    // the blur, as around a hole narrower than the blur)
+    const double dx = crest[0] - x[0], dy = crest[1] - x[1], dz = crest[2] - x[2];
+    return dx * dx + dy * dy + dz * dz <= 4. * m_sigma * m_sigma;
   }
 };
 
