@@ -23,6 +23,10 @@ endforeach()
 foreach(t test_enhance_features test_detect_ridge_valley_points)
   target_compile_definitions(${t} PRIVATE RV3_CGAL_DATA_DIR="${RIDGE_VALLEY_3_CGAL_DATA_DIR}")
 endforeach()
+# The detection's case on blurred fandisk is the detection benchmark's (mesh_cases.h), scored as there
+# (detection_quality.h): one truth and one scoring for both.
+target_include_directories(test_detect_ridge_valley_points PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks/Ridge_valley_3
+                           ${PROJECT_SOURCE_DIR}/benchmarks/Ridge_valley_3/Quality)
 
 # Negative compile tests of the concept RidgeValleyTraits_3 (compile_fail/not_a_model.cpp): case N
 # calls a public function with a traits class that misses one requirement, and must fail to build

@@ -47,6 +47,8 @@
 
 #include <rv3_samples/random_rounded_box.h>
 
+#include "mesh_cases.h"  // benchmarks/Ridge_valley_3/Quality: the blurred CAD mesh case and its scores
+
 namespace RV = CGAL::Ridge_valley_3;
 namespace RV_np = CGAL::Ridge_valley_3::parameters;
 typedef CGAL::Simple_cartesian<double> Sc;
@@ -1810,6 +1812,60 @@ bool test_bad_input_table()
 
 // ------------------------------------------------------------------------------------------------
 
+/*
+  (7) CGAL's fandisk sampled at random by area (20000 points) and moved onto the mesh blurred by a
+  Gaussian of sigma = 2 rho (exact normals of the blurred surface), the detection benchmark's case
+  mesh:fandisk (quality::mesh_case(), benchmarks/Ridge_valley_3/Quality/mesh_cases.h). Truth: the crest
+  of the blurred surface across each sharp edge (dihedral angle above 30 degrees) of the mesh, from the
+  mesh and the blur only. Scores of the benchmark (detection_quality.h): a feature point is right within
+  rho of a true line of its type, a true-line sample is found with a feature point of its type within
+  rho; corners, the 4-30 degree creases of the tessellated faces and the edges whose crest vanished in
+  the blur are not scored around. Bound: F1 >= 0.95 for the feature points and for the polylines, with
+  the given and with estimated normals (the target of the issue on accuracy on real scans). Measured at
+  commit e227f80: points 0.980 / 0.980, lines 0.969 / 0.964 (exact / estimated normals).
+*/
+bool test_blurred_cad_mesh()
+{
+  quality::Case c = quality::mesh_case(RV3_CGAL_DATA_DIR, "fandisk", 20000, 2., 1);
+  if (c.samples.empty()) {
+    std::cout << "  blurred fandisk: no samples (run scripts/fetch_cgal_data.sh)\n";
+    return false;
+  }
+  quality::prepare_truth(c);
+  for (bool given_normals : {true, false}) {
+    CGAL::Point_set_3<Epick::Point_3> ps;
+    if (given_normals) ps.add_normal_map();
+    for (const bench::Sample& x : c.samples) {
+      const auto it = ps.insert(Epick::Point_3(x.p[0], x.p[1], x.p[2]));
+      if (given_normals) ps.normal(*it) = Epick::Vector_3(x.n[0], x.n[1], x.n[2]);
+    }
+    std::vector<RV::Feature_point<Epick> > found;
+    CGAL::detect_ridge_valley_points<CGAL::Parallel_if_available_tag>(ps, std::back_inserter(found), ps.parameters());
+    std::vector<quality::Detection> det;
+    for (const auto& f : found)
+      det.push_back(quality::Detection{{f.position.x(), f.position.y(), f.position.z()},
+                                       f.type == RV::Feature_type::RIDGE ? quality::RIDGE : quality::VALLEY});
+    std::vector<RV::Feature_line<Epick> > lines;
+    CGAL::extract_ridge_valley_lines(found, std::back_inserter(lines));
+    std::vector<quality::Line> polylines;
+    for (const auto& l : lines) {
+      quality::Line q;
+      for (const auto& nd : l.nodes) q.pts.push_back({nd.position.x(), nd.position.y(), nd.position.z()});
+      if (l.is_closed) q.pts.push_back(q.pts.front());
+      q.type = l.type == RV::Feature_type::RIDGE ? quality::RIDGE : quality::VALLEY;
+      polylines.push_back(q);
+    }
+    const quality::Score points = quality::score(c, det, true);
+    const quality::Line_score ls = quality::score_lines(c, polylines);
+    std::cout << "  blurred fandisk, " << (given_normals ? "given" : "estimated") << " normals: " << found.size()
+              << " feature points, P / R / F1 " << points.precision << " / " << points.recall << " / " << points.f1
+              << "; " << lines.size() << " polylines (" << ls.fragments << " fragments), F1 " << ls.s.f1 << "\n";
+    CHECK(points.f1 >= 0.95);
+    CHECK(ls.s.f1 >= 0.95);
+  }
+  return test::report("blurred fandisk, random samples", true);
+}
+
 int main()
 {
   bool ok = true;
@@ -1826,6 +1882,7 @@ int main()
   for (unsigned int seed : {1u, 2u}) ok = test_noisy_density_step(seed) && ok;
   for (double offset : {0.2, 0.5}) ok = test_overlapping_scans(offset) && ok;
   ok = test_mesh_holes() && ok;
+  ok = test_blurred_cad_mesh() && ok;
   ok = test_constant_curvature() && ok;
   ok = test_random_sphere() && ok;
   ok = test_noise() && ok;

@@ -53,6 +53,7 @@
 #include "cloud_defects.h"
 #include "detection_quality.h"
 #include "detection_quality_baselines.h"
+#include "mesh_cases.h"
 
 #include <rv3_samples/blurred_surface.h>
 #include <rv3_samples/random_rounded_box.h>
@@ -268,62 +269,6 @@ quality::Case scan_box_case(std::size_t N, double G, unsigned int seed)
   c.name = "scan_box_" + std::to_string(N) + "_gap" + std::to_string(G).substr(0, 3);
   c.samples = box_samples(sample, R);
   c.rho = rho_even;
-  return c;
-}
-
-// A CAD mesh of CGAL's data set (RV3_CGAL_DATA_DIR/NAME.off), sampled with N area-uniform random
-// points and blurred by a Gaussian of `blur` rho over its surface (rv3_samples/blurred_surface.h): the
-// samples carry the exact normals of the blurred surface; the true lines are the images of the
-// mesh's sharp edges (dihedral angle above 30 degrees), ridges where convex.
-// scan_gap > 0: a scan-line cloud of about N points instead, planes scan_gap rho_even apart
-// (rv3_samples::scan_line_blurred_sample(); rho_even = sqrt(area / N), the scores' tolerance)
-quality::Case mesh_case(const std::string& name, std::size_t N, double blur, unsigned int seed, double scan_gap = 0.)
-{
-  const rv3_samples::Reference_mesh mesh(std::string(RV3_CGAL_DATA_DIR) + "/" + name + ".off");
-  const rv3_samples::Random_blurred_sample sample = scan_gap > 0.
-    ? rv3_samples::scan_line_blurred_sample(mesh, N, scan_gap, blur, seed) : rv3_samples::random_blurred_sample(mesh, N, blur, seed);
-  const double rho = sample.spacing;
-  const rv3_samples::Gaussian_blur& gb = *sample.blur;
-  quality::Case c;
-  c.name = name + "_blur" + std::to_string(blur).substr(0, 3);
-  if (scan_gap > 0.) {
-    c.name += "_scan" + std::to_string(scan_gap).substr(0, 3);
-    c.rho = rho;
-  }
-  for (std::size_t i = 0; i < sample.points.size(); ++i) {
-    bench::Sample x;
-    for (int k = 0; k < 3; ++k) { x.p[k] = sample.points[i][std::size_t(k)]; x.n[k] = sample.normals[i][std::size_t(k)]; }
-    x.H = std::numeric_limits<double>::quiet_NaN();  // not known
-    c.samples.push_back(x);
-  }
-  // the samples of parts thinner than about 1.35 sigma have no blurred surface to go to: left out
-  if (sample.left_out > 0)
-    std::printf("# %zu of %zu samples did not reach the blurred surface (left out)\n", sample.left_out,
-                sample.left_out + sample.points.size());
-  std::vector<rv3_samples::Vec3> no_crest;
-  const std::vector<rv3_samples::Crest_line> crests = rv3_samples::blurred_crest_lines(mesh, gb, rho, &no_crest);
-  if (!no_crest.empty())
-    std::printf("# %zu samples of the sharp edges have no crest on the blurred surface (not scored around)\n", no_crest.size());
-  for (const rv3_samples::Vec3& q : no_crest) c.ignore.push_back(quality::Line{{P3{q[0], q[1], q[2]}}});
-  for (const rv3_samples::Crest_line& l : crests) {
-    quality::Line line;
-    for (const rv3_samples::Vec3& p : l.points) line.pts.push_back(P3{p[0], p[1], p[2]});
-    line.type = l.ridge ? quality::RIDGE : quality::VALLEY;
-    line.chain = int(l.chain);
-    c.lines.push_back(line);
-  }
-  const rv3_samples::Reference_mesh creases(std::string(RV3_CGAL_DATA_DIR) + "/" + name + ".off", 4.);
-  for (const rv3_samples::Sharp_edge& e : creases.sharp_edges()) {
-    if (e.angle >= 30.) continue;
-    quality::Line line;
-    line.pts = {P3{e.pa[0], e.pa[1], e.pa[2]}, P3{e.pb[0], e.pb[1], e.pb[2]}};
-    c.ignore.push_back(line);
-  }
-  c.ignore_radius = (blur + 1.) * rho;
-  for (const rv3_samples::Vec3& q : mesh.corners()) c.corners.push_back(P3{q[0], q[1], q[2]});
-  c.corner_radius = (2. * blur + 1.) * rho;
-  c.open = false;
-  c.blur = blur;
   return c;
 }
 
@@ -573,9 +518,9 @@ int main(int argc, char** argv)
     CGAL::Random rnd(seed);
     const std::string name = surface.substr(0, surface.find('+'));  // NAME+DEFECT (cloud_defects.h)
     const std::size_t colon = name.find(':', 10);  // scan_mesh:NAME:G
-    quality::Case c = name.compare(0, 5, "mesh:") == 0 ? mesh_case(name.substr(5), mesh_points, blur, seed)
+    quality::Case c = name.compare(0, 5, "mesh:") == 0 ? mesh_case(RV3_CGAL_DATA_DIR, name.substr(5), mesh_points, blur, seed)
                     : name.compare(0, 10, "scan_mesh:") == 0
-                      ? mesh_case(name.substr(10, colon == std::string::npos ? std::string::npos : colon - 10), mesh_points, blur,
+                      ? mesh_case(RV3_CGAL_DATA_DIR, name.substr(10, colon == std::string::npos ? std::string::npos : colon - 10), mesh_points, blur,
                                   seed, colon == std::string::npos ? 3. : std::atof(name.substr(colon + 1).c_str()))
                     : name.compare(0, 11, "random_box:") == 0 ? random_box_case(std::size_t(std::atof(name.substr(11).c_str())), seed)
                     : name.compare(0, 9, "scan_box:") == 0 ? scan_box_case(std::size_t(std::atof(name.substr(9).c_str())),
