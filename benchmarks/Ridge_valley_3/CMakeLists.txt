@@ -37,3 +37,9 @@ target_include_directories(bench_enhancement_quality PRIVATE ${CMAKE_CURRENT_SOU
 target_link_libraries(bench_enhancement_quality PRIVATE rv3_samples)
 target_compile_definitions(bench_enhancement_quality PRIVATE RV3_CGAL_DATA_DIR="${RIDGE_VALLEY_3_CGAL_DATA_DIR}")
 target_compile_options(bench_enhancement_quality PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)
+
+# Segmentation by feature lines on blurred CAD parts against sharp_edges_segmentation() of the mesh
+add_executable(bench_segmentation_quality Quality/bench_segmentation_quality.cpp)
+target_link_libraries(bench_segmentation_quality PRIVATE ridge_valley_3_programs rv3_samples)
+target_compile_definitions(bench_segmentation_quality PRIVATE RV3_CGAL_DATA_DIR="${RIDGE_VALLEY_3_CGAL_DATA_DIR}")
+target_compile_options(bench_segmentation_quality PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)

@@ -38,3 +38,8 @@ CGAL_RV3_add_named_parameter(maximum_link_length_t, maximum_link_length, maximum
 CGAL_RV3_add_named_parameter(minimum_spur_length_t, minimum_spur_length, minimum_spur_length)
 CGAL_RV3_add_named_parameter(minimum_line_length_t, minimum_line_length, minimum_line_length)
 CGAL_RV3_add_named_parameter(merge_distance_t, merge_distance, merge_distance)
+
+// segment_by_feature_lines()
+CGAL_RV3_add_named_parameter(barrier_width_t, barrier_width, barrier_width)
+CGAL_RV3_add_named_parameter(gap_closing_length_t, gap_closing_length, gap_closing_length)
+CGAL_RV3_add_named_parameter(minimum_patch_size_t, minimum_patch_size, minimum_patch_size)

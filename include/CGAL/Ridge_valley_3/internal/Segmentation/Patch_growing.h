@@ -1,0 +1,166 @@
+// Copyright (c) 2026 The Ridge_valley_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The patches of a cloud that a barrier splits: region growing on the neighbour graph over the
+// points off the barrier, the barrier points given to the nearest patch along the graph, and the
+// small patches merged into the neighbour they touch most.
+
+#ifndef CGAL_RIDGE_VALLEY_3_INTERNAL_SEGMENTATION_PATCH_GROWING_H
+#define CGAL_RIDGE_VALLEY_3_INTERNAL_SEGMENTATION_PATCH_GROWING_H
+
+#include <CGAL/Ridge_valley_3/internal/Search/Neighbor_query.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <map>
+#include <queue>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Ridge_valley_3 {
+namespace internal {
+
+constexpr std::size_t no_patch = (std::numeric_limits<std::size_t>::max)();
+
+/// the symmetric neighbour graph: the points within `radius` of each point (itself left out)
+inline std::vector<std::vector<std::size_t> > neighbour_graph(const Neighbor_query& query, double radius)
+{
+  std::vector<std::vector<std::size_t> > adjacent(query.size());
+  std::vector<std::size_t> near;
+  for (std::size_t i = 0; i < query.size(); ++i) {
+    query.in_radius(query.point(i), radius, near);
+    for (std::size_t j : near)
+      if (j != i) { adjacent[i].push_back(j); adjacent[j].push_back(i); }
+  }
+  // a query returns one point per position: the reverse edges give the repeated points theirs
+  for (std::vector<std::size_t>& a : adjacent) {
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+  }
+  return adjacent;
+}
+
+/// connected components of the points with `grows[i]` over the edges between such points; the
+/// others get no_patch; returns the number of components
+inline std::size_t grow_regions(const std::vector<std::vector<std::size_t> >& adjacent, const std::vector<char>& grows,
+                                std::vector<std::size_t>& patch)
+{
+  patch.assign(adjacent.size(), no_patch);
+  std::size_t count = 0;
+  std::vector<std::size_t> stack;
+  for (std::size_t seed = 0; seed < adjacent.size(); ++seed) {
+    if (!grows[seed] || patch[seed] != no_patch) continue;
+    patch[seed] = count;
+    stack.push_back(seed);
+    while (!stack.empty()) {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      for (std::size_t j : adjacent[i])
+        if (grows[j] && patch[j] == no_patch) { patch[j] = count; stack.push_back(j); }
+    }
+    ++count;
+  }
+  return count;
+}
+
+/*
+  Gives each point without a patch the patch of the nearest point with one, the distance measured
+  along the graph (multi-source Dijkstra): the barrier is symmetric about its line, so the fronts from
+  its two sides meet on the line. Points that no patch reaches start patches of their own, one per
+  connected component. Returns the number of patches.
+*/
+inline std::size_t fill_unassigned(const std::vector<std::vector<std::size_t> >& adjacent, const std::vector<Dpoint>& points,
+                                   std::size_t patches, std::vector<std::size_t>& patch)
+{
+  typedef std::pair<double, std::size_t> Item;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item> > queue;
+  std::vector<double> distance(points.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (patch[i] != no_patch) { distance[i] = 0.; queue.push(Item(0., i)); }
+  std::vector<char> settled(points.size(), 0);
+  auto run = [&]() {
+    while (!queue.empty()) {
+      const Item top = queue.top();
+      queue.pop();
+      const std::size_t i = top.second;
+      if (settled[i]) continue;
+      settled[i] = 1;
+      for (std::size_t j : adjacent[i]) {
+        if (settled[j] || (patch[j] != no_patch && distance[j] == 0.)) continue;
+        const double d = top.first + std::sqrt(CGAL::squared_distance(points[i], points[j]));
+        if (d < distance[j]) { distance[j] = d; patch[j] = patch[i]; queue.push(Item(d, j)); }
+      }
+    }
+  };
+  run();
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (patch[i] == no_patch) {
+      patch[i] = patches++;
+      distance[i] = 0.;
+      queue.push(Item(0., i));
+      run();
+    }
+  return patches;
+}
+
+/*
+  Merges each patch of fewer than `min_size` points, smallest first, into the adjacent patch that it
+  touches by the most graph edges (ties: the larger one, then the lower index); a small patch that
+  touches none stays. Patch ids are then renumbered 0, 1, ... in the order of their first point.
+  Returns the number of patches.
+*/
+inline std::size_t merge_small_patches(const std::vector<std::vector<std::size_t> >& adjacent, std::size_t patches,
+                                       std::size_t min_size, std::vector<std::size_t>& patch)
+{
+  std::vector<std::size_t> size(patches, 0), parent(patches);
+  for (std::size_t p = 0; p < patches; ++p) parent[p] = p;
+  for (std::size_t p : patch) ++size[p];
+  std::vector<std::map<std::size_t, std::size_t> > contacts(patches);
+  for (std::size_t i = 0; i < adjacent.size(); ++i)
+    for (std::size_t j : adjacent[i])
+      if (patch[i] != patch[j]) ++contacts[patch[i]][patch[j]];
+  std::vector<std::size_t> order(patches);
+  for (std::size_t p = 0; p < patches; ++p) order[p] = p;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return size[a] < size[b] || (size[a] == size[b] && a < b);
+  });
+  for (std::size_t small : order) {
+    if (size[small] >= min_size) continue;  // it may have grown by merges
+    std::size_t best = no_patch, best_count = 0;
+    for (const auto& c : contacts[small]) {
+      const std::size_t other = find_root(parent, c.first);
+      if (other == small) continue;
+      if (best == no_patch || c.second > best_count || (c.second == best_count && size[other] > size[best])) {
+        best = other;
+        best_count = c.second;
+      }
+    }
+    if (best == no_patch) continue;
+    parent[small] = best;
+    size[best] += size[small];
+    for (const auto& c : contacts[small]) {
+      const std::size_t other = find_root(parent, c.first);
+      // the other patches' entries for `small` now lead to `best` through find_root()
+      if (other != best) contacts[best][other] += c.second;
+    }
+    contacts[small].clear();
+  }
+  std::vector<std::size_t> id(patches, no_patch);
+  std::size_t count = 0;
+  for (std::size_t& p : patch) {
+    const std::size_t root = find_root(parent, p);
+    if (id[root] == no_patch) id[root] = count++;
+    p = id[root];
+  }
+  return count;
+}
+
+} // namespace internal
+} // namespace Ridge_valley_3
+} // namespace CGAL
+
+#endif // CGAL_RIDGE_VALLEY_3_INTERNAL_SEGMENTATION_PATCH_GROWING_H
