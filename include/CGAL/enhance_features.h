@@ -33,18 +33,6 @@
 #include <vector>
 
 namespace CGAL {
-namespace Ridge_valley_3 {
-
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-template <typename T> struct Feature_line_traits;
-template <typename GT> struct Feature_line_traits<Feature_line<GT> > { typedef GT Geom_traits; };
-} // namespace internal
-/// \endcond
-
-} // namespace Ridge_valley_3
-
 /**
    \ingroup PkgRidgeValley3Algorithms
    enhances the ridge and valley features of `points` around the feature polylines `lines`: moves the

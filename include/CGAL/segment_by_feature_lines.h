@@ -33,8 +33,6 @@ namespace CGAL {
 namespace Ridge_valley_3 {
 namespace internal {
 
-template <typename T> struct Feature_line_traits;
-template <typename GeomTraits> struct Feature_line_traits<Feature_line<GeomTraits> > { typedef GeomTraits Geom_traits; };
 
 /// the lines in the local coordinates of `cloud`; throws std::invalid_argument for a non-finite node
 template <typename LineRange>

@@ -2,10 +2,12 @@
 // in both orders, combine() with a pack built by CGAL, and the same packs accepted by CGAL's own
 // functions (which ignore the package's tags). Geometric traits: a minimal model of the concept
 // RidgeValleyTraits_3 of the test's own (no CGAL kernel) through every public function; the models
-// that are not are in compile_fail/ (negative compile tests).
+// that are not are in compile_fail/ (negative compile tests). segment_by_feature_lines() with
+// Simple_cartesian<double>, Epick and Epeck on a crease, whose ridge splits it in two, and its bad input.
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
 #include <CGAL/compute_average_spacing.h>
 #include <CGAL/Ridge_valley_3/parameters.h>
@@ -14,6 +16,7 @@
 #include <CGAL/extract_ridge_valley_lines.h>
 #include <CGAL/Ridge_valley_3/augment_point_set.h>
 #include <CGAL/enhance_features.h>
+#include <CGAL/segment_by_feature_lines.h>
 #include <CGAL/Eigen_solver_traits.h>
 
 #include "test_utils.h"
@@ -21,6 +24,8 @@
 #include <cmath>
 #include <functional>
 #include <iterator>
+#include <limits>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -160,8 +165,9 @@ struct Pipeline_output
   bool enhanced = false;
 };
 
-template <typename Traits, typename Point, typename Vector>
-Pipeline_output<Traits> run_pipeline()
+/// the crease z = |x| rounded over |x| < 0.3, on a 41 x 41 grid of step 0.05 over [-1, 1]^2, with its normals
+template <typename Point, typename Vector>
+std::vector<std::pair<Point, Vector> > crease_cloud()
 {
   std::vector<std::pair<Point, Vector> > cloud;
   for (int i = 0; i <= 40; ++i)
@@ -171,6 +177,13 @@ Pipeline_output<Traits> run_pipeline()
       const double slope = std::abs(x) > r ? (x > 0. ? 1. : -1.) : x / r, l = std::sqrt(1. + slope * slope);
       cloud.push_back(std::make_pair(Point(x, y, z), Vector(-slope / l, 0., 1. / l)));
     }
+  return cloud;
+}
+
+template <typename Traits, typename Point, typename Vector>
+Pipeline_output<Traits> run_pipeline()
+{
+  std::vector<std::pair<Point, Vector> > cloud = crease_cloud<Point, Vector>();  // enhanced in place
   typedef std::pair<Point, Vector> Item;
   typedef CGAL::First_of_pair_property_map<Item> Pmap;
   typedef CGAL::Second_of_pair_property_map<Item> Nmap;
@@ -209,6 +222,10 @@ Pipeline_output<Traits> run_pipeline()
       .enhancement_mode(RV::Enhancement_mode::CAD));
   out.enhanced = result.status == RV::Enhancement_status::SUCCESS;
   for (const Item& it : cloud) { keep(it.first); keep(it.second); }
+  std::vector<std::size_t> patch(cloud.size());
+  out.values.push_back(double(CGAL::segment_by_feature_lines(
+    index, lines, CGAL::make_property_map(patch), RV_np::point_map(CGAL::make_property_map(points)).geom_traits(Traits()))));
+  for (std::size_t p : patch) out.values.push_back(double(p));
   out.features = features.size();
   out.lines = lines.size();
   return out;
@@ -227,11 +244,83 @@ bool test_minimal_traits()
   return true;
 }
 
+/*
+  The crease's ridge line runs along x = 0 over the whole grid (its ends extended to the border): two
+  patches, the points with x < 0 in one and x > 0 in the other; the column x = 0 lies on the line and
+  may go either way. The same with each kernel (the package computes in double).
+*/
+template <typename Kernel>
+bool test_segmentation_with_kernel(const char* name)
+{
+  typedef typename Kernel::Point_3 Point;
+  typedef typename Kernel::Vector_3 Vector;
+  typedef std::pair<Point, Vector> Item;
+  const std::vector<Item> cloud = crease_cloud<Point, Vector>();
+  std::vector<RV::Feature_point<Kernel> > features;
+  CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(
+    cloud, std::back_inserter(features),
+    RV_np::point_map(CGAL::First_of_pair_property_map<Item>()).normal_map(CGAL::Second_of_pair_property_map<Item>()));
+  std::vector<RV::Feature_line<Kernel> > lines;
+  CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines));
+  std::vector<std::size_t> index(cloud.size()), patch(cloud.size());
+  std::vector<Point> points;
+  for (std::size_t i = 0; i < cloud.size(); ++i) { index[i] = i; points.push_back(cloud[i].first); }
+  const std::size_t patches =
+    CGAL::segment_by_feature_lines(index, lines, CGAL::make_property_map(patch), RV_np::point_map(CGAL::make_property_map(points)));
+  std::size_t left = patches, right = patches, wrong = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const double x = CGAL::to_double(points[i].x());
+    if (std::abs(x) < 0.025) continue;
+    std::size_t& side = x < 0. ? left : right;
+    if (side == patches) side = patch[i];
+    wrong += patch[i] != side;
+  }
+  std::cout << "  " << name << ": " << lines.size() << " lines, " << patches << " patches, " << wrong
+            << " points off their side's patch" << std::endl;
+  CHECK(patches == 2 && left != right && wrong == 0);
+  return true;
+}
+
+// bad lengths and non-finite line nodes throw std::invalid_argument
+bool test_segmentation_bad_input()
+{
+  typedef std::pair<K::Point_3, K::Vector_3> Item;
+  const std::vector<Item> cloud = crease_cloud<K::Point_3, K::Vector_3>();
+  std::vector<K::Point_3> points;
+  for (const Item& it : cloud) points.push_back(it.first);
+  std::vector<std::size_t> index(points.size()), patch(points.size());
+  for (std::size_t i = 0; i < index.size(); ++i) index[i] = i;
+  std::vector<RV::Feature_line<K> > lines(1);
+  lines[0].nodes.resize(2);
+  lines[0].nodes[1].position = K::Point_3(0., 1., 0.);
+  auto throws = [&](const auto& np) {
+    try {
+      CGAL::segment_by_feature_lines(index, lines, CGAL::make_property_map(patch),
+                                     RV_np::combine(RV_np::point_map(CGAL::make_property_map(points)), np));
+    } catch (const std::invalid_argument&) {
+      return true;
+    }
+    return false;
+  };
+  CHECK(throws(RV_np::barrier_width(-1.)));
+  CHECK(throws(RV_np::gap_closing_length(std::numeric_limits<double>::quiet_NaN())));
+  CHECK(throws(RV_np::average_spacing(-0.1)));
+  CHECK(!throws(RV_np::barrier_width(0.1)));
+  lines[0].nodes[1].position = K::Point_3(0., std::numeric_limits<double>::infinity(), 0.);
+  CHECK(throws(RV_np::default_values()));
+  return true;
+}
+
 int main()
 {
   bool ok = true;
   ok = test::report("parameter chains", test_chains()) && ok;
   ok = test::report("CGAL functions accept the packs", test_cgal_accepts_packs()) && ok;
   ok = test::report("a minimal traits class of RidgeValleyTraits_3", test_minimal_traits()) && ok;
+  bool segmentation = test_segmentation_with_kernel<K>("Simple_cartesian<double>");
+  segmentation = test_segmentation_with_kernel<CGAL::Epick>("Epick") && segmentation;
+  segmentation = test_segmentation_with_kernel<CGAL::Epeck>("Epeck") && segmentation;
+  ok = test::report("segmentation with each kernel", segmentation) && ok;
+  ok = test::report("segmentation: bad input", test_segmentation_bad_input()) && ok;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -55,12 +55,16 @@ public:
       write_feature_points(output("_features.ply"), o_, r);
     }
     write_annotated_cloud(output("_points.ply"), o_, r);
-    const bool lines = o_.step == Step::LINES || o_.step == Step::ENHANCE || o_.step == Step::ALL;
+    const bool lines = o_.step == Step::LINES || o_.step == Step::ENHANCE || o_.step == Step::ALL || o_.step == Step::SEGMENT;
     if (lines) {
       pipeline_.lines(r);
       write_polylines(output("_lines.polylines.txt"), o_, r);
       write_lines_ply(output("_lines.ply"), o_, r);
       write_flagged_cloud(output("_augmented.ply"), o_, r.augmented);
+    }
+    if (o_.step == Step::SEGMENT) {
+      pipeline_.segment(r);
+      write_segments(output("_segments.ply"), o_, r);
     }
     if (o_.step == Step::ENHANCE || o_.step == Step::ALL) {
       pipeline_.enhance(r);
@@ -125,6 +129,7 @@ private:
     }
     if (o_.step != Step::CURVATURE && o_.step != Step::DETECT) pictures.save(pictures.lines(), output("_lines.png"));
     if (r.has_enhanced) pictures.save(pictures.before_after(), output("_before_after.png"));
+    if (!r.patch.empty()) pictures.save(pictures.segments(), output("_segments.png"));
     json_.value("render_seconds", bar.finish());
   }
 
@@ -161,6 +166,7 @@ private:
       case Step::LINES: return "lines";
       case Step::ENHANCE: return "enhance";
       case Step::SAMPLE: return "sample";
+      case Step::SEGMENT: return "segment";
       default: return "all";
     }
   }

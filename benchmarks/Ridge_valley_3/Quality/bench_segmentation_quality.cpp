@@ -14,7 +14,8 @@
 //
 // Usage: bench_segmentation_quality [--meshes fandisk,joint,couplingdown] [--points 20000] [--blur 2]
 //                                   [--angle 30] [--seed 1] [--dump PREFIX]
-// --dump writes PREFIX_NAME.xyz: x y z ours mesh, one sample a line.
+// --dump writes PREFIX_NAME.xyz (x y z nx ny nz, one sample a line: the program's input) and
+// PREFIX_NAME_patches.txt (our patch and the mesh's, one sample a line).
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
@@ -194,9 +195,12 @@ int main(int argc, char** argv)
                 lines.size(), patches, truth.merged_patches, truth.raw_patches,
                 rv3_samples::rand_index(ours, truth.of_sample), timer.time());
     if (!o.dump.empty()) {
-      std::ofstream out(o.dump + "_" + name + ".xyz");
-      for (std::size_t i = 0; i < pts.size(); ++i)
-        out << positions[i] << ' ' << ours[i] << ' ' << truth.of_sample[i] << '\n';
+      std::ofstream cloud(o.dump + "_" + name + ".xyz"), patches(o.dump + "_" + name + "_patches.txt");
+      cloud.precision(17);
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        cloud << pts[i].first << ' ' << pts[i].second << '\n';
+        patches << ours[i] << ' ' << truth.of_sample[i] << '\n';
+      }
     }
   }
   return EXIT_SUCCESS;

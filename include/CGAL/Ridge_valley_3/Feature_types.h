@@ -167,6 +167,9 @@ inline int sign_of(Feature_type type) { return type == Feature_type::RIDGE ? 1 :
 
 /// the type of a sign: ridge for a positive one
 inline Feature_type feature_type_of(int sign) { return sign > 0 ? Feature_type::RIDGE : Feature_type::VALLEY; }
+/// the traits class of a range of feature lines
+template <typename T> struct Feature_line_traits;
+template <typename GT> struct Feature_line_traits<Feature_line<GT> > { typedef GT Geom_traits; };
 
 } // namespace internal
 /// \endcond

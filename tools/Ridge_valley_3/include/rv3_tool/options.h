@@ -28,7 +28,7 @@ struct Length
   double resolve(double rho) const { return !set ? 0. : (in_rho ? value * rho : value); }
 };
 
-enum class Step { CURVATURE, DETECT, LINES, ENHANCE, ALL, SAMPLE };
+enum class Step { CURVATURE, DETECT, LINES, ENHANCE, ALL, SAMPLE, SEGMENT };
 
 struct Options
 {
@@ -51,6 +51,9 @@ struct Options
   std::string curvature_estimator;  // --curvature-estimator slope|mls (empty: the package's default)
   // lines
   Length max_link, min_spur, min_line, merge_distance;
+  // segmentation
+  Length barrier_width, gap_closing;
+  std::size_t min_patch_size = 0;  // 0: the package's default
   // enhancement
   std::string mode = "conformal";  // conformal | sharp | cad
   bool amplitude_auto = false;
@@ -78,6 +81,7 @@ inline const char* usage_text()
     "  detect      curvature, then ridge/valley points by the extreme-point-distance criterion\n"
     "  lines       detect, then feature polylines and the augmented cloud P' = P u Pf\n"
     "  enhance     lines, then feature enhancement (--mode)\n"
+    "  segment     lines, then the patches that the lines bound (_segments.ply, property patch)\n"
     "  all         every step and every output (the same as enhance)\n"
     "  sample      sample the surface of an OFF triangle mesh into a point cloud with normals\n"
     "INPUT         PLY, XYZ, OFF (vertices) or PWN point file, with or without normals\n"
@@ -111,6 +115,11 @@ inline const char* usage_text()
     "  --min-spur L             spurs shorter than this are pruned (default 4s)\n"
     "  --min-line L             lines shorter than this are dropped (default 5s)\n"
     "  --merge-distance L       feature points closer than this are merged (default 0.5s)\n"
+    "Segmentation\n"
+    "  --barrier-width L        points closer than this to a line are barrier points (default 1.5rho)\n"
+    "  --gap-closing L          longest extension of a free line end (default 8rho)\n"
+    "  --min-patch-size N       patches of fewer points are merged into a neighbour (default: the\n"
+    "                           points of a disc of radius 5rho)\n"
     "Enhancement\n"
     "  --mode conformal|sharp|cad   conformal amplitude, sharp feature recovery, or CAD restoration\n"
     "  --amplitude L|auto       amplitude delta (conformal default 3rho; sharp/cad default auto);\n"
@@ -175,7 +184,8 @@ inline Step parse_step(const std::string& s)
   if (s == "enhance") return Step::ENHANCE;
   if (s == "all") return Step::ALL;
   if (s == "sample") return Step::SAMPLE;
-  throw Usage_error("unknown step '" + s + "' (curvature, detect, lines, enhance, all or sample)");
+  if (s == "segment") return Step::SEGMENT;
+  throw Usage_error("unknown step '" + s + "' (curvature, detect, lines, enhance, segment, all or sample)");
 }
 
 } // namespace detail
@@ -254,6 +264,9 @@ inline Options parse_options(int argc, char** argv, bool& help, bool& version)
       o.paper_criterion = c == "paper";
     }
     else if (a == "--max-link") o.max_link = parse_length(a, value());
+    else if (a == "--barrier-width") o.barrier_width = parse_length(a, value());
+    else if (a == "--gap-closing") o.gap_closing = parse_length(a, value());
+    else if (a == "--min-patch-size") o.min_patch_size = std::size_t(parse_count(a, value()));
     else if (a == "--min-spur") o.min_spur = parse_length(a, value());
     else if (a == "--min-line") o.min_line = parse_length(a, value());
     else if (a == "--merge-distance") o.merge_distance = parse_length(a, value());

@@ -96,6 +96,45 @@ inline void write_annotated_cloud(const std::string& file, const Options& o, con
   write_point_cloud(file, o.input, s, o.ascii);
 }
 
+/// a colour per patch: hues spread by the golden angle, so that neighbouring ids differ
+inline Rgb patch_color(std::size_t patch)
+{
+  const double h = std::fmod(double(patch) * 0.381966, 1.) * 6.;
+  const int sector = int(h);
+  const double f = h - sector;
+  const double v = patch % 2 ? 0.95 : 0.75, s = patch % 3 == 0 ? 0.55 : 0.8;
+  const double p = v * (1. - s), q = v * (1. - s * f), t = v * (1. - s * (1. - f));
+  double rgb[3];
+  switch (sector) {
+    case 0: rgb[0] = v; rgb[1] = t; rgb[2] = p; break;
+    case 1: rgb[0] = q; rgb[1] = v; rgb[2] = p; break;
+    case 2: rgb[0] = p; rgb[1] = v; rgb[2] = t; break;
+    case 3: rgb[0] = p; rgb[1] = q; rgb[2] = v; break;
+    case 4: rgb[0] = t; rgb[1] = p; rgb[2] = v; break;
+    default: rgb[0] = v; rgb[1] = p; rgb[2] = q; break;
+  }
+  return Rgb{static_cast<unsigned char>(255. * rgb[0]), static_cast<unsigned char>(255. * rgb[1]),
+             static_cast<unsigned char>(255. * rgb[2])};
+}
+
+inline std::vector<Rgb> patch_colors(const Results& r)
+{
+  std::vector<Rgb> colors;
+  for (std::size_t p : r.patch) colors.push_back(patch_color(p));
+  return colors;
+}
+
+/// the input with its patch (`patch`, from 0) and a colour per patch
+inline void write_segments(const std::string& file, const Options& o, const Results& r)
+{
+  Point_set s = r.input;
+  auto patch = new_property<int>(s, "patch");
+  std::size_t k = 0;
+  for (Point_set::Index i : s) patch[i] = static_cast<int>(r.patch[k++]);
+  add_colors(s, patch_colors(r));
+  write_point_cloud(file, o.input, s, o.ascii);
+}
+
 /// feature points with normal, type, strength, EPD and the spacing of the scale that found them
 inline void write_feature_points(const std::string& file, const Options& o, const Results& r)
 {

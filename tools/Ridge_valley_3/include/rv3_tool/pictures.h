@@ -71,12 +71,17 @@ public:
     Renderer renderer(view_, box_);
     renderer.draw_points(cloud_.positions, cloud_.normals, std::vector<Rgb>(cloud_.positions.size(), surface_color),
                          splat_radius());
-    for (const auto& line : r_.lines) {
-      std::vector<Vec3> v;
-      for (const auto& n : line.nodes) v.push_back(Vec3{n.position.x(), n.position.y(), n.position.z()});
-      if (line.is_closed && !v.empty()) v.push_back(v.front());
-      renderer.draw_polyline(v, feature_color(line.type), 3.);
-    }
+    draw_lines(renderer);
+    return renderer.image();
+  }
+
+  /// the cloud coloured by patch, the lines over it
+  Image segments() const
+  {
+    Renderer renderer(view_, box_);
+    renderer.draw_points(cloud_.positions, cloud_.normals, patch_colors(r_), splat_radius());
+    const Rgb dark{40, 40, 40};
+    draw_lines(renderer, &dark, 2.);
     return renderer.image();
   }
 
@@ -87,6 +92,17 @@ public:
   }
 
 private:
+  /// the feature lines, in their type's colour or in `color` if given, `width` pixels wide
+  void draw_lines(Renderer& renderer, const Rgb* color = nullptr, double width = 3.) const
+  {
+    for (const auto& line : r_.lines) {
+      std::vector<Vec3> v;
+      for (const auto& n : line.nodes) v.push_back(Vec3{n.position.x(), n.position.y(), n.position.z()});
+      if (line.is_closed && !v.empty()) v.push_back(v.front());
+      renderer.draw_polyline(v, color ? *color : feature_color(line.type), width);
+    }
+  }
+
   Image shaded(const Point_set& s) const
   {
     const Cloud_arrays a = arrays_of(s);

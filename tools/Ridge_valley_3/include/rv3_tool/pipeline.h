@@ -16,6 +16,7 @@
 #include <CGAL/extract_ridge_valley_lines.h>
 #include <CGAL/Ridge_valley_3/augment_point_set.h>
 #include <CGAL/enhance_features.h>
+#include <CGAL/segment_by_feature_lines.h>
 
 #include <algorithm>
 #include <cmath>
@@ -55,6 +56,8 @@ struct Results
   Point_set augmented;       // P' = P u Pf (line nodes inserted)
   Point_set enhanced;        // the augmented cloud after enhancement
   bool has_enhanced = false;
+  std::vector<std::size_t> patch;  // per input point, its patch (segment step)
+  std::size_t patches = 0;
 };
 
 class Pipeline
@@ -224,6 +227,28 @@ public:
     say() << r.lines.size() << " feature lines (" << ridge_lines << " ridge, " << r.lines.size() - ridge_lines
           << " valley), " << nodes << " nodes, total length " << length << "; augmented cloud "
           << r.augmented.size() << " points (" << inserted << " inserted)\n";
+  }
+
+  void segment(Results& r)
+  {
+    Progress_bar bar("segmentation", o_.quiet);
+    std::vector<std::size_t> indices(r.input.size());
+    std::vector<Point> positions;
+    for (Point_set::Index i : r.input) positions.push_back(r.input.point(i));
+    for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = i;
+    r.patch.assign(indices.size(), 0);
+    r.patches = CGAL::segment_by_feature_lines(
+      indices, r.lines, CGAL::make_property_map(r.patch),
+      RV::parameters::point_map(CGAL::make_property_map(positions))
+        .average_spacing(r.rho)
+        .barrier_width(o_.barrier_width.resolve(r.rho))
+        .gap_closing_length(o_.gap_closing.resolve(r.rho))
+        .minimum_patch_size(o_.min_patch_size));
+    timing("segmentation", bar.finish());
+    json_.begin("segmentation");
+    json_.value("patches", r.patches);
+    json_.end();
+    say() << r.patches << " patches bounded by the feature lines\n";
   }
 
   void enhance(Results& r)
