@@ -20,6 +20,7 @@
 #include <CGAL/number_utils.h>
 #include <CGAL/tags.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <iterator>
@@ -34,9 +35,32 @@ namespace Ridge_valley_3 {
 namespace internal {
 
 
-/// the lines in the local coordinates of `cloud`; throws std::invalid_argument for a non-finite node
+/*
+  The crease angle of a line, in degrees: the median over its nodes of the angle between their two
+  side normals (the dihedral angle as the detection sees it, smaller than the true one on a blurred
+  edge); -1 for a line whose nodes carry no side normals (null vectors, as lines made by hand).
+*/
+template <typename Line>
+double crease_angle(const Line& line)
+{
+  std::vector<double> angles;
+  for (const auto& node : line.nodes) {
+    const Dvector a = to_double_vector(node.side_normals[0]), b = to_double_vector(node.side_normals[1]);
+    const double la = std::sqrt(a.squared_length()), lb = std::sqrt(b.squared_length());
+    if (!(la > 0.) || !(lb > 0.) || !std::isfinite(la) || !std::isfinite(lb)) continue;
+    const double c = (std::max)(-1., (std::min)(1., (a * b) / (la * lb)));
+    angles.push_back(std::acos(c) * 180. / CGAL_PI);
+  }
+  if (angles.empty()) return -1.;
+  std::nth_element(angles.begin(), angles.begin() + std::ptrdiff_t(angles.size() / 2), angles.end());
+  return angles[angles.size() / 2];
+}
+
+/// the lines of crease angle `min_angle` or more (and those without side normals) in the local
+/// coordinates of `cloud`; throws std::invalid_argument for a non-finite node
 template <typename LineRange>
-std::vector<Barrier_polyline> barrier_polylines(const LineRange& lines, const Point_cloud& cloud, const char* caller)
+std::vector<Barrier_polyline> barrier_polylines(const LineRange& lines, const Point_cloud& cloud, double min_angle,
+                                                const char* caller)
 {
   std::vector<Barrier_polyline> out;
   for (const auto& line : lines) {
@@ -54,7 +78,8 @@ std::vector<Barrier_polyline> barrier_polylines(const LineRange& lines, const Po
       b.nodes.push_back(p - cloud.offset);
       b.tangents.push_back(l > 0. ? t / l : t);
     }
-    out.push_back(b);
+    const double angle = crease_angle(line);
+    if (angle < 0. || angle >= min_angle) out.push_back(b);
   }
   return out;
 }
@@ -148,6 +173,16 @@ constexpr double segmentation_graph_radius = 2.;
        \cgalParamType{floating scalar value}
        \cgalParamDefault{`8 * average_spacing`}
      \cgalParamNEnd
+     \cgalParamNBegin{minimum_crease_angle}
+       \cgalParamDescription{(package parameter) the lines whose crease angle is smaller bound no
+                             patch, in degrees; the crease angle of a line is the median over its nodes
+                             of the angle between their two `side_normals`}
+       \cgalParamType{floating scalar value}
+       \cgalParamDefault{`20`}
+       \cgalParamExtra{on blurred CAD parts the shallow crests along the facets of tessellated curved
+                       faces have crease angles below 15 degrees, the blurred edges above 25; lines
+                       without side normals (null vectors) always bound patches; `0` keeps every line}
+     \cgalParamNEnd
      \cgalParamNBegin{minimum_patch_size}
        \cgalParamDescription{(package parameter) patches of fewer points are merged into a neighbour}
        \cgalParamType{`std::size_t`}
@@ -192,6 +227,9 @@ std::size_t segment_by_feature_lines(const PointRange& points, const LineRange& 
   const double user_width = length(FT(choose_parameter(get_parameter(np, RV::internal_np::barrier_width), FT(0))), "barrier_width");
   const double user_gap = length(FT(choose_parameter(get_parameter(np, RV::internal_np::gap_closing_length), FT(0))), "gap_closing_length");
   const std::size_t user_min_size = choose_parameter(get_parameter(np, RV::internal_np::minimum_patch_size), std::size_t(0));
+  const double min_angle = CGAL::to_double(FT(choose_parameter(get_parameter(np, RV::internal_np::minimum_crease_angle), FT(20))));
+  if (!(min_angle >= 0.) || !(min_angle <= 180.))
+    throw std::invalid_argument(std::string(caller) + ": `minimum_crease_angle` must be in [0, 180] degrees");
 
   RVI::Point_cloud cloud;
   RVI::copy_points(points, NP_helper::get_const_point_map(points, np), cloud, caller);
@@ -203,7 +241,7 @@ std::size_t segment_by_feature_lines(const PointRange& points, const LineRange& 
   barrier.step = 0.25 * (std::min)(barrier.width, rho);
   barrier.extension = user_gap > 0. ? user_gap : 8. * rho;
   barrier.surface_radius = RVI::segmentation_graph_radius * rho;
-  const RVI::Line_barrier line_barrier(RVI::barrier_polylines(lines, cloud, caller), barrier, *cloud.query);
+  const RVI::Line_barrier line_barrier(RVI::barrier_polylines(lines, cloud, min_angle, caller), barrier, *cloud.query);
 
   const std::vector<std::vector<std::size_t> > adjacent =
     RVI::neighbour_graph(*cloud.query, RVI::segmentation_graph_radius * rho);

@@ -6,7 +6,9 @@
 //      on the true lines, covering them, with correct tangents, normals and arc lengths;
 //  (3) a box with slightly rounded edges: 12 lines meeting three by three at 8 junctions, each on
 //      its true edge, the junctions at the true corners; on jittered grids, and sampled at random by
-//      area with fillets 6.5 rho and 14.5 rho wide (the same object at 2 10^4 and 10^5 points).
+//      area with fillets 6.5 rho and 14.5 rho wide (the same object at 2 10^4 and 10^5 points);
+//  (4) segment_by_feature_lines() on the lines of the random rounded box: its 6 faces, each fillet
+//      split at its crest line, against the analytic labelling (the face of the largest normal component).
 // Ground truth comes from the surface equations only, never from the package.
 
 #include <CGAL/Simple_cartesian.h>
@@ -18,6 +20,7 @@
 #include <CGAL/detect_ridge_valley_points.h>
 #include <CGAL/extract_ridge_valley_lines.h>
 #include <CGAL/Ridge_valley_3/augment_point_set.h>
+#include <CGAL/segment_by_feature_lines.h>
 #include <CGAL/Point_set_3.h>
 
 #include <algorithm>
@@ -31,10 +34,12 @@
 #include <string>
 #include <utility>
 #include <random>
+#include <set>
 #include <vector>
 
 #include "test_utils.h"  // CHECK: a check that survives Release builds
 #include <rv3_samples/random_rounded_box.h>
+#include <rv3_samples/rand_index.h>
 
 namespace RV = CGAL::Ridge_valley_3;
 namespace RV_np = CGAL::Ridge_valley_3::parameters;
@@ -680,6 +685,61 @@ bool test_augmented_cloud()
   return true;
 }
 
+// ------------------------------------------------------------------------------------------------
+// (4) Segmentation by the lines
+
+/// the face of a rounded-box point by its analytic normal: the axis of the largest component and its
+/// sign (0..5); a fillet splits at its 45 degree crest line, a corner octant into three
+int box_face(const Vector& n)
+{
+  int axis = 0;
+  for (int c = 1; c < 3; ++c)
+    if (std::abs(n[c]) > std::abs(n[axis])) axis = c;
+  return 2 * axis + (n[axis] > 0. ? 1 : 0);
+}
+
+/*
+  The random rounded box of test_random_rounded_box() cut by its detected lines: 6 patches, one per
+  face, each fillet split at its crest line. Each patch's majority face is a different face, and the
+  Rand index against the analytic labelling is at least 1 - 2 f, f = L rho / S: the lines lie
+  within rho of the crest lines (check_rounded_box_lines()), so at most the points of a strip rho
+  wide along the 12 edges (total length L, box area S) change sides, and each changed point spoils
+  fewer than 2 f of the pairs (at 2 10^4 points the bound is 0.939).
+*/
+bool test_segmented_rounded_box(std::size_t n)
+{
+  const double R = 0.1, A[3] = {1. - R, 0.75 - R, 0.5 - R};
+  const std::vector<PN> pts = box_points(rv3_samples::random_rounded_box(A, R, n, 3));
+  const double rho = spacing_of(pts);
+  std::vector<RV::Feature_line<Sc> > lines;
+  CGAL::extract_ridge_valley_lines(detect(pts), std::back_inserter(lines));
+  std::vector<std::size_t> index(pts.size()), patch(pts.size());
+  std::vector<Point> points;
+  for (std::size_t i = 0; i < pts.size(); ++i) { index[i] = i; points.push_back(pts[i].first); }
+  const std::size_t patches =
+    CGAL::segment_by_feature_lines(index, lines, CGAL::make_property_map(patch), RV_np::point_map(CGAL::make_property_map(points)));
+  std::vector<int> face;
+  for (const PN& p : pts) face.push_back(box_face(p.second));
+  // majority face of each patch
+  std::map<std::size_t, std::map<int, std::size_t> > votes;
+  for (std::size_t i = 0; i < pts.size(); ++i) ++votes[patch[i]][face[i]];
+  std::set<int> majority;
+  for (const auto& v : votes)
+    majority.insert(std::max_element(v.second.begin(), v.second.end(),
+                                     [](const auto& a, const auto& b) { return a.second < b.second; })->first);
+  double edges = 0.;
+  for (int c = 0; c < 3; ++c) edges += 4. * 2. * A[c];
+  const double area = rv3_samples::rounded_box_area(A, R), bound = 1. - 2. * edges * rho / area;
+  const double rand = rv3_samples::rand_index(patch, face);
+  std::cout << "  segmented rounded box, " << n << " points: " << lines.size() << " lines, " << patches
+            << " patches on " << majority.size() << " distinct faces, Rand index " << rand << " (bound " << bound << ")"
+            << std::endl;
+  CHECK(patches == 6);
+  CHECK(majority.size() == 6);
+  CHECK(rand >= bound);
+  return true;
+}
+
 int main()
 {
   bool ok = true;
@@ -694,6 +754,7 @@ int main()
   ok = test_scan_line_normals() && ok;
   ok = test_feature_order() && ok;
   ok = test::report("augmented cloud", test_augmented_cloud()) && ok;
+  ok = test::report("segmentation of the rounded box", test_segmented_rounded_box(20000)) && ok;
   std::cout << (ok ? "OK" : "FAILED") << std::endl;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -54,6 +54,7 @@ struct Options
   // segmentation
   Length barrier_width, gap_closing;
   std::size_t min_patch_size = 0;  // 0: the package's default
+  double min_crease_angle = -1.;    // degrees; negative: the package's default
   // enhancement
   std::string mode = "conformal";  // conformal | sharp | cad
   bool amplitude_auto = false;
@@ -118,6 +119,8 @@ inline const char* usage_text()
     "Segmentation\n"
     "  --barrier-width L        points closer than this to a line are barrier points (default 1.5rho)\n"
     "  --gap-closing L          longest extension of a free line end (default 8rho)\n"
+    "  --min-crease-angle A     lines of a smaller crease angle (degrees, between their side normals)\n"
+    "                           bound no patch (default 20)\n"
     "  --min-patch-size N       patches of fewer points are merged into a neighbour (default: the\n"
     "                           points of a disc of radius 5rho)\n"
     "Enhancement\n"
@@ -266,6 +269,11 @@ inline Options parse_options(int argc, char** argv, bool& help, bool& version)
     else if (a == "--max-link") o.max_link = parse_length(a, value());
     else if (a == "--barrier-width") o.barrier_width = parse_length(a, value());
     else if (a == "--gap-closing") o.gap_closing = parse_length(a, value());
+    else if (a == "--min-crease-angle") {
+      o.min_crease_angle = parse_number(a, value());
+      if (o.min_crease_angle < 0. || o.min_crease_angle > 180.)
+        throw Usage_error("option " + a + ": an angle in [0, 180] degrees");
+    }
     else if (a == "--min-patch-size") o.min_patch_size = std::size_t(parse_count(a, value()));
     else if (a == "--min-spur") o.min_spur = parse_length(a, value());
     else if (a == "--min-line") o.min_line = parse_length(a, value());

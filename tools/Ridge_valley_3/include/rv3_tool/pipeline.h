@@ -243,7 +243,8 @@ public:
         .average_spacing(r.rho)
         .barrier_width(o_.barrier_width.resolve(r.rho))
         .gap_closing_length(o_.gap_closing.resolve(r.rho))
-        .minimum_patch_size(o_.min_patch_size));
+        .minimum_patch_size(o_.min_patch_size)
+        .minimum_crease_angle(o_.min_crease_angle < 0. ? 20. : o_.min_crease_angle));
     timing("segmentation", bar.finish());
     json_.begin("segmentation");
     json_.value("patches", r.patches);
