@@ -1,6 +1,7 @@
 # Each example is built and run by ctest on its small default input.
 set(RV3_EXAMPLES estimate_mls_curvature_example detect_ridge_valley_points_example
-                 extract_ridge_valley_lines_example augment_point_set_example enhance_features_example)
+                 extract_ridge_valley_lines_example augment_point_set_example enhance_features_example
+                 segment_by_feature_lines_example)
 foreach(e ${RV3_EXAMPLES})
   add_executable(${e} ${e}.cpp)
   target_link_libraries(${e} PRIVATE ridge_valley_3_programs)
