@@ -54,6 +54,9 @@ expect 2 'expected WxH' all "$sine" --image-size 300
 expect 2 '16 to 8192 pixels' all "$sine" --image-size 100000x10
 expect 2 'takes no value' all "$sine" --quiet=yes
 expect 2 'unexpected argument' all "$sine" extra
+expect 2 'an angle in \[0, 180\] degrees' segment "$sine" --min-crease-angle 200
+expect 2 'must not be negative' segment "$sine" --barrier-width -1
+expect 2 'non-negative integer' segment "$sine" --min-patch-size 2.5
 
 # --- bad files (exit 3), nothing written
 expect 3 'no such file' all "$work/missing.ply" -o "$work/o1"
@@ -201,6 +204,28 @@ for line in open(sys.argv[2]):
     v = list(map(float, line.split())); xs = v[1::3]; mean_x = sum(xs) / len(xs)
     ok = ok and min(abs(mean_x - math.pi / 2), abs(mean_x - 3 * math.pi / 2)) < 0.1
 if not ok: print("FAIL: noisy sine without options:", s["lines"], s["parameters"])
+sys.exit(0 if ok else 1)
+EOF
+
+# segment: the sine's ridge (x = pi/2) and valley (x = 3 pi/2) cut it into three strips; every point
+# farther than 2 rho (0.155) from both lines is in the patch of its strip, the strips' patches
+# differ; the picture is written
+expect 0 '' segment "$sine" -o "$work/segment" --min-crease-angle 0 --ascii --render --image-size 400x300 --quiet
+[ -s "$work/segment/sine_surface_segments.png" ] || { echo "FAIL: segment: no _segments.png"; failures=$((failures + 1)); }
+python3 - "$work/segment/sine_surface_segments.ply" "$work/segment/sine_surface_summary.json" <<'EOF' || failures=$((failures + 1))
+import json, math, sys
+header, body = open(sys.argv[1]).read().split("end_header\n")
+props = [l.split()[-1] for l in header.split("\n") if l.startswith("property")]
+x, col = props.index("x"), props.index("patch")
+strips = {}
+for row in (l.split() for l in body.split("\n") if l.strip()):
+    px = float(row[x])
+    if min(abs(px - math.pi / 2), abs(px - 3 * math.pi / 2)) < 0.155: continue
+    strips.setdefault((px > math.pi / 2) + (px > 3 * math.pi / 2), set()).add(int(row[col]))
+patches = json.load(open(sys.argv[2]))["segmentation"]["patches"]
+ok = patches == 3 and len(strips) == 3 and all(len(p) == 1 for p in strips.values()) \
+     and len(set.union(*strips.values())) == 3
+if not ok: print("FAIL: segment: %s patches, patches by strip %s" % (patches, strips))
 sys.exit(0 if ok else 1)
 EOF
 
