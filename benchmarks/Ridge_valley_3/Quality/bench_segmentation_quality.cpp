@@ -6,7 +6,9 @@
 // pipeline with its defaults: detect_ridge_valley_points(), extract_ridge_valley_lines(),
 // segment_by_feature_lines(). The anchor is CGAL::Polygon_mesh_processing::sharp_edges_segmentation() of
 // the mesh (dihedral angle above --angle degrees), each sample labelled by the patch of the face
-// nearest to it (AABB tree). Mesh patches that hold fewer samples than the package's default
+// nearest to the point where it was drawn on the mesh, before blurring (AABB tree): the blurred
+// point itself may lie nearer to the opposite face of a part thinner than a few sigma (the walls of
+// joint's tube, fandisk's plates), whose samples the blur draws towards the midplane. Mesh patches that hold fewer samples than the package's default
 // minimum_patch_size (the samples of a disc of radius 5 rho: N pi (5 rho)^2 / area) are merged,
 // smallest first, into the adjacent patch with the longest common edge, the rule the package
 // applies to its own patches. Prints, per mesh, the number of patches (ours, the mesh's after and
@@ -165,12 +167,14 @@ int main(int argc, char** argv)
     const rv3_samples::Reference_mesh reference(file);
     const rv3_samples::Random_blurred_sample sample = rv3_samples::random_blurred_sample(reference, o.points, o.blur, o.seed);
     std::vector<PN> pts;
-    std::vector<Point> positions;
+    std::vector<Point> positions, origins;
     for (std::size_t i = 0; i < sample.points.size(); ++i) {
       const auto& p = sample.points[i];
       const auto& n = sample.normals[i];
       pts.push_back(PN(Point(p[0], p[1], p[2]), Vector(n[0], n[1], n[2])));
       positions.push_back(pts.back().first);
+      const auto& o = sample.origins[i];
+      origins.push_back(Point(o[0], o[1], o[2]));
     }
     const auto np = RV_np::point_map(CGAL::First_of_pair_property_map<PN>()).normal_map(CGAL::Second_of_pair_property_map<PN>());
     std::vector<RV::Feature_point<K> > features;
@@ -190,7 +194,7 @@ int main(int argc, char** argv)
     if (!CGAL::IO::read_polygon_mesh(file, mesh)) { std::fprintf(stderr, "cannot read %s\n", file.c_str()); return EXIT_FAILURE; }
     const double pi = 3.14159265358979323846, rho = sample.spacing;
     const std::size_t min_samples = std::size_t(std::ceil(double(o.points) * pi * 25. * rho * rho / reference.area()));
-    const Mesh_segmentation truth = segment_mesh(mesh, o.angle, positions, min_samples);
+    const Mesh_segmentation truth = segment_mesh(mesh, o.angle, origins, min_samples);
     std::printf("%s, %zu, %g, %g, %zu, %zu, %zu, %zu, %.4f, %.2f\n", name.c_str(), pts.size(), o.blur, o.angle,
                 lines.size(), patches, truth.merged_patches, truth.raw_patches,
                 rv3_samples::rand_index(ours, truth.of_sample), timer.time());

@@ -361,6 +361,7 @@ struct Random_blurred_sample
   std::vector<Vec3> points;          ///< on the blurred surface
   std::vector<Vec3> normals;         ///< its exact unit outward normals there
   std::vector<Vec3> face_normals;    ///< normal of the mesh face each sample was drawn on
+  std::vector<Vec3> origins;         ///< where each sample was drawn on the mesh, before the projection
   double spacing = 0.;               ///< rho of the sample before blurring (mean_spacing())
   std::size_t left_out = 0;          ///< samples that did not reach the blurred surface
   std::unique_ptr<Gaussian_blur> blur;  ///< the blurred surface (it refers to the mesh)
@@ -392,6 +393,7 @@ inline void project_on_blurred_surface(const Reference_mesh& mesh, const std::ve
     out.points.push_back(images[i]);
     out.normals.push_back(normals[i]);
     out.face_normals.push_back(mesh.face_normal(on_mesh[i].face));
+    out.origins.push_back(on_mesh[i].p);
   }
 }
 
