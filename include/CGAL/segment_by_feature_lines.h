@@ -179,9 +179,10 @@ constexpr double segmentation_graph_radius = 2.;
                              of the angle between their two `side_normals`}
        \cgalParamType{floating scalar value}
        \cgalParamDefault{`20`}
-       \cgalParamExtra{on blurred CAD parts the shallow crests along the facets of tessellated curved
-                       faces have crease angles below 15 degrees, the blurred edges above 25; lines
-                       without side normals (null vectors) always bound patches; `0` keeps every line}
+       \cgalParamExtra{on blurred CAD parts the crease angles of the detected lines fall into two
+                       groups, 1 to 19 degrees (shallow crests along the facets of tessellated curved
+                       faces) and 25 to 99 (the edges); lines without side normals (null vectors) always
+                       bound patches; `0` keeps every line, as smooth ridges and valleys need}
      \cgalParamNEnd
      \cgalParamNBegin{minimum_patch_size}
        \cgalParamDescription{(package parameter) patches of fewer points are merged into a neighbour}
