@@ -73,7 +73,7 @@ class Line_barrier
   /// extends the end `end` of line `line` in direction `direction` (unit), sample by sample, until it
   /// comes within the barrier width of another line, leaves the surface of `cloud`, or reaches the
   /// longest extension
-  void extend(const Neighbor_query& lines, const std::vector<std::size_t>& line_of, const Neighbor_query& cloud,
+  bool extend(const Neighbor_query& lines, const std::vector<std::size_t>& line_of, const Neighbor_query& cloud,
               const Dpoint& end, const Dvector& direction, std::size_t line)
   {
     thread_local std::vector<std::size_t> near;
@@ -81,12 +81,33 @@ class Line_barrier
     for (std::size_t k = 1; k <= count; ++k) {
       const Dpoint q = end + (double(k) * m_settings.step) * direction;
       cloud.in_radius(q, m_settings.surface_radius, near);
-      if (near.empty()) return;
+      if (near.empty()) return false;
       m_samples.push_back(q);
       m_line.push_back(line);
       ++m_extension_samples;
-      if (meets_other_line(lines, line_of, q, m_settings.width, line)) return;
+      if (meets_other_line(lines, line_of, q, m_settings.width, line)) return true;
     }
+    return false;
+  }
+
+  /// joins `end` to the nearest sample of another line within the longest extension, if any, by a
+  /// straight segment: a line that stops short of a corner, or beside another line, off its tangent
+  void bridge(const Neighbor_query& lines, const std::vector<Dpoint>& original, const std::vector<std::size_t>& line_of,
+              const Dpoint& end, std::size_t line)
+  {
+    thread_local std::vector<std::size_t> near;
+    lines.in_radius(end, m_settings.extension, near);
+    std::size_t best = original.size();
+    double best_d2 = 0.;
+    for (std::size_t s : near) {
+      if (line_of[s] == line) continue;
+      const double d2 = CGAL::squared_distance(end, original[s]);
+      if (best == original.size() || d2 < best_d2) { best = s; best_d2 = d2; }
+    }
+    if (best == original.size()) return;
+    const std::size_t before = m_samples.size();
+    sample_segment(end, original[best], line);
+    m_extension_samples += m_samples.size() - before;
   }
 
 public:
@@ -109,8 +130,10 @@ public:
       for (std::size_t l = 0; l < lines.size(); ++l) {
         const Barrier_polyline& line = lines[l];
         if (line.closed || line.nodes.size() < 2) continue;
-        if (line.free_start) extend(query, original_line, cloud, line.nodes.front(), -line.tangents.front(), l);
-        if (line.free_end) extend(query, original_line, cloud, line.nodes.back(), line.tangents.back(), l);
+        if (line.free_start && !extend(query, original_line, cloud, line.nodes.front(), -line.tangents.front(), l))
+          bridge(query, original, original_line, line.nodes.front(), l);
+        if (line.free_end && !extend(query, original_line, cloud, line.nodes.back(), line.tangents.back(), l))
+          bridge(query, original, original_line, line.nodes.back(), l);
       }
     }
     m_query.reset(new Neighbor_query(m_samples));
