@@ -110,8 +110,9 @@ constexpr double segmentation_graph_radius = 2.;
    1. the points closer than `barrier_width` to a line are barrier points; free line ends (at no
       junction) are first extended along their tangent, by at most `gap_closing_length`, until they
       come within `barrier_width` of another line or leave the surface (no point within
-      \f$ 2\rho \f$): detected lines stop short of corners, where the curvature of the blurred
-      crests fades, and the extensions close those gaps;
+      \f$ 2\rho \f$); an end whose extension meets no line is joined by a straight segment to the
+      nearest other line within `gap_closing_length`, if any: detected lines stop short of corners,
+      where the curvature of the blurred crests fades, and the extensions close those gaps;
    2. region growing: the connected components of the other points on the graph that links the
       points closer than \f$ 2\rho \f$ to each other; as `barrier_width` \f$ \ge \rho \f$, no link
       between two non-barrier points crosses a line;
