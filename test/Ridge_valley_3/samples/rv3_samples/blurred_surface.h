@@ -310,7 +310,7 @@ public:
     if (!level_along(start, along_normal, crest)) return false;
     // the blurred crest of an isolated edge lies 0.77 sigma from it at 90 degrees (the level 1/2 of
     // the product of two Gaussian integrals on the bisector) and within 2 sigma down to a wedge of
-    // about 35 degrees: a crest farther away belongs to another feature (this edge's own vanished in
+    // about 40 degrees: a crest farther away belongs to another feature (this edge's own vanished in
     // the blur, as around a hole narrower than the blur)
     const double dx = crest[0] - x[0], dy = crest[1] - x[1], dz = crest[2] - x[2];
     return dx * dx + dy * dy + dz * dz <= 4. * m_sigma * m_sigma;
