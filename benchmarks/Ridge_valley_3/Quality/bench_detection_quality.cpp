@@ -518,9 +518,9 @@ int main(int argc, char** argv)
     CGAL::Random rnd(seed);
     const std::string name = surface.substr(0, surface.find('+'));  // NAME+DEFECT (cloud_defects.h)
     const std::size_t colon = name.find(':', 10);  // scan_mesh:NAME:G
-    quality::Case c = name.compare(0, 5, "mesh:") == 0 ? mesh_case(RV3_CGAL_DATA_DIR, name.substr(5), mesh_points, blur, seed)
+    quality::Case c = name.compare(0, 5, "mesh:") == 0 ? quality::mesh_case(RV3_CGAL_DATA_DIR, name.substr(5), mesh_points, blur, seed)
                     : name.compare(0, 10, "scan_mesh:") == 0
-                      ? mesh_case(RV3_CGAL_DATA_DIR, name.substr(10, colon == std::string::npos ? std::string::npos : colon - 10), mesh_points, blur,
+                      ? quality::mesh_case(RV3_CGAL_DATA_DIR, name.substr(10, colon == std::string::npos ? std::string::npos : colon - 10), mesh_points, blur,
                                   seed, colon == std::string::npos ? 3. : std::atof(name.substr(colon + 1).c_str()))
                     : name.compare(0, 11, "random_box:") == 0 ? random_box_case(std::size_t(std::atof(name.substr(11).c_str())), seed)
                     : name.compare(0, 9, "scan_box:") == 0 ? scan_box_case(std::size_t(std::atof(name.substr(9).c_str())),
