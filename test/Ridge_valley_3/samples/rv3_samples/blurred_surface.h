@@ -23,7 +23,8 @@
 // half-width 5 sigma around the axis line through x, over the whole mesh (far crossings add +-1/2).
 // A sample of the mesh is moved to the level set by Newton steps along grad Phi, whose direction is
 // (minus) the exact normal there. The crest line of a sharp edge is the curvature maximum of the level
-// set's cross-section in the plane orthogonal to the edge (Gaussian_blur::crest_across).
+// set's cross-section in the plane orthogonal to the edge nearest to the edge, within 2 sigma of it
+// (Gaussian_blur::crest_across).
 
 #ifndef RV3_SAMPLES_BLURRED_SURFACE_H
 #define RV3_SAMPLES_BLURRED_SURFACE_H
