@@ -130,23 +130,24 @@ inline std::size_t merge_small_patches(const std::vector<std::vector<std::size_t
   });
   for (std::size_t small : order) {
     if (size[small] >= min_size) continue;  // it may have grown by merges
-    std::size_t best = no_patch, best_count = 0;
+    // the contacts by current patch: entries of patches merged since then count for their root
+    std::map<std::size_t, std::size_t> by_root;
     for (const auto& c : contacts[small]) {
       const std::size_t other = find_root(parent, c.first);
-      if (other == small) continue;
-      if (best == no_patch || c.second > best_count || (c.second == best_count && size[other] > size[best])) {
-        best = other;
+      if (other != small) by_root[other] += c.second;
+    }
+    std::size_t best = no_patch, best_count = 0;
+    for (const auto& c : by_root)
+      if (best == no_patch || c.second > best_count || (c.second == best_count && size[c.first] > size[best])) {
+        best = c.first;
         best_count = c.second;
       }
-    }
     if (best == no_patch) continue;
     parent[small] = best;
     size[best] += size[small];
-    for (const auto& c : contacts[small]) {
-      const std::size_t other = find_root(parent, c.first);
-      // the other patches' entries for `small` now lead to `best` through find_root()
-      if (other != best) contacts[best][other] += c.second;
-    }
+    // the other patches' entries for `small` now lead to `best` through find_root()
+    for (const auto& c : by_root)
+      if (c.first != best) contacts[best][c.first] += c.second;
     contacts[small].clear();
   }
   std::vector<std::size_t> id(patches, no_patch);
