@@ -15,14 +15,11 @@ if(BUILD_TESTING)
   # bad input, exit codes, atomic outputs and a full run on the paper's sine surface
   add_test(NAME test_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/test_cli.sh $<TARGET_FILE:rv3_tool>
     ${PROJECT_SOURCE_DIR}/examples/Ridge_valley_3/data/sine_surface.xyz ${CMAKE_CURRENT_BINARY_DIR}/test_cli_work)
-  # the renderer has no CGAL code: a small, fast executable
+  # the renderer has no CGAL code; the splat size asks the package's coverage radius: a small, fast executable
   add_executable(test_png_renderer test/test_png_renderer.cpp)
-  target_link_libraries(test_png_renderer PRIVATE PNG::PNG)
+  target_link_libraries(test_png_renderer PRIVATE PNG::PNG ridge_valley_3_programs)  # with the sanitizer flags
   target_include_directories(test_png_renderer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_compile_features(test_png_renderer PRIVATE cxx_std_17)
   target_compile_options(test_png_renderer PRIVATE -Wall -Wextra -pedantic)
-  if(RIDGE_VALLEY_3_SANITIZE)
-    target_link_libraries(test_png_renderer PRIVATE ridge_valley_3_programs)  # for the sanitizer flags
-  endif()
   add_test(NAME test_png_renderer COMMAND test_png_renderer WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()

@@ -3,6 +3,7 @@
 // malformed input, 4 an output cannot be written. Outputs are written through temporary files.
 
 #include <rv3_samples/blurred_mesh_sample.h>
+#include <rv3_samples/blurred_surface.h>
 #include <rv3_tool/options.h>
 #include <rv3_tool/outputs.h>
 #include <rv3_tool/pictures.h>
@@ -78,9 +79,9 @@ private:
   void sample()
   {
     Progress_bar bar("sampling the mesh", o_.quiet);
-    rv3_samples::Blurred_sample s;
+    Mesh_sample s;
     try {
-      s = rv3_samples::sample_blurred_mesh(o_.input, o_.sample_points, o_.blur, o_.seed);
+      s = sample_mesh();
     } catch (const std::runtime_error& e) {
       throw Input_error(e.what());
     }
@@ -106,16 +107,53 @@ private:
     json_.begin("sample");
     json_.value("points", points.size());
     json_.value("spacing", s.spacing);
+    json_.value("sampling", o_.sampling);
+    if (o_.sampling == "scans") json_.value("scan_gap_spacings", o_.scan_gap);
+    json_.value("left_out", s.left_out);
     json_.value("blur_spacings", o_.blur);
     json_.value("noise_spacings", o_.noise);
     json_.value("seed", o_.seed);
     json_.end();
-    pipeline_.say() << points.size() << " points sampled on " << o_.input << " (spacing " << s.spacing
+    pipeline_.say() << points.size() << " points sampled (" << o_.sampling << ") on " << o_.input << " (spacing " << s.spacing
                     << (o_.blur > 0. ? ", edges blurred over " : "");
     if (o_.blur > 0.) pipeline_.say() << o_.blur << " spacings";
     if (o_.noise > 0.) pipeline_.say() << ", Gaussian noise of " << o_.noise << " spacings";
     pipeline_.say() << ")\n";
+    if (s.left_out > 0)
+      pipeline_.say() << s.left_out << " samples of parts thinner than the blur left out (no blurred surface there)\n";
     finish();
+  }
+
+  struct Mesh_sample
+  {
+    std::vector<rv3_samples::Vec3> points, normals;
+    double spacing = 0.;
+    std::size_t left_out = 0;  // random and scan samples of parts thinner than the blur
+  };
+
+  /// the samples of --sampling: blue noise with jet normals (sample_blurred_mesh()), or area-uniform
+  /// random / scan lines moved onto the Gaussian blur of standard deviation --blur / 2 spacings, with
+  /// the exact normals of the blurred surface (blurred_surface.h)
+  Mesh_sample sample_mesh() const
+  {
+    Mesh_sample out;
+    if (o_.sampling == "even") {
+      rv3_samples::Blurred_sample s = rv3_samples::sample_blurred_mesh(o_.input, o_.sample_points, o_.blur, o_.seed);
+      out.points = std::move(s.points);
+      out.normals = std::move(s.normals);
+      out.spacing = s.spacing;
+      return out;
+    }
+    const rv3_samples::Reference_mesh mesh(o_.input);
+    const double sigma = 0.5 * o_.blur;
+    rv3_samples::Random_blurred_sample s =
+      o_.sampling == "random" ? rv3_samples::random_blurred_sample(mesh, o_.sample_points, sigma, o_.seed)
+                              : rv3_samples::scan_line_blurred_sample(mesh, o_.sample_points, o_.scan_gap, sigma, o_.seed);
+    out.points = std::move(s.points);
+    out.normals = std::move(s.normals);
+    out.spacing = s.spacing;
+    out.left_out = s.left_out;
+    return out;
   }
 
   void render(const Results& r)

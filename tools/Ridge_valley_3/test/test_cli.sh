@@ -276,6 +276,26 @@ grep -q 'property double nx' "$work/sample/cube_noisy.ply" && { echo "FAIL: samp
 printf 'OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n' > "$work/quad.off"
 expect 3 'triangle' sample "$work/quad.off" -o "$work/sample" --quiet
 expect 2 'expected 100 to 1e8' sample "$work/cube.off" --points 5
+# --sampling random without blur: 2000 points on the unit cube's surface (inside [0, 1]^3, one coordinate
+# 0 or 1) with unit normals; scans: about the requested number of points (the scan planes keep a share
+# of a dense sample planned for it: within 20 %)
+expect 0 '' sample "$work/cube.off" -o "$work/random" --points 2000 --sampling random --ascii --quiet
+expect 0 '' sample "$work/cube.off" -o "$work/scans" --points 2000 --sampling scans --scan-gap 3 --ascii --quiet
+python3 - "$work/random/cube_sample.ply" "$work/scans/cube_sample.ply" <<'EOF' || failures=$((failures + 1))
+import sys
+def rows(f):
+    header, body = open(f).read().split("end_header\n")
+    return [list(map(float, l.split())) for l in body.split("\n") if l.strip()]
+r, s = rows(sys.argv[1]), rows(sys.argv[2])
+inside = all(-1e-9 <= c <= 1. + 1e-9 for p in r for c in p[:3])
+on_cube = all(any(abs(c) < 1e-9 or abs(c - 1.) < 1e-9 for c in p[:3]) for p in r)
+unit = all(abs(sum(c * c for c in p[3:6]) - 1.) < 1e-9 for p in r)
+ok = len(r) == 2000 and inside and on_cube and unit and 1600 <= len(s) <= 2400
+if not ok: print("FAIL: sample --sampling: random %d points (inside %s, on the cube %s, unit normals %s), scans %d points" % (len(r), inside, on_cube, unit, len(s)))
+sys.exit(0 if ok else 1)
+EOF
+expect 2 'expected even, random or scans' sample "$work/cube.off" --sampling grid
+expect 2 'expected 1 to 50 spacings' sample "$work/cube.off" --sampling scans --scan-gap 0.5
 
 # --- a 10^5-point scan with every defect at once (issue 16): the blurred cube with 2 % uniform
 # outliers in its bounding box (random normals), 2000 exact copies of one point and 500 of a scanner's

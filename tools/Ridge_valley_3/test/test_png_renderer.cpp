@@ -4,13 +4,15 @@
 // Author(s) : Ridge_valley_3 developers
 
 // Tests of the tool's point-splatting renderer and colour maps against predictions made independently of the
-// renderer's code (projected rectangles, Lambert's law, visibility on a sphere, PNG round trips).
+// renderer's code (projected rectangles, Lambert's law, visibility on a sphere, PNG round trips), and the
+// splat size of the pictures against the geometry of a grid and of scan lines.
 //
 // Usage: test_png_renderer [picture_directory]
 // With a directory, also renders demonstration pictures there (sine surface, sphere, enhancement before/after).
 
 #include <rv3_tool/color_maps.h>
 #include <rv3_tool/png_renderer.h>
+#include <rv3_tool/splat_spacing.h>
 
 #include <algorithm>
 #include <chrono>
@@ -672,6 +674,35 @@ bool render_pictures(const std::string& dir)
   return ok;
 }
 
+// splat_radius_of() (splat_spacing.h) in a tilted plane, with the samples turned by 25 degrees against the axes:
+// - a square grid of step a (rho = (4 a + 2 a sqrt 2) / 6, the mean distance to the 6 nearest): every 45-degree
+//   sector of the plane holds one of the 8 neighbours at a or a sqrt 2, so the coverage radius lies in
+//   [a, a sqrt 2] < 3 rho: isotropic, splats of 0.75 rho;
+// - scan lines G apart, dense along each line (step G / 15, rho = 2 G / 15): the sectors away from the point's
+//   own line reach the next line at G, or at G / sin 45 degrees and half a step beyond for a sector that ends
+//   at 45 degrees from the line: coverage in [G, sqrt 2 G + G / 15], anisotropic, splats of half of it.
+bool test_splat_radius()
+{
+  const double c = std::cos(0.4363), s = std::sin(0.4363);  // 25 degrees in the plane
+  const Vec3 e1{c, s * 0.8, s * 0.6}, e2{-s, c * 0.8, c * 0.6};  // orthonormal, in the plane of normal (0, -0.6, 0.8)
+  auto plane_cloud = [&](double step_u, double step_v, int nu, int nv) {
+    std::vector<Vec3> p;
+    for (int i = 0; i < nu; ++i)
+      for (int j = 0; j < nv; ++j) {
+        const double u = i * step_u, v = j * step_v;
+        p.push_back(Vec3{u * e1[0] + v * e2[0], u * e1[1] + v * e2[1], u * e1[2] + v * e2[2]});
+      }
+    return p;
+  };
+  const double a = 0.1, rho_grid = (4. + 2. * std::sqrt(2.)) * a / 6.;
+  const double grid = rv3_tool::splat_radius_of(plane_cloud(a, a, 60, 60), rho_grid);
+  CHECK_MSG(std::abs(grid - 0.75 * rho_grid) < 1e-12, "grid splat " << grid);
+  const double G = 0.3, rho_scans = 2. * G / 15.;
+  const double scans = rv3_tool::splat_radius_of(plane_cloud(G / 15., G, 600, 30), rho_scans);
+  CHECK_MSG(scans >= 0.5 * G * (1. - 1e-9) && scans <= 0.5 * (std::sqrt(2.) * G + G / 15.), "scan-line splat " << scans);
+  return true;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -686,6 +717,7 @@ int main(int argc, char** argv)
   ok = test_polyline_on_sphere() && ok;
   ok = test_png_round_trip(argc > 1 ? std::string(argv[1]) : std::filesystem::temp_directory_path().string()) && ok;
   ok = test_color_maps() && ok;
+  ok = test_splat_radius() && ok;
   ok = test_million_points() && ok;
   if (argc > 1) ok = render_pictures(argv[1]) && ok;
   std::cout << (ok ? "All renderer tests passed" : "Some renderer tests FAILED") << std::endl;

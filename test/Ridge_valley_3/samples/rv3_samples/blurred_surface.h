@@ -393,11 +393,20 @@ struct Random_blurred_sample
   refers to `mesh`, which must outlive it.
 */
 /// moves the samples `on_mesh` onto the blurred surface of Gaussian_blur(mesh, `sigma`), filling `out`
-/// (out.spacing is left to the caller)
+/// (out.spacing is left to the caller; `sigma` 0: they stay on the mesh, out.blur stays empty)
 inline void project_on_blurred_surface(const Reference_mesh& mesh, const std::vector<Surface_point>& on_mesh,
                                        double sigma, Random_blurred_sample& out)
 {
   const std::size_t n = on_mesh.size();
+  if (!(sigma > 0.)) {  // no blur: the samples stay on the mesh, with its face normals
+    for (const Surface_point& s : on_mesh) {
+      out.points.push_back(s.p);
+      out.normals.push_back(mesh.face_normal(s.face));
+      out.face_normals.push_back(mesh.face_normal(s.face));
+      out.origins.push_back(s.p);
+    }
+    return;
+  }
   out.blur.reset(new Gaussian_blur(mesh, sigma));
   std::vector<Vec3> images(n), normals(n);
   std::vector<char> reached(n, 0);

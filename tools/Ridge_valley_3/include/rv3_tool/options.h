@@ -66,6 +66,8 @@ struct Options
   bool rotation = true;
   // sample (mesh to point cloud)
   std::size_t sample_points = 30000;
+  std::string sampling = "even";  // even (blue noise) | random (area-uniform) | scans (scan lines)
+  double scan_gap = 3.;  // distance between scan planes, in spacings of an even sample of as many points
   double blur = 0.;  // blur radius in multiples of the sample spacing (0: sharp)
   double noise = 0.; // standard deviation of Gaussian noise added to the positions, in sample spacings
   unsigned int seed = 1;
@@ -135,7 +137,11 @@ inline const char* usage_text()
     "  --no-rotation            no rotation optimization of the node frames (equations (8)-(9))\n"
     "Sample (INPUT is an OFF triangle mesh)\n"
     "  --points N               number of samples (default 30000)\n"
-    "  --blur B                 rounds the sharp edges over B sample spacings (default 0)\n"
+    "  --sampling even|random|scans  blue noise (default); area-uniform random; or parallel scan\n"
+    "                           lines, dense along each line (as a line scanner)\n"
+    "  --scan-gap G             scan lines G spacings apart (default 3; spacing of an even sample)\n"
+    "  --blur B                 rounds the sharp edges over B sample spacings: a Gaussian of standard\n"
+    "                           deviation B/2 spacings (default 0)\n"
     "  --noise S                adds Gaussian noise of standard deviation S spacings and drops the\n"
     "                           normals, as a scan (default 0)\n"
     "  --seed S                 random seed (default 1)\n"
@@ -305,6 +311,15 @@ inline Options parse_options(int argc, char** argv, bool& help, bool& version)
       const unsigned long n = parse_count(a, value());
       if (n < 100 || n > 100000000ul) throw Usage_error("option --points: expected 100 to 1e8");
       o.sample_points = n;
+    }
+    else if (a == "--sampling") {
+      o.sampling = value();
+      if (o.sampling != "even" && o.sampling != "random" && o.sampling != "scans")
+        throw Usage_error("option --sampling: expected even, random or scans");
+    }
+    else if (a == "--scan-gap") {
+      o.scan_gap = parse_number(a, value());
+      if (!(o.scan_gap >= 1. && o.scan_gap <= 50.)) throw Usage_error("option --scan-gap: expected 1 to 50 spacings");
     }
     else if (a == "--blur") {
       o.blur = parse_number(a, value());

@@ -8,6 +8,7 @@
 #include <rv3_tool/files.h>
 #include <rv3_tool/outputs.h>
 #include <rv3_tool/png_renderer.h>
+#include <rv3_tool/splat_spacing.h>
 
 #include <string>
 #include <vector>
@@ -39,6 +40,7 @@ public:
   Pictures(const Options& o, const Results& r)
     : o_(o), r_(r), cloud_(arrays_of(r.input)), box_(bounding_box(cloud_.positions))
   {
+    splat_radius_ = splat_radius_of(cloud_.positions, r.rho);  // bridges the gaps of scan lines (splat_spacing.h)
     view_.azimuth_deg = o.azimuth;
     view_.elevation_deg = o.elevation;
     view_.width = o.image_width;
@@ -111,7 +113,7 @@ private:
     return renderer.image();
   }
 
-  double splat_radius() const { return 0.75 * r_.rho; }
+  double splat_radius() const { return splat_radius_; }
 
   const Rgb surface_color{200, 200, 200};
   const Options& o_;
@@ -119,6 +121,7 @@ private:
   Cloud_arrays cloud_;
   Bounding_box box_;
   View view_;
+  double splat_radius_ = 0.;
 };
 
 } // namespace rv3_tool

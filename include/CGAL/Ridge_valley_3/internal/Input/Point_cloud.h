@@ -273,12 +273,11 @@ inline double coverage_radius(const Point_cloud& cloud, const Dpoint& q, std::ve
   return 0.;
 }
 
-/// sets cloud.surround_radius: 0 for an isotropic cloud, else surround_over_coverage times its median
-/// coverage radius (over a systematic sample of its distinct positions)
+/// the median coverage radius of the cloud (over a systematic sample of coverage_sample_size of its
+/// distinct positions, cloud.query built); 0 where no sampled point is surrounded
 template <typename ConcurrencyTag>
-void measure_anisotropy(Point_cloud& cloud)
+double median_coverage_radius(const Point_cloud& cloud)
 {
-  cloud.surround_radius = 0.;
   const std::vector<Dpoint>& distinct = cloud.query->distinct_points();
   const std::size_t m = (std::min)(coverage_sample_size, distinct.size());
   std::vector<double> radius(m, 0.);
@@ -289,10 +288,20 @@ void measure_anisotropy(Point_cloud& cloud)
     return true;
   });
   radius.erase(std::remove(radius.begin(), radius.end(), 0.), radius.end());
-  if (radius.empty() || !(cloud.spacing > 0.)) return;
+  if (radius.empty()) return 0.;
   std::nth_element(radius.begin(), radius.begin() + std::ptrdiff_t(radius.size() / 2), radius.end());
-  const double median = radius[radius.size() / 2];
-  if (median > isotropic_coverage_bound * cloud.spacing) cloud.surround_radius = surround_over_coverage * median;
+  return radius[radius.size() / 2];
+}
+
+/// sets cloud.surround_radius: 0 for an isotropic cloud, else surround_over_coverage times its median
+/// coverage radius
+template <typename ConcurrencyTag>
+void measure_anisotropy(Point_cloud& cloud)
+{
+  cloud.surround_radius = 0.;
+  const double median = median_coverage_radius<ConcurrencyTag>(cloud);
+  if (median > 0. && cloud.spacing > 0. && median > isotropic_coverage_bound * cloud.spacing)
+    cloud.surround_radius = surround_over_coverage * median;
 }
 
 /*
