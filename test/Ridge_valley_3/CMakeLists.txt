@@ -37,7 +37,8 @@ if(NOT RIDGE_VALLEY_3_SANITIZE)
     "has no nested type FT"
     "Point_3 must be constructible from three FT"
     "Vector_3 must have x\\(\\), y\\(\\) and z\\(\\)"
-    "needs Point_3 \\+ Vector_3")
+    "needs Point_3 \\+ Vector_3"
+    "Vector_3 must have x\\(\\), y\\(\\) and z\\(\\)")
   set(case 0)
   foreach(message IN LISTS rv3_missing_requirement_messages)
     math(EXPR case "${case} + 1")

@@ -5,6 +5,7 @@
 #include <CGAL/estimate_mls_curvature.h>
 #include <CGAL/detect_ridge_valley_points.h>
 #include <CGAL/enhance_features.h>
+#include <CGAL/segment_by_feature_lines.h>
 #include <CGAL/Eigen_solver_traits.h>
 
 #include <iterator>
@@ -37,14 +38,14 @@ struct Traits { typedef Xyz<Traits> Point_3; typedef Xyz<Traits> Vector_3; };
 #elif RV3_CASE == 2
 // Point_3 not constructible from three FT
 struct Traits { typedef double FT; typedef Xyz<Traits, false> Point_3; typedef Xyz<Traits> Vector_3; };
-#elif RV3_CASE == 3
-// Vector_3 without x(), y(), z()
+#elif RV3_CASE == 3 || RV3_CASE == 5
+// Vector_3 without x(), y(), z() (case 5: in segment_by_feature_lines())
 struct Traits { typedef double FT; typedef Xyz<Traits> Point_3; typedef Xyz<Traits, true, false> Vector_3; };
 #elif RV3_CASE == 4
 // a model, but without Point_3 + Vector_3, which enhance_features() needs
 struct Traits { typedef double FT; typedef Xyz<Traits> Point_3; typedef Xyz<Traits, true, true> Vector_3; };
 #else
-#error "RV3_CASE must be 1 to 4"
+#error "RV3_CASE must be 1 to 5"
 #endif
 
 int main()
@@ -63,6 +64,11 @@ int main()
     index, lines,
     RV_np::point_map(CGAL::make_property_map(points)).normal_map(CGAL::make_property_map(normals))
       .geom_traits(Traits()).sparse_linear_solver(Solver()).enhancement_mode(CGAL::Ridge_valley_3::Enhancement_mode::CAD));
+#elif RV3_CASE == 5
+  std::vector<std::size_t> index(100), patch(100);
+  std::vector<CGAL::Ridge_valley_3::Feature_line<Traits> > lines;
+  CGAL::segment_by_feature_lines(index, lines, CGAL::make_property_map(patch),
+                                 RV_np::point_map(CGAL::make_property_map(points)).geom_traits(Traits()));
 #else
   std::vector<int> out;
   CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(points, std::back_inserter(out), RV_np::geom_traits(Traits()));

@@ -237,14 +237,16 @@ public:
     for (Point_set::Index i : r.input) positions.push_back(r.input.point(i));
     for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = i;
     r.patch.assign(indices.size(), 0);
-    r.patches = CGAL::segment_by_feature_lines(
-      indices, r.lines, CGAL::make_property_map(r.patch),
-      RV::parameters::point_map(CGAL::make_property_map(positions))
-        .average_spacing(r.rho)
-        .barrier_width(o_.barrier_width.resolve(r.rho))
-        .gap_closing_length(o_.gap_closing.resolve(r.rho))
-        .minimum_patch_size(o_.min_patch_size)
-        .minimum_crease_angle(o_.min_crease_angle < 0. ? 20. : o_.min_crease_angle));
+    const auto np = RV::parameters::point_map(CGAL::make_property_map(positions))
+                      .average_spacing(r.rho)
+                      .barrier_width(o_.barrier_width.resolve(r.rho))
+                      .gap_closing_length(o_.gap_closing.resolve(r.rho))
+                      .minimum_patch_size(o_.min_patch_size);
+    auto run = [&](const auto& parameters) {
+      return CGAL::segment_by_feature_lines(indices, r.lines, CGAL::make_property_map(r.patch), parameters);
+    };
+    // the crease angle is passed only when given: its default is the package's
+    r.patches = o_.min_crease_angle < 0. ? run(np) : run(np.minimum_crease_angle(o_.min_crease_angle));
     timing("segmentation", bar.finish());
     json_.begin("segmentation");
     json_.value("patches", r.patches);
