@@ -291,6 +291,8 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
     f.tangent = Vector_3(FT(e.tangent.x()), FT(e.tangent.y()), FT(e.tangent.z()));
     f.type = RVI::feature_type_of(e.type);
     f.strength = FT(e.strength);
+    f.k_max = FT(e.k_max);
+    f.width = FT(e.width);
     f.epd = FT(e.epd);
     f.spacing = FT(sf.spacing);
     f.source_index = in.input_of(sf.source);

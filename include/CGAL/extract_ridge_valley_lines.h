@@ -12,6 +12,7 @@
 #include <CGAL/Ridge_valley_3/parameters.h>
 #include <CGAL/Ridge_valley_3/internal/Input/Input.h>
 #include <CGAL/Ridge_valley_3/internal/Lines/Line_extraction.h>
+#include <CGAL/Ridge_valley_3/internal/Lines/Line_measures.h>
 #include <CGAL/Ridge_valley_3/Feature_types.h>
 
 #include <CGAL/number_utils.h>
@@ -76,7 +77,11 @@ struct Feature_point_traits<Feature_point<GeomTraits> >
       (\f$ \lambda = 0.5, \mu = -0.53 \f$: no shrinkage, so the line does not drift off the feature),
       with end nodes and junctions fixed;
    8. every node receives a unit tangent (central difference), the merged normal made orthogonal to
-      it, and its arc length from the first node.
+      it, and its arc length from the first node; its `strength` (\f$ |k_{max}| \f$), `sharpness` (the
+      angle between its side normals) and `width` are those of the feature points merged into it;
+   9. each line receives its measures, integrals of the nodes' values along it (trapezoid rule):
+      `length`, `strength` (\f$ \int |k_{max}| ds \f$), `sharpness` (\f$ \int \theta ds \f$, \f$ \theta \f$
+      the angle between the side normals) and the mean `width` (see `CGAL::Ridge_valley_3::Feature_line`).
 
    \tparam FeatureRange a model of `ConstRange` with value type `CGAL::Ridge_valley_3::Feature_point<GeomTraits>`
    \tparam OutputIterator an output iterator accepting `CGAL::Ridge_valley_3::Feature_line<GeomTraits>`
@@ -155,6 +160,10 @@ OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIt
     q.n = RVI::to_double_vector(f.normal);
     q.t = RVI::to_double_vector(f.tangent);
     q.type = RVI::sign_of(f.type);
+    q.k_max = std::abs(CGAL::to_double(f.k_max));
+    q.width = CGAL::to_double(f.width);
+    if (!std::isfinite(q.k_max)) q.k_max = 0.;
+    if (!std::isfinite(q.width)) q.width = 0.;
     for (int k = 0; k < 2; ++k) {  // a side normal that is not finite counts as none
       const RVI::Dvector v = RVI::to_double_vector(f.side_normals[std::size_t(k)]);
       if (std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z())) q.side[k] = v;
@@ -269,8 +278,12 @@ OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIt
         const RVI::Dvector& v = l.side[i][k];
         node.side_normals[k] = Vector_3(FT(v.x()), FT(v.y()), FT(v.z()));
       }
+      node.strength = FT(l.k_max[i]);
+      node.sharpness = FT(RVI::angle_between(l.side[i][0], l.side[i][1]));
+      node.width = FT(l.width[i]);
       line.nodes.push_back(node);
     }
+    RVI::measure_line(line);  // the one place the measures are set, on the final nodes
     *lines++ = line;
   }
   return lines;

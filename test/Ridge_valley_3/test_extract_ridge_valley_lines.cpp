@@ -8,7 +8,10 @@
 //      its true edge, the junctions at the true corners; on jittered grids, and sampled at random by
 //      area with fillets 6.5 rho and 14.5 rho wide (the same object at 2 10^4 and 10^5 points);
 //  (4) segment_by_feature_lines() on the lines of the random rounded box: its 6 faces, each fillet
-//      split at its crest line, against the analytic labelling (the face of the largest normal component).
+//      split at its crest line, against the analytic labelling (the face of the largest normal component);
+//  (5) the lines' measures (length, strength, sharpness, width): on hand-made feature points with known
+//      values (a straight line and a loop, three kernels), on the sine surface against its curvature and
+//      normals, on the rounded boxes against the fillet's curvature 1/R and the faces' right angle.
 // Ground truth comes from the surface equations only, never from the package.
 
 #include <CGAL/Simple_cartesian.h>
@@ -108,6 +111,35 @@ bool basic_invariants(const RV::Feature_line<K>& l)
     CHECK(std::abs(CGAL::to_double(nd.arc_length) - s) <= 1e-9 * (1. + s));
     if (i > 0) CHECK(nd.arc_length > l.nodes[i - 1].arc_length);
   }
+  return true;
+}
+
+// the measures are what Feature_line documents: node sharpness = angle between the side normals;
+// length, the integrals of the node values (trapezoid rule) and the mean width, recomputed here
+// over the segments and the closing segment of a loop, agree to rounding
+template <typename K>
+bool measures_consistent(const RV::Feature_line<K>& l)
+{
+  const auto d = [](const auto& x) { return CGAL::to_double(x); };
+  const std::size_t n = l.nodes.size();
+  double length = 0., strength = 0., sharpness = 0., width = 0.;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& a = l.nodes[i];
+    const auto &s0 = a.side_normals[0], &s1 = a.side_normals[1];
+    const double c = d(s0 * s1) / std::sqrt(d(s0.squared_length()) * d(s1.squared_length()));
+    CHECK(std::abs(d(a.sharpness) - std::acos((std::max)(-1., (std::min)(1., c)))) < 1e-9);
+    if (i + 1 == n && !l.is_closed) break;
+    const auto& b = l.nodes[(i + 1) % n];
+    const double ds = std::sqrt(d(CGAL::squared_distance(a.position, b.position)));
+    length += ds;
+    strength += 0.5 * ds * (d(a.strength) + d(b.strength));
+    sharpness += 0.5 * ds * (d(a.sharpness) + d(b.sharpness));
+    width += 0.5 * ds * (d(a.width) + d(b.width));
+  }
+  CHECK(std::abs(d(l.length) - length) <= 1e-9 * length);
+  CHECK(std::abs(d(l.strength) - strength) <= 1e-9 * (1. + strength));
+  CHECK(std::abs(d(l.sharpness) - sharpness) <= 1e-9 * (1. + sharpness));
+  CHECK(std::abs(d(l.width) - width / length) <= 1e-9 * (1. + width / length));
   return true;
 }
 
@@ -257,6 +289,84 @@ bool test_synthetic()
 }
 
 // ------------------------------------------------------------------------------------------------
+// (5) Measures of hand-made lines, whose values are known exactly
+
+// a feature point with normal z, tangent t, the given |k_max| and width, and side normals tilted by
+// +-half_angle about t (so `half_angle` is half the angle between them)
+template <typename K>
+RV::Feature_point<K> measured_feature(const Point& p, const Vector& t, double k_max, double width, double half_angle)
+{
+  typedef typename K::Vector_3 KV;
+  RV::Feature_point<K> f = make_feature<K>(p, t, RV::Feature_type::RIDGE);
+  f.k_max = k_max;
+  f.width = width;
+  const Vector across = CGAL::cross_product(Vector(0., 0., 1.), t);
+  const Vector v0 = std::cos(half_angle) * Vector(0., 0., 1.) - std::sin(half_angle) * across;
+  const Vector v1 = std::cos(half_angle) * Vector(0., 0., 1.) + std::sin(half_angle) * across;
+  f.side_normals[0] = KV(v0.x(), v0.y(), v0.z());
+  f.side_normals[1] = KV(v1.x(), v1.y(), v1.z());
+  return f;
+}
+
+/*
+  A straight ridge, feature points every rho/2 from 0 to 30 rho, |k_max| = 4 / rho (signed -4 / rho: the
+  magnitude counts), width 0.3 rho, side normals 90 degrees apart: length 30 rho less what the merge takes
+  at the ends (nodes are means of points within rho/2: at most rho/4 at each end), strength 4 length / rho,
+  sharpness (pi/2) length and width 0.3 rho, to rounding (every node holds the same values).
+  A loop of radius R = 20 rho, points every rho/4 of arc at angle phi, |k_max| = (1 + cos phi) / rho, width
+  rho (2 + sin phi) / 10, side normals 60 degrees apart: closed, length 2 pi R', strength 2 pi R' / rho,
+  sharpness (pi/3) 2 pi R', width rho / 5, where R' = R (1 - 3 rho^2 / (4 R^2)): the three refinement
+  passes each project a point onto the principal line of its neighbours (Gaussian weight of width rho,
+  variance rho^2 / 2 along the arc), whose centroid lies rho^2 / (4 R) inside the circle. Tolerance 5e-4
+  relative: the truncation of the weight at 2 rho (6e-5), the inscribed polygon of nodes about rho/2
+  apart (2e-6), the merge of points rho/4 apart (1e-4 rho inward) and Taubin smoothing (the circle is
+  its lowest mode) stay below it; the closing segment, rho/2 = 4e-3 of the length, would show if it were
+  left out.
+*/
+template <typename K>
+bool test_synthetic_measures(const std::string& kernel)
+{
+  const double rho = 0.01;
+  std::vector<RV::Feature_point<K> > straight;
+  for (double t = 0.; t <= 30. * rho + 1e-12; t += 0.5 * rho)
+    straight.push_back(measured_feature<K>(Point(t, 0., 0.), Vector(1., 0., 0.), -4. / rho, 0.3 * rho, PI / 4.));
+  std::vector<RV::Feature_line<K> > lines;
+  CGAL::extract_ridge_valley_lines(straight, std::back_inserter(lines), RV_np::average_spacing(rho));
+  CHECK(lines.size() == 1);
+  const RV::Feature_line<K>& l = lines.front();
+  CHECK(measures_consistent(l));
+  const double length = CGAL::to_double(l.length);
+  CHECK(!l.is_closed && std::abs(length - 30. * rho) <= 0.5 * rho + 1e-12);
+  CHECK(std::abs(CGAL::to_double(l.strength) - 4. * length / rho) <= 1e-9 * length / rho);
+  CHECK(std::abs(CGAL::to_double(l.sharpness) - PI / 2. * length) <= 1e-9 * length);
+  CHECK(std::abs(CGAL::to_double(l.width) - 0.3 * rho) <= 1e-9 * rho);
+
+  const double R = 20. * rho;
+  std::vector<RV::Feature_point<K> > loop;
+  const int count = int(std::lround(2. * PI * R / (0.25 * rho)));
+  for (int k = 0; k < count; ++k) {
+    const double phi = 2. * PI * k / count;
+    loop.push_back(measured_feature<K>(Point(R * std::cos(phi), R * std::sin(phi), 0.), Vector(-std::sin(phi), std::cos(phi), 0.),
+                                       (1. + std::cos(phi)) / rho, 0.1 * rho * (2. + std::sin(phi)), PI / 6.));
+  }
+  std::vector<RV::Feature_line<K> > loops;
+  CGAL::extract_ridge_valley_lines(loop, std::back_inserter(loops), RV_np::average_spacing(rho));
+  CHECK(loops.size() == 1 && loops.front().is_closed);
+  const RV::Feature_line<K>& c = loops.front();
+  CHECK(measures_consistent(c));
+  const double perimeter = 2. * PI * R * (1. - 0.75 * rho * rho / (R * R));
+  std::cout << "  " << kernel << " measures: straight line length " << length / rho << " rho (true 30, less the merged ends), loop length "
+            << CGAL::to_double(c.length) / perimeter << " x 2 pi R', strength " << CGAL::to_double(c.strength) * rho / perimeter
+            << " x 2 pi R' / rho, sharpness " << CGAL::to_double(c.sharpness) / (PI / 3. * perimeter)
+            << " x (pi/3) 2 pi R', width " << CGAL::to_double(c.width) / (0.2 * rho) << " x rho/5" << std::endl;
+  CHECK(std::abs(CGAL::to_double(c.length) / perimeter - 1.) < 5e-4);
+  CHECK(std::abs(CGAL::to_double(c.strength) * rho / perimeter - 1.) < 5e-4);
+  CHECK(std::abs(CGAL::to_double(c.sharpness) / (PI / 3. * perimeter) - 1.) < 5e-4);
+  CHECK(std::abs(CGAL::to_double(c.width) / (0.2 * rho) - 1.) < 5e-4);
+  return true;
+}
+
+// ------------------------------------------------------------------------------------------------
 // (2) The sine surface
 
 // z = 2 sin x (1 + y/10), sampled uniformly on the surface (columns equally spaced in arc length
@@ -288,6 +398,86 @@ std::vector<PN> sine_surface(double s, unsigned int seed)
       out.push_back(PN(Point(x, y, 2. * std::sin(x) * a), unit(Vector(-2. * std::cos(x) * a, -0.2 * std::sin(x), 1.))));
     }
   return out;
+}
+
+// mean curvature of z = 2 a sin x, a = 1 + y/10 (with the upward normal)
+double sine_mean_curvature(double x, double y)
+{
+  const double a = 1. + y / 10.;
+  const double fx = 2. * a * std::cos(x), fy = 0.2 * std::sin(x), fxx = -2. * a * std::sin(x), fxy = 0.2 * std::cos(x);
+  return (-2. * fx * fy * fxy + (1. + fy * fy) * fxx) / (2. * std::pow(1. + fx * fx + fy * fy, 1.5));
+}
+
+// the trapezoid rule of `value(node)` along the polyline of `line` (open)
+template <typename F>
+double integral_along(const RV::Feature_line<Sc>& line, const F& value)
+{
+  double sum = 0.;
+  for (std::size_t i = 0; i + 1 < line.nodes.size(); ++i)
+    sum += 0.5 * (value(line.nodes[i]) + value(line.nodes[i + 1])) *
+           std::sqrt(CGAL::squared_distance(line.nodes[i].position, line.nodes[i + 1].position));
+  return sum;
+}
+
+/*
+  (5) The measures of the sine surface's two lines against the surface, evaluated at each node's y on
+  the true crest x0 = pi/2 (valley 3 pi/2) and integrated along the polyline as the package does:
+  - strength: |k_max| = 2a / sqrt(1.04) there (z_x = 0, z_y = 0.2, z_xx = -2a, z_xy = z_yy = 0, so
+    k_min = 0); within 3 %, the accuracy of the MLS k_max on a cylinder (test_estimate_mls_curvature),
+    the curvature radius here being 12 rho;
+  - width: the full width at half maximum of the parabola osculating the mean-curvature profile across
+    the crest, 2 sqrt(|H| / |H_xx|) (H from the surface equation, H_xx by central differences; arc
+    length across equals x to second order, z_x being 0). Within 10 %: the package fits its parabola
+    over r = 3 rho, which widens it by 3.5 % (the same fit of the exact H on a fine grid of the disc),
+    to MLS curvatures (3 %), with the extremum's scatter;
+  - sharpness: the mean over the line's feature points of the angle between their side normals as
+    Feature_point defines them (the mean normals of the source's neighbours within r = 3 times the
+    spacing of the scale that found the point, beyond half that spacing across the crest, x here, on each
+    side), computed on the exact normals of the sample, times the length. Within 2 %: a node takes the
+    angle of its merged points' mean side normals rather than their mean angle, and the trapezoid
+    weighs the nodes rather than the points equally; the detection's screening keeps every neighbour of
+    a crest of one curvature sign.
+*/
+bool check_sine_measures(const std::vector<PN>& pts, const std::vector<RV::Feature_point<Sc> >& features,
+                         const std::vector<RV::Feature_line<Sc> >& lines, double rho)
+{
+  for (const auto& line : lines) {
+    CHECK(measures_consistent(line));
+    const double x0 = line.type == RV::Feature_type::RIDGE ? PI / 2. : 3. * PI / 2.;
+    const double strength = integral_along(line, [](const RV::Feature_line_node<Sc>& nd) {
+      return 2. * (1. + nd.position.y() / 10.) / std::sqrt(1.04);
+    });
+    const double width = integral_along(line, [x0](const RV::Feature_line_node<Sc>& nd) {
+      const double y = nd.position.y(), e = 1e-3, h = sine_mean_curvature(x0, y);
+      const double hxx = (sine_mean_curvature(x0 + e, y) + sine_mean_curvature(x0 - e, y) - 2. * h) / (e * e);
+      return 2. * std::sqrt(std::abs(h / hxx));
+    }) / line.length;
+    // the side normals' angle of each feature point of the line's type, on the exact normals
+    double angle_sum = 0.;
+    std::size_t angle_count = 0;
+    for (const auto& f : features) {
+      if (f.type != line.type) continue;
+      const Point& source = pts[f.source_index].first;
+      const double radius = 3. * f.spacing;
+      Vector side[2] = {CGAL::NULL_VECTOR, CGAL::NULL_VECTOR};
+      for (const PN& q : pts) {
+        const double u = q.first.x() - f.position.x();
+        if (std::abs(u) > 0.5 * f.spacing && CGAL::squared_distance(q.first, source) <= radius * radius)
+          side[u < 0. ? 0 : 1] = side[u < 0. ? 0 : 1] + q.second;
+      }
+      angle_sum += std::acos(side[0] * side[1] / std::sqrt(side[0].squared_length() * side[1].squared_length()));
+      ++angle_count;
+    }
+    const double sharpness = angle_sum / double(angle_count) * line.length;
+    std::cout << "    " << (line.type == RV::Feature_type::RIDGE ? "ridge" : "valley") << " measures: length " << line.length
+              << ", strength " << line.strength << " (surface " << strength << "), sharpness " << line.sharpness
+              << " (exact normals " << sharpness << "), width " << line.width / rho << " rho (osculating parabola "
+              << width / rho << " rho)" << std::endl;
+    CHECK(std::abs(line.strength / strength - 1.) < 0.03);
+    CHECK(std::abs(line.width / width - 1.) < 0.10);
+    CHECK(std::abs(line.sharpness / sharpness - 1.) < 0.02);
+  }
+  return true;
 }
 
 bool test_sine_surface()
@@ -347,7 +537,7 @@ bool test_sine_surface()
   CHECK(worst < rho);
   // tangents of a straight line after smoothing, from nodes about rho/2 apart: within 10 degrees
   CHECK(worst_angle < 10.);
-  return true;
+  return check_sine_measures(pts, features, lines, rho);
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -371,7 +561,42 @@ struct Box_line_bounds
   double node;         // every node within this distance of its edge's crest...
   double corner_zone;  // ... unless it lies within this distance of a corner
   double junction;     // every junction within this distance of its corner
+  // strength / length of every line within [strength_low, strength_high] / R (see check_box_measures())
+  double strength_low = 0.9, strength_high = 1.25;
 };
+
+/*
+  (5) The measures of the rounded box's lines. The fillets (quarter-cylinders of radius R) and the
+  corners (sphere octants of radius R) have |k_max| = 1/R everywhere, so strength / length = 1/R: the
+  MLS k_max at the scale that found the points, which overshoots where its fits reach the curvature's
+  step from 1/R to 0 at the fillet's border (measured on these boxes: within 5 % at the finest scale
+  on fillets over 4 rho, 12 % at the coarser scales, whose spacing makes the fillet 2-4 of theirs, 18 %
+  for fillets of 1-1.5 rho); bounds [0.9, 1.25] / R, [0.7, 1.25] / R on noisy clouds, smoothed before the
+  fits (the smoothing spreads the fillet: measured 0.78-0.83). Each side normal is a mean of unit normals
+  of one half of the fillet and its face, all within the quarter circle of normals between the crest's and
+  the face's, at least rho/2 across the crest, where the normal has turned by min(rho / (2R), pi/4): the
+  mean angle between them, sharpness / length, lies in [2 min(rho / (2R), pi/4), pi/2]. On a fillet of
+  rho, the neighbours beyond rho/2 still on the fillet (up to pi R / 4 = 0.79 rho across) are 15 % of a
+  3-rho disc's and lean at most 16 degrees less than the face: the mean angle is at least 85 degrees.
+*/
+bool check_box_measures(const std::vector<RV::Feature_line<Sc> >& lines, double R, double rho, const Box_line_bounds& bounds)
+{
+  double lo = std::numeric_limits<double>::infinity(), hi = 0., lo_angle = PI, hi_angle = 0.;
+  for (const auto& line : lines) {
+    CHECK(measures_consistent(line));
+    lo = (std::min)(lo, line.strength * R / line.length);
+    hi = (std::max)(hi, line.strength * R / line.length);
+    lo_angle = (std::min)(lo_angle, line.sharpness / line.length);
+    hi_angle = (std::max)(hi_angle, line.sharpness / line.length);
+  }
+  const double turn = (std::min)(rho / (2. * R), PI / 4.);
+  std::cout << "    measures: strength / length " << lo << " to " << hi << " / R, sharpness / length " << lo_angle * 180. / PI
+            << " to " << hi_angle * 180. / PI << " deg (bounds " << 2. * turn * 180. / PI << " to 90)" << std::endl;
+  CHECK(lo >= bounds.strength_low && hi <= bounds.strength_high);
+  CHECK(lo_angle >= 2. * turn && hi_angle <= PI / 2. + 1e-9);
+  if (R <= rho) CHECK(lo_angle >= 85. * PI / 180.);
+  return true;
+}
 
 // The lines of the rounded box [-A, A] + sphere(R) sampled as `pts`: 12 lines, one per edge, meeting
 // three by three at 8 junctions, within `bounds` of the edges and corners.
@@ -478,7 +703,7 @@ bool check_rounded_box_lines(const std::vector<PN>& pts, const double* A, double
   CHECK(worst < bounds.node);
   CHECK(worst_corner < bounds.junction);
   CHECK(double(sides_right) >= 0.95 * double(sides));
-  return true;
+  return check_box_measures(lines, R, rho, bounds);
 }
 
 // `fillet`: radius of the rounded edges in rho
@@ -547,7 +772,8 @@ bool test_scan_line_rounded_box(std::size_t n, double gap, bool with_normals, do
   // with noise, nodes within 1.5 rho_even: the noisy detection's points scatter across their line and
   // the smoothing cuts into the fillet (measured 1.05 at 0.2 rho_even; 0.4-0.55 clean)
   const double node_bound = (noise > 0. ? 1.5 : 1.) * rho_even;
-  return check_rounded_box_lines(pts, A, R, rho_even, Box_line_bounds{node_bound, 2. * R, R / std::sqrt(2.)}, label,
+  return check_rounded_box_lines(pts, A, R, rho_even,
+                                 Box_line_bounds{node_bound, 2. * R, R / std::sqrt(2.), noise > 0. ? 0.7 : 0.9, 1.25}, label,
                                  with_normals);
 }
 
@@ -744,6 +970,9 @@ int main()
 {
   bool ok = true;
   ok = test_synthetic() && ok;
+  ok = test::report("measures, Simple_cartesian<double>", test_synthetic_measures<Sc>("Simple_cartesian<double>")) && ok;
+  ok = test::report("measures, Epick", test_synthetic_measures<Epick>("Epick")) && ok;
+  ok = test::report("measures, Epeck", test_synthetic_measures<Epeck>("Epeck")) && ok;
   ok = test_sine_surface() && ok;
   // "slightly rounded" edges: fillet radii from 1 to 3 rho (at 3 rho the quarter-cylinder is 4.7 rho
   // wide, the curvature profile a plateau, the crest still found within rho)

@@ -79,6 +79,15 @@ struct Feature_point
   Vector_3 tangent;             ///< unit feature direction (the source's minimum-curvature direction made orthogonal to `normal`), sign arbitrary
   Feature_type type = Feature_type::RIDGE;  ///< ridge or valley
   FT strength = FT(0);          ///< \f$ |f(x_{max})| \f$: absolute mean curvature of the fitted profile at the extremum (inverse unit of the coordinates)
+  /// principal curvature of largest magnitude at the source (inverse unit of the coordinates), signed as
+  /// `Mls_curvature::k_max` with respect to `normal`: the MLS `k_max` of the source point at the scale
+  /// that found the point (the source lies within the EPD threshold of the extremum). Across a ridge it is
+  /// the curvature across the line, about `2 * strength` where the surface is flat along the line.
+  FT k_max = FT(0);
+  /// width of the feature across the line (unit of the coordinates): the full width at half maximum of
+  /// the fitted curvature profile \f$ f \f$ (the distance between the two places across the line where
+  /// the parabola \f$ f \f$ falls to \f$ f(x_{max})/2 \f$); a measure of the fit at the scale that found the point
+  FT width = FT(0);
   FT epd = FT(0);               ///< extremum point distance \f$ d = |x_{max}| \f$ of the source point (unit of the coordinates)
   FT spacing = FT(0);           ///< sampling spacing of the scale that found the point: the average spacing \f$ \rho \f$ at the finest scale, about \f$ 2^k \rho \f$ at scale \f$ k \f$ (see `number_of_scales`); `position` is accurate to a fraction of it
   std::size_t source_index = 0; ///< position of the source point in the input range
@@ -110,6 +119,14 @@ struct Feature_line_node
   /// `side_normals[1]` on the side of \f$ normal \times tangent \f$ (unit vectors; `normal` where the
   /// feature points carried none)
   std::array<Vector_3, 2> side_normals = {{Vector_3(0, 0, 0), Vector_3(0, 0, 0)}};
+  /// \f$ |k_{max}| \f$ at this node (inverse unit of the coordinates): the mean of `abs(Feature_point::k_max)`
+  /// over the feature points merged into it (0 for feature points made without it)
+  FT strength = FT(0);
+  /// the angle between `side_normals[0]` and `side_normals[1]`, in radians: small on a gentle crest, about
+  /// the angle between the two faces' normals (\f$ \pi/2 \f$ on the edge of a box) at a sharp edge
+  FT sharpness = FT(0);
+  /// the mean `Feature_point::width` of the feature points merged into it (unit of the coordinates)
+  FT width = FT(0);
 };
 
 /*!
@@ -123,12 +140,29 @@ struct Feature_line
 {
   /// value of `start_junction` and `end_junction` for a free end
   static constexpr std::size_t no_junction = (std::numeric_limits<std::size_t>::max)();
+  typedef typename GeomTraits::FT FT;
 
   Feature_type type = Feature_type::RIDGE;           ///< ridge or valley (a line never mixes them)
   std::vector<Feature_line_node<GeomTraits> > nodes;  ///< at least two nodes, in order along the line
   std::size_t start_junction = no_junction;          ///< junction at `nodes.front()`, or `no_junction`
   std::size_t end_junction = no_junction;            ///< junction at `nodes.back()`, or `no_junction`
   bool is_closed = false;  ///< `true` for a loop: the last node connects back to the first (not repeated)
+  /// \name Measures
+  /// Integrals along the polyline by the trapezoid rule on the nodes' values, over its segments (and, for a
+  /// closed line, the segment from the last node back to the first), in the unit \f$ L \f$ of the
+  /// coordinates. They rank the lines: a long, strongly bent crest has a large `strength`, a sharp
+  /// edge a large `sharpness`, a gentle crest over a rounded shape small values of both.
+  /// @{
+  FT length = FT(0);     ///< the length of the polyline (\f$ L \f$), `nodes.back().arc_length` plus the closing segment of a loop
+  FT strength = FT(0);   ///< \f$ \int |k_{max}| \, ds \f$ of the nodes' `strength` (no unit: an inverse length times a length); `strength / length` is the mean \f$ |k_{max}| \f$
+  /// \f$ \int \theta \, ds \f$ of the nodes' `sharpness` \f$ \theta \f$, the angle between the two side normals
+  /// (radians times \f$ L \f$); `sharpness / length` is the mean angle between the surfaces on either side.
+  /// It measures the contrast across the line with what the detection already has, the twofold normal:
+  /// the turn of the normal across the line within the side neighbourhoods (a few \f$ \rho \f$), the whole
+  /// dihedral angle at a sharp edge, about \f$ |k_{max}| \f$ times the neighbourhood's width on a gentle crest.
+  FT sharpness = FT(0);
+  FT width = FT(0);      ///< mean of the nodes' `width` along the line, \f$ \frac{1}{length} \int w \, ds \f$ (\f$ L \f$; 0 for a line of length 0)
+  /// @}
 };
 
 /// \ingroup PkgRidgeValley3Algorithms

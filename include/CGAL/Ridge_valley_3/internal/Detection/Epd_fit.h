@@ -69,6 +69,8 @@ struct Epd_point
   Status status = DEGENERATE;
   double epd = std::numeric_limits<double>::infinity();  // |x_max| in the unit of the coordinates
   double strength = 0.;  // |f(x_max)|
+  double k_max = 0.;     // the source point's own MLS k_max, signed along its normal
+  double width = 0.;     // full width at half maximum of the fitted profile f, 2 sqrt(|f(x_max) / (2 b0)|) rho
   int type = 0;          // +1 ridge (positive peak), -1 valley (negative trough)
   std::size_t used = 0;  // number of screened neighbours
   // diagnostics of the acceptance rules
@@ -316,6 +318,12 @@ inline Epd_point epd_at(const Point_cloud& cloud, const std::vector<Point_curvat
   }
   out.strength = std::abs(fm);
   out.type = fm > 0. ? 1 : -1;
+  // the source's own MLS k_max (the source lies within tau of the extremum), not a quadric fit of the
+  // neighbours' k_max evaluated at the extremum: on the noisy scan-line rounded box (0.2 rho) such a fit
+  // gave 0.53-0.69 / R along the fillets of radius R, the source's value 0.78-0.83 / R, and the two
+  // differ by 1-10 % on the clean boxes; and the half-maximum width of f
+  out.k_max = pc.c.k_max;
+  out.width = 2. * std::sqrt(std::abs(fm / (2. * b0))) * s.spacing;
 
   // the extremum (x_max, 0) lifted onto the height quadric, with the quadric's normal there
   const double zm = a(0) * xm * xm + a(3) * xm + a(5);

@@ -31,6 +31,8 @@ struct Line_input_point
   int type = 0;  // +1 ridge, -1 valley
   // the twofold normal: side[0] on the side of -(n x t), side[1] on that of n x t (null: unknown)
   Dvector side[2] = {CGAL::NULL_VECTOR, CGAL::NULL_VECTOR};
+  double k_max = 0.;  // |k_max| at the point
+  double width = 0.;  // the feature's width across the line at the point
 };
 
 struct Line_settings
@@ -50,6 +52,7 @@ struct Line_result
   std::vector<Dpoint> p;
   std::vector<Dvector> t, n;
   std::vector<std::array<Dvector, 2> > side;  // the twofold normal of each node, sides as in Line_input_point
+  std::vector<double> k_max, width;  // means over the feature points merged into each node
   std::vector<double> s;
   std::size_t start_junction = (std::numeric_limits<std::size_t>::max)();
   std::size_t end_junction = (std::numeric_limits<std::size_t>::max)();
@@ -74,6 +77,7 @@ class Feature_graph
     Dpoint p;
     Dvector n, t;
     Dvector side[2];  // sides of -(n x t) and n x t
+    double k_max = 0., width = 0.;  // means of the merged feature points'
     int type;
     std::vector<std::size_t> adj;
     bool alive = true;
@@ -151,6 +155,7 @@ class Feature_graph
       balls.query(in[i].p, m_s.merge_distance, near);
       Dvector sp = CGAL::NULL_VECTOR, sn = CGAL::NULL_VECTOR, st = CGAL::NULL_VECTOR;
       Dvector ss[2] = {CGAL::NULL_VECTOR, CGAL::NULL_VECTOR};
+      double sk = 0., sw = 0.;
       const Dvector across = CGAL::cross_product(in[i].n, in[i].t);
       double count = 0.;
       for (std::size_t j : near) {
@@ -166,6 +171,8 @@ class Feature_graph
           const Dvector& v = in[j].side[swap ? 1 - k : k];
           ss[k] = ss[k] + (flip_n ? -v : v);
         }
+        sk += in[j].k_max;
+        sw += in[j].width;
         count += 1.;
       }
       Node node;
@@ -174,6 +181,8 @@ class Feature_graph
       node.t = unit_or(st, in[i].t);
       // the frame of the sides is i's, and the node's tangent and normal follow i's
       for (int k = 0; k < 2; ++k) node.side[k] = unit_or(ss[k], node.n);
+      node.k_max = sk / count;
+      node.width = sw / count;
       node.type = in[i].type;
       m_nodes.push_back(node);
     }
@@ -531,6 +540,8 @@ public:
         // the node's sides in the line's frame (its tangent runs from the first node to the last)
         const bool swap = (CGAL::cross_product(line.n.back(), t) * CGAL::cross_product(node.n, node.t)) < 0.;
         line.side.push_back({{node.side[swap ? 1 : 0], node.side[swap ? 0 : 1]}});
+        line.k_max.push_back(node.k_max);
+        line.width.push_back(node.width);
         line.s.push_back(i == 0 ? 0. : line.s.back() + std::sqrt(CGAL::squared_distance(line.p[i - 1], line.p[i])));
       }
       lines.push_back(line);
