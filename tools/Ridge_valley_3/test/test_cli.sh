@@ -161,6 +161,56 @@ for row in lines[end + 1:end + 1 + n]:
         if abs(sum(c * c for c in v[i:i + 3]) ** 0.5 - 1.) > 1e-3: bad += 1
 if bad: print("FAIL: %d side normals of the lines are not unit vectors" % bad); sys.exit(1)
 EOF
+# the measures in the lines' PLY: each vertex's sharpness is the angle between its side normals; each
+# line's line_length, line_strength, line_sharpness and line_width are the polyline's length, the
+# trapezoid integrals of the vertices' strength and sharpness and the mean of their width (float
+# precision); the strength is that of the surface, |k_max| = 2 (1 + y/10) / sqrt(1.04) on the crests
+# (within 3 %, the MLS accuracy on a cylinder); the summary's min / median / max are the lines'
+python3 - "$work/run/sine_surface_lines.ply" "$summary" <<'EOF' || failures=$((failures + 1))
+import json, math, sys
+lines = open(sys.argv[1]).read().split("\n")
+end = lines.index("end_header")
+props = [l.split()[-1] for l in lines[:end] if l.startswith("property") and "vertex" not in l]
+P = {p: i for i, p in enumerate(props)}
+n = int([l for l in lines if l.startswith("element vertex")][0].split()[-1])
+by_line = {}
+for row in lines[end + 1:end + 1 + n]:
+    v = [float(x) for x in row.split()]
+    by_line.setdefault(int(v[P["line"]]), []).append(v)
+ok = True
+def check(cond, what):
+    global ok
+    if not cond: print("FAIL:", what); ok = False
+def near(a, b, rel): return abs(a - b) <= rel * max(abs(a), abs(b), 1e-12)
+lengths = []
+for l, vs in by_line.items():
+    for v in vs:
+        s0, s1 = v[P["side0_nx"]:P["side0_nx"] + 3], v[P["side1_nx"]:P["side1_nx"] + 3]
+        c = sum(a * b for a, b in zip(s0, s1)) / math.sqrt(sum(a * a for a in s0) * sum(b * b for b in s1))
+        check(abs(v[P["sharpness"]] - math.acos(max(-1., min(1., c)))) < 1e-4, "line %d: vertex sharpness" % l)
+    length = strength = sharpness = width = surface = 0.
+    for a, b in zip(vs, vs[1:]):  # the sine's lines are open
+        ds = math.dist(a[0:3], b[0:3])
+        length += ds
+        strength += 0.5 * ds * (a[P["strength"]] + b[P["strength"]])
+        sharpness += 0.5 * ds * (a[P["sharpness"]] + b[P["sharpness"]])
+        width += 0.5 * ds * (a[P["width"]] + b[P["width"]])
+        surface += ds * (2 + (a[1] + b[1]) / 10) / math.sqrt(1.04)
+    m = vs[0]
+    check(near(m[P["line_length"]], length, 1e-5), "line %d: line_length %g, polyline %g" % (l, m[P["line_length"]], length))
+    check(near(m[P["line_strength"]], strength, 1e-5), "line %d: line_strength" % l)
+    check(near(m[P["line_sharpness"]], sharpness, 1e-5), "line %d: line_sharpness" % l)
+    check(near(m[P["line_width"]], width / length, 1e-5), "line %d: line_width" % l)
+    check(near(strength, surface, 0.03), "line %d: strength %g, surface %g" % (l, strength, surface))
+    check(all(v[P["line_length"]] == m[P["line_length"]] for v in vs), "line %d: one line_length" % l)
+    lengths.append(length)
+lengths.sort()
+s = json.load(open(sys.argv[2]))["lines"]["measures"]
+check(near(s["length"]["min"], lengths[0], 1e-5) and near(s["length"]["max"], lengths[-1], 1e-5), "summary length range")
+for k in ("length", "strength", "sharpness", "width"):
+    check(s[k]["min"] <= s[k]["median"] <= s[k]["max"], "summary %s: min <= median <= max" % k)
+sys.exit(0 if ok else 1)
+EOF
 # the paper's criterion alone: runs, and the summary says which criterion gave the points
 "$tool" detect "$sine" -o "$work/paper" --criterion paper --quiet > /dev/null 2>&1 || { echo "FAIL: detect --criterion paper"; failures=$((failures + 1)); }
 grep -q '"detection_criterion": "paper"' "$work/paper/sine_surface_summary.json" 2>/dev/null \

@@ -135,13 +135,15 @@ inline void write_segments(const std::string& file, const Options& o, const Resu
   write_point_cloud(file, o.input, s, o.ascii);
 }
 
-/// feature points with normal, type, strength, EPD and the spacing of the scale that found them
+/// feature points with normal, type, strength, k_max, width, EPD and the spacing of the scale that found them
 inline void write_feature_points(const std::string& file, const Options& o, const Results& r)
 {
   Point_set s;
   s.add_normal_map();
   auto type = new_property<int>(s, "feature_type");
   auto strength = new_property<float>(s, "strength");
+  auto kmax = new_property<float>(s, "k_max");
+  auto width = new_property<float>(s, "width");
   auto epd = new_property<float>(s, "epd");
   auto spacing = new_property<float>(s, "scale_spacing");
   std::vector<Rgb> colors;
@@ -149,6 +151,8 @@ inline void write_feature_points(const std::string& file, const Options& o, cons
     const Point_set::Index i = *s.insert(f.position, f.normal);
     type[i] = RV::internal::sign_of(f.type);
     strength[i] = static_cast<float>(CGAL::to_double(f.strength));
+    kmax[i] = static_cast<float>(CGAL::to_double(f.k_max));
+    width[i] = static_cast<float>(CGAL::to_double(f.width));
     epd[i] = static_cast<float>(CGAL::to_double(f.epd));
     spacing[i] = static_cast<float>(CGAL::to_double(f.spacing));
     colors.push_back(feature_color(f.type));
@@ -171,8 +175,10 @@ inline void write_polylines(const std::string& file, const Options& o, const Res
   write_text_atomically(file, o.input, out.str());
 }
 
-/// the lines as a PLY of vertices (normal, tangent, arc length, the twofold normal side0/side1, line
-/// index, type, colour) and edges
+/// the lines as a PLY of vertices (normal, tangent, arc length, the twofold normal side0/side1, the node's
+/// strength (|k_max|), sharpness (angle between side0 and side1, radians) and width, line index, type,
+/// colour, and the measures of the vertex's line, repeated on each of its vertices: line_length,
+/// line_strength, line_sharpness, line_width) and edges
 inline void write_lines_ply(const std::string& file, const Options& o, const Results& r)
 {
   std::size_t vertices = 0, edges = 0;
@@ -187,7 +193,9 @@ inline void write_lines_ply(const std::string& file, const Options& o, const Res
          "property float nz\nproperty float tx\nproperty float ty\nproperty float tz\nproperty float arc_length\n"
          "property float side0_nx\nproperty float side0_ny\nproperty float side0_nz\n"
          "property float side1_nx\nproperty float side1_ny\nproperty float side1_nz\n"
+         "property float strength\nproperty float sharpness\nproperty float width\n"
          "property int line\nproperty int feature_type\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+         "property float line_length\nproperty float line_strength\nproperty float line_sharpness\nproperty float line_width\n"
          "element edge "
       << edges << "\nproperty int vertex1\nproperty int vertex2\nend_header\n";
   for (std::size_t l = 0; l < r.lines.size(); ++l) {
@@ -195,9 +203,9 @@ inline void write_lines_ply(const std::string& file, const Options& o, const Res
     const Rgb c = feature_color(line.type);
     for (const auto& n : line.nodes)
       out << n.position << " " << n.normal << " " << n.tangent << " " << n.arc_length << " " << n.side_normals[0]
-          << " " << n.side_normals[1] << " " << l << " "
-          << RV::internal::sign_of(line.type) << " " << int(c.r) << " " << int(c.g) << " "
-          << int(c.b) << "\n";
+          << " " << n.side_normals[1] << " " << n.strength << " " << n.sharpness << " " << n.width << " " << l << " "
+          << RV::internal::sign_of(line.type) << " " << int(c.r) << " " << int(c.g) << " " << int(c.b) << " "
+          << line.length << " " << line.strength << " " << line.sharpness << " " << line.width << "\n";
   }
   std::size_t first = 0;
   for (const auto& line : r.lines) {

@@ -24,6 +24,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rv3_tool {
@@ -214,7 +215,7 @@ public:
     for (const auto& l : r.lines) {
       ridge_lines += l.type == RV::Feature_type::RIDGE;
       nodes += l.nodes.size();
-      length += CGAL::to_double(l.nodes.back().arc_length);
+      length += CGAL::to_double(l.length);
     }
     json_.begin("lines");
     json_.value("lines", r.lines.size());
@@ -223,10 +224,42 @@ public:
     json_.value("nodes", nodes);
     json_.value("total_length", length);
     json_.value("augmented_points", r.augmented.size());
+    const std::string measures = line_measures(r.lines);
     json_.end();
     say() << r.lines.size() << " feature lines (" << ridge_lines << " ridge, " << r.lines.size() - ridge_lines
           << " valley), " << nodes << " nodes, total length " << length << "; augmented cloud "
           << r.augmented.size() << " points (" << inserted << " inserted)\n";
+    if (!r.lines.empty()) say() << measures << "\n";
+  }
+
+  // min / median / max over the lines of each measure: the summary's "measures" object (in the current
+  // one), and the same as a line of text
+  std::string line_measures(const std::vector<RV::Feature_line<Kernel> >& lines)
+  {
+    if (lines.empty()) return std::string();
+    typedef double (*Measure)(const RV::Feature_line<Kernel>&);
+    const std::pair<const char*, Measure> measures[4] = {
+      {"length", [](const RV::Feature_line<Kernel>& l) { return CGAL::to_double(l.length); }},
+      {"strength", [](const RV::Feature_line<Kernel>& l) { return CGAL::to_double(l.strength); }},
+      {"sharpness", [](const RV::Feature_line<Kernel>& l) { return CGAL::to_double(l.sharpness); }},
+      {"width", [](const RV::Feature_line<Kernel>& l) { return CGAL::to_double(l.width); }}};
+    std::ostringstream text;
+    text << "line measures (min / median / max):";
+    json_.begin("measures");
+    for (const auto& m : measures) {
+      std::vector<double> v;
+      for (const auto& l : lines) v.push_back(m.second(l));
+      std::sort(v.begin(), v.end());
+      const double median = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+      json_.begin(m.first);
+      json_.value("min", v.front());
+      json_.value("median", median);
+      json_.value("max", v.back());
+      json_.end();
+      text << (m.first == measures[0].first ? " " : "; ") << m.first << " " << v.front() << " / " << median << " / " << v.back();
+    }
+    json_.end();
+    return text.str();
   }
 
   void segment(Results& r)
