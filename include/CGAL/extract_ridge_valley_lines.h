@@ -18,6 +18,7 @@
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <iterator>
@@ -267,6 +268,8 @@ OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIt
     line.start_junction = l.start_junction;
     line.end_junction = l.end_junction;
     line.is_closed = l.closed;
+    std::vector<double> sharpness;  // the angle between the side normals of each node
+    for (const std::array<RVI::Dvector, 2>& side : l.side) sharpness.push_back(RVI::angle_between(side[0], side[1]));
     for (std::size_t i = 0; i < l.p.size(); ++i) {
       RV::Feature_line_node<Geom_traits> node;
       const RVI::Dpoint w = l.p[i] + offset;
@@ -279,11 +282,16 @@ OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIt
         node.side_normals[k] = Vector_3(FT(v.x()), FT(v.y()), FT(v.z()));
       }
       node.strength = FT(l.k_max[i]);
-      node.sharpness = FT(RVI::angle_between(l.side[i][0], l.side[i][1]));
+      node.sharpness = FT(sharpness[i]);
       node.width = FT(l.width[i]);
       line.nodes.push_back(node);
     }
-    RVI::measure_line(line);  // the one place the measures are set, on the final nodes
+    // the one place the measures are set, on the final nodes
+    const RVI::Line_measures m = RVI::measure_line(l.p, l.k_max, sharpness, l.width, l.closed);
+    line.length = FT(m.length);
+    line.strength = FT(m.strength);
+    line.sharpness = FT(m.sharpness);
+    line.width = FT(m.width);
     *lines++ = line;
   }
   return lines;

@@ -4,49 +4,50 @@
 #ifndef CGAL_RIDGE_VALLEY_3_INTERNAL_LINE_MEASURES_H
 #define CGAL_RIDGE_VALLEY_3_INTERNAL_LINE_MEASURES_H
 
-#include <CGAL/Ridge_valley_3/Feature_types.h>
-
-#include <CGAL/number_utils.h>
+#include <CGAL/Ridge_valley_3/internal/Search/Neighbor_query.h>
 
 #include <cmath>
 #include <cstddef>
+#include <vector>
 
 namespace CGAL {
 namespace Ridge_valley_3 {
 namespace internal {
 
 /// the angle between two vectors in radians (0 when one is null)
-template <typename Vector_3>
-double angle_between(const Vector_3& a, const Vector_3& b)
+inline double angle_between(const Dvector& a, const Dvector& b)
 {
-  const double aa = CGAL::to_double(a.squared_length()), bb = CGAL::to_double(b.squared_length());
+  const double aa = a.squared_length(), bb = b.squared_length();
   if (!(aa > 0.) || !(bb > 0.)) return 0.;
-  const double c = CGAL::to_double(a * b) / std::sqrt(aa * bb);
+  const double c = (a * b) / std::sqrt(aa * bb);
   return std::acos(c < -1. ? -1. : (c > 1. ? 1. : c));
 }
 
-/// the measures of `line` (`Feature_line::length`, `strength`, `sharpness`, `width`) from its nodes'
-/// positions and values: trapezoid rule over the segments, and the closing segment of a loop
-template <typename GeomTraits>
-void measure_line(Feature_line<GeomTraits>& line)
+/// the measures of a line (`Feature_line::length`, `strength`, `sharpness`, `width`)
+struct Line_measures
 {
-  typedef typename GeomTraits::FT FT;
   double length = 0., strength = 0., sharpness = 0., width = 0.;
-  const std::size_t n = line.nodes.size();
-  const std::size_t segments = line.is_closed ? n : (n > 0 ? n - 1 : 0);
+};
+
+/// the measures of the polyline `p` from the values at its nodes: trapezoid rule over the segments,
+/// and the closing segment of a loop; the width is the mean along the line
+inline Line_measures measure_line(const std::vector<Dpoint>& p, const std::vector<double>& strength,
+                                  const std::vector<double>& sharpness, const std::vector<double>& width, bool closed)
+{
+  Line_measures m;
+  const std::size_t n = p.size();
+  const std::size_t segments = closed ? n : (n > 0 ? n - 1 : 0);
+  double width_integral = 0.;
   for (std::size_t i = 0; i < segments; ++i) {
-    const Feature_line_node<GeomTraits>& a = line.nodes[i];
-    const Feature_line_node<GeomTraits>& b = line.nodes[(i + 1) % n];
-    const double ds = std::sqrt(CGAL::to_double(CGAL::squared_distance(a.position, b.position)));
-    length += ds;
-    strength += 0.5 * ds * CGAL::to_double(a.strength + b.strength);
-    sharpness += 0.5 * ds * CGAL::to_double(a.sharpness + b.sharpness);
-    width += 0.5 * ds * CGAL::to_double(a.width + b.width);
+    const std::size_t j = (i + 1) % n;
+    const double ds = std::sqrt(CGAL::squared_distance(p[i], p[j]));
+    m.length += ds;
+    m.strength += 0.5 * ds * (strength[i] + strength[j]);
+    m.sharpness += 0.5 * ds * (sharpness[i] + sharpness[j]);
+    width_integral += 0.5 * ds * (width[i] + width[j]);
   }
-  line.length = FT(length);
-  line.strength = FT(strength);
-  line.sharpness = FT(sharpness);
-  line.width = FT(length > 0. ? width / length : 0.);
+  m.width = m.length > 0. ? width_integral / m.length : 0.;
+  return m;
 }
 
 } // namespace internal
