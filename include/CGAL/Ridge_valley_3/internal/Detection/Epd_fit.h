@@ -320,8 +320,9 @@ inline Epd_point epd_at(const Point_cloud& cloud, const std::vector<Point_curvat
   out.type = fm > 0. ? 1 : -1;
   // the source's own MLS k_max (the source lies within tau of the extremum), not a quadric fit of the
   // neighbours' k_max evaluated at the extremum: on the noisy scan-line rounded box (0.2 rho) such a fit
-  // gave 0.53-0.69 / R along the fillets of radius R, the source's value 0.78-0.83 / R, and the two
-  // differ by 1-10 % on the clean boxes; and the half-maximum width of f
+  // gave 0.53-0.69 / R along the fillets of radius R, the source's value 0.78-0.83 / R; on the clean
+  // boxes neither is the nearer throughout (the fit 0.89-1.22 / R, the source's 1.05-1.21 / R); and the
+  // half-maximum width of f
   out.k_max = pc.c.k_max;
   out.width = 2. * std::sqrt(std::abs(fm / (2. * b0))) * s.spacing;
 
