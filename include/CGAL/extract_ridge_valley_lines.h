@@ -12,11 +12,13 @@
 #include <CGAL/Ridge_valley_3/parameters.h>
 #include <CGAL/Ridge_valley_3/internal/Input/Input.h>
 #include <CGAL/Ridge_valley_3/internal/Lines/Line_extraction.h>
+#include <CGAL/Ridge_valley_3/internal/Lines/Line_measures.h>
 #include <CGAL/Ridge_valley_3/Feature_types.h>
 
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <iterator>
@@ -76,7 +78,11 @@ struct Feature_point_traits<Feature_point<GeomTraits> >
       (\f$ \lambda = 0.5, \mu = -0.53 \f$: no shrinkage, so the line does not drift off the feature),
       with end nodes and junctions fixed;
    8. every node receives a unit tangent (central difference), the merged normal made orthogonal to
-      it, and its arc length from the first node.
+      it, and its arc length from the first node; its `strength` (\f$ |k_{max}| \f$), `sharpness` (the
+      angle between its side normals) and `width` are those of the feature points merged into it;
+   9. each line receives its measures, integrals of the nodes' values along it (trapezoid rule):
+      `length`, `strength` (\f$ \int |k_{max}| ds \f$), `sharpness` (\f$ \int \theta ds \f$, \f$ \theta \f$
+      the angle between the side normals) and the mean `width` (see `CGAL::Ridge_valley_3::Feature_line`).
 
    \tparam FeatureRange a model of `ConstRange` with value type `CGAL::Ridge_valley_3::Feature_point<GeomTraits>`
    \tparam OutputIterator an output iterator accepting `CGAL::Ridge_valley_3::Feature_line<GeomTraits>`
@@ -155,6 +161,10 @@ OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIt
     q.n = RVI::to_double_vector(f.normal);
     q.t = RVI::to_double_vector(f.tangent);
     q.type = RVI::sign_of(f.type);
+    q.k_max = std::abs(CGAL::to_double(f.k_max));
+    q.width = CGAL::to_double(f.width);
+    if (!std::isfinite(q.k_max)) q.k_max = 0.;
+    if (!std::isfinite(q.width)) q.width = 0.;
     for (int k = 0; k < 2; ++k) {  // a side normal that is not finite counts as none
       const RVI::Dvector v = RVI::to_double_vector(f.side_normals[std::size_t(k)]);
       if (std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z())) q.side[k] = v;
@@ -258,6 +268,8 @@ OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIt
     line.start_junction = l.start_junction;
     line.end_junction = l.end_junction;
     line.is_closed = l.closed;
+    std::vector<double> sharpness;  // the angle between the side normals of each node
+    for (const std::array<RVI::Dvector, 2>& side : l.side) sharpness.push_back(RVI::angle_between(side[0], side[1]));
     for (std::size_t i = 0; i < l.p.size(); ++i) {
       RV::Feature_line_node<Geom_traits> node;
       const RVI::Dpoint w = l.p[i] + offset;
@@ -269,8 +281,17 @@ OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIt
         const RVI::Dvector& v = l.side[i][k];
         node.side_normals[k] = Vector_3(FT(v.x()), FT(v.y()), FT(v.z()));
       }
+      node.strength = FT(l.k_max[i]);
+      node.sharpness = FT(sharpness[i]);
+      node.width = FT(l.width[i]);
       line.nodes.push_back(node);
     }
+    // the one place the measures are set, on the final nodes
+    const RVI::Line_measures m = RVI::measure_line(l.p, l.k_max, sharpness, l.width, l.closed);
+    line.length = FT(m.length);
+    line.strength = FT(m.strength);
+    line.sharpness = FT(m.sharpness);
+    line.width = FT(m.width);
     *lines++ = line;
   }
   return lines;
