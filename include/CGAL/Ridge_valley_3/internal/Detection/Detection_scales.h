@@ -332,17 +332,23 @@ inline double line_coherence(const Scale_result& scale)
 /// the least line_coherence() of a scale that a noisy cloud keeps whatever the next scale says
 constexpr double min_line_coherence = 0.85;
 
-/// the finest scale kept: on a noisy cloud, the first that agrees with the next one or whose feature
-/// points form lines (0 otherwise)
+/*
+  The finest scale kept: on a noisy cloud, the first that agrees with the next one or whose feature
+  points form lines. The coarsest scale has no judge and is kept only if its points form lines; when
+  no scale qualifies, nothing tells the lines from the noise and the finest scale is kept, as on a
+  clean cloud. Measured on joint (random samples, sigma = 1 rho, 0.2 rho of noise, exact normals):
+  scale 0 agreement 0.289, coherence 0.841; scale 1 (133 feature points against 1042) agreement 0.000,
+  coherence 0.842; scale 2 (39 points) coherence 0.769. From scale 2 on the points score F1 0.000, from
+  scale 0 0.660.
+*/
 inline std::size_t first_kept_scale(const std::vector<Scale_result>& scales, bool noisy)
 {
-  std::size_t first = 0;
-  if (noisy)
-    while (first + 1 < scales.size() &&
-           scale_agreement(scales[first], scales[first + 1]) < min_noisy_scale_agreement &&
-           line_coherence(scales[first]) < min_line_coherence)
-      ++first;
-  return first;
+  if (!noisy) return 0;
+  for (std::size_t k = 0; k < scales.size(); ++k) {
+    const bool agrees = k + 1 < scales.size() && scale_agreement(scales[k], scales[k + 1]) >= min_noisy_scale_agreement;
+    if (agrees || line_coherence(scales[k]) >= min_line_coherence) return k;
+  }
+  return 0;
 }
 
 /*
