@@ -305,6 +305,10 @@ struct Scores
   // farther (only a line off the true edges moves them)
   std::size_t ring = 0, far = 0;
   double rms_ring = 0., rms_far = 0.;
+  // diagnosis of rms_band: band points with another true feature within near_feature_radius (a narrow step,
+  // a fin's end, a corner: other_feature_distance()) and the others
+  std::size_t band_near = 0;
+  double rms_band_near = 0., rms_band_isolated = 0.;
   // output points farther than stray_distance from the true surface, and the largest distance
   std::size_t stray = 0;
   double worst = 0.;
@@ -315,6 +319,42 @@ const double cover_radius = 0.5;    // rho
 const double edge_step = 0.1;       // rho
 const double ring_radius = 6.;      // rho (diagnosis only)
 const double stray_distance = 2.;   // rho (diagnosis only)
+const double near_feature_radius = 6.;  // rho (diagnosis only)
+
+/// the nearest point of segment [a, b] to p
+Point nearest_on_segment(const Point& p, const Point& a, const Point& b)
+{
+  const Vector ab = b - a;
+  const double l2 = ab.squared_length();
+  const double u = l2 > 0. ? (std::max)(0., (std::min)(1., ((p - a) * ab) / l2)) : 0.;
+  return a + u * ab;
+}
+
+/// the distance from p to the nearest point of the true sharp edges that belongs to another feature than
+/// the nearest edge: one more than 2 rho from the nearest edge point q1, in a direction from q1 more than
+/// 60 degrees off that edge (so not the same edge, nor the chain it continues); infinity if there is none
+double other_feature_distance(const std::vector<std::pair<Point, Point> >& edges, const Point& p, double rho)
+{
+  std::size_t e1 = 0;
+  double best = 1e300;
+  Point q1 = p;
+  for (std::size_t j = 0; j < edges.size(); ++j) {
+    const Point q = nearest_on_segment(p, edges[j].first, edges[j].second);
+    const double d = CGAL::squared_distance(p, q);
+    if (d < best) { best = d; e1 = j; q1 = q; }
+  }
+  if (edges.empty()) return 1e300;
+  Vector t = edges[e1].second - edges[e1].first;
+  t = t / std::sqrt(t.squared_length());
+  double other = 1e300;
+  for (std::size_t j = 0; j < edges.size(); ++j) {
+    const Point q = nearest_on_segment(p, edges[j].first, edges[j].second);
+    const Vector v = q - q1;
+    const double lv = std::sqrt(v.squared_length());
+    if (lv > 2. * rho && std::abs(v * t) < 0.5 * lv) other = (std::min)(other, std::sqrt(CGAL::squared_distance(p, q)));
+  }
+  return other;
+}
 
 Scores score(const Input& in, const std::vector<PN>& out)
 {
@@ -335,6 +375,8 @@ Scores score(const Input& in, const std::vector<PN>& out)
       const double l = std::sqrt(p.second.squared_length());
       const double c = l > 0. ? (p.second * fn) / l : -1.;
       ang += std::acos((std::max)(-1., (std::min)(1., c))) * 180. / PI;
+      if (other_feature_distance(t.edges, p.first, rho) < near_feature_radius * rho) { s.rms_band_near += d * d; ++s.band_near; }
+      else s.rms_band_isolated += d * d;
     } else {
       sr += d * d;
       if (t.distance_to_edges(p.first) < ring_radius * rho) { s.rms_ring += d * d; ++s.ring; }
@@ -343,6 +385,8 @@ Scores score(const Input& in, const std::vector<PN>& out)
   }
   s.rms_ring = s.ring > 0 ? std::sqrt(s.rms_ring / double(s.ring)) / rho : 0.;
   s.rms_far = s.far > 0 ? std::sqrt(s.rms_far / double(s.far)) / rho : 0.;
+  s.rms_band_near = s.band_near > 0 ? std::sqrt(s.rms_band_near / double(s.band_near)) / rho : 0.;
+  s.rms_band_isolated = s.band > s.band_near ? std::sqrt(s.rms_band_isolated / double(s.band - s.band_near)) / rho : 0.;
   s.rms_all = std::sqrt(sa / double(out.size())) / rho;
   s.rms_band = s.band > 0 ? std::sqrt(sb / double(s.band)) / rho : 0.;
   s.rms_rest = s.band < out.size() ? std::sqrt(sr / double(out.size() - s.band)) / rho : 0.;
@@ -396,9 +440,11 @@ void report(const Input& in, const std::string& method, const std::vector<PN>& o
               method.c_str(), r.s.points, r.s.rms_all, r.s.band, r.s.rms_band, r.s.rms_rest, r.s.normal_band, r.s.coverage, seconds,
               enhance_seconds);
   std::printf("# diag %s %s %s: outside the band, 3-%.0f rho from a true edge %zu points RMS %.4f rho, farther %zu points RMS %.4f rho; "
-              "%zu points farther than %.0f rho from the true surface, the farthest %.3g rho\n",
+              "%zu points farther than %.0f rho from the true surface, the farthest %.3g rho; in the band, with another "
+              "true feature within %.0f rho %zu points RMS %.4f rho, the others %zu points RMS %.4f rho\n",
               r.input.c_str(), r.noise.c_str(), method.c_str(), ring_radius, r.s.ring, r.s.rms_ring, r.s.far, r.s.rms_far,
-              r.s.stray, stray_distance, r.s.worst);
+              r.s.stray, stray_distance, r.s.worst, near_feature_radius, r.s.band_near, r.s.rms_band_near,
+              r.s.band - r.s.band_near, r.s.rms_band_isolated);
   std::fflush(stdout);
   rows.push_back(r);
 }
