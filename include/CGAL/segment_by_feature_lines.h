@@ -13,6 +13,7 @@
 #include <CGAL/Ridge_valley_3/Feature_types.h>
 #include <CGAL/Ridge_valley_3/internal/Input/Input.h>
 #include <CGAL/Ridge_valley_3/internal/Input/Traits_check.h>
+#include <CGAL/Ridge_valley_3/internal/Lines/Line_measures.h>
 #include <CGAL/Ridge_valley_3/internal/Segmentation/Line_barrier.h>
 #include <CGAL/Ridge_valley_3/internal/Segmentation/Patch_growing.h>
 
@@ -46,10 +47,9 @@ double crease_angle(const Line& line)
   std::vector<double> angles;
   for (const auto& node : line.nodes) {
     const Dvector a = to_double_vector(node.side_normals[0]), b = to_double_vector(node.side_normals[1]);
-    const double la = std::sqrt(a.squared_length()), lb = std::sqrt(b.squared_length());
+    const double la = a.squared_length(), lb = b.squared_length();
     if (!(la > 0.) || !(lb > 0.) || !std::isfinite(la) || !std::isfinite(lb)) continue;
-    const double c = (std::max)(-1., (std::min)(1., (a * b) / (la * lb)));
-    angles.push_back(std::acos(c) * 180. / CGAL_PI);
+    angles.push_back(angle_between(a, b) * 180. / CGAL_PI);
   }
   if (angles.empty()) return -1.;
   std::nth_element(angles.begin(), angles.begin() + std::ptrdiff_t(angles.size() / 2), angles.end());

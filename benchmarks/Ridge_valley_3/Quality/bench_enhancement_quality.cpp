@@ -335,21 +335,18 @@ Point nearest_on_segment(const Point& p, const Point& a, const Point& b)
 /// 60 degrees off that edge (so not the same edge, nor the chain it continues); infinity if there is none
 double other_feature_distance(const std::vector<std::pair<Point, Point> >& edges, const Point& p, double rho)
 {
-  std::size_t e1 = 0;
-  double best = 1e300;
-  Point q1 = p;
-  for (std::size_t j = 0; j < edges.size(); ++j) {
-    const Point q = nearest_on_segment(p, edges[j].first, edges[j].second);
-    const double d = CGAL::squared_distance(p, q);
-    if (d < best) { best = d; e1 = j; q1 = q; }
-  }
   if (edges.empty()) return 1e300;
+  std::vector<Point> nearest(edges.size());  // the nearest point of each edge to p
+  std::size_t e1 = 0;
+  for (std::size_t j = 0; j < edges.size(); ++j) {
+    nearest[j] = nearest_on_segment(p, edges[j].first, edges[j].second);
+    if (CGAL::squared_distance(p, nearest[j]) < CGAL::squared_distance(p, nearest[e1])) e1 = j;
+  }
   Vector t = edges[e1].second - edges[e1].first;
   t = t / std::sqrt(t.squared_length());
   double other = 1e300;
-  for (std::size_t j = 0; j < edges.size(); ++j) {
-    const Point q = nearest_on_segment(p, edges[j].first, edges[j].second);
-    const Vector v = q - q1;
+  for (const Point& q : nearest) {
+    const Vector v = q - nearest[e1];
     const double lv = std::sqrt(v.squared_length());
     if (lv > 2. * rho && std::abs(v * t) < 0.5 * lv) other = (std::min)(other, std::sqrt(CGAL::squared_distance(p, q)));
   }
