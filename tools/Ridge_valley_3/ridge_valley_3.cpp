@@ -61,9 +61,9 @@ public:
       pipeline_.lines(r);
       write_polylines(output("_lines.polylines.txt"), o_, r);
       write_lines_ply(output("_lines.ply"), o_, r);
-      write_flagged_cloud(output("_augmented.ply"), o_, r.augmented);
+      write_flagged_cloud(output("_augmented.ply"), o_, o_.twofold_normals ? r.twofold : r.augmented);
     }
-    if (o_.step == Step::SEGMENT) {
+    if (o_.step == Step::SEGMENT || o_.step == Step::ALL) {
       pipeline_.segment(r);
       write_segments(output("_segments.ply"), o_, r);
     }

@@ -140,8 +140,8 @@ no_partial "$work/same"
 # --- a full run on the paper's sine surface: every output, the 2 true lines (one ridge at
 # x = pi/2, one valley at x = 3 pi/2), a summary that names them
 expect 0 '' all "$sine" -o "$work/run" --render --quiet
-for f in points.ply features.ply lines.polylines.txt lines.ply augmented.ply enhanced.ply summary.json \
-         mean_curvature.png epd.png lines.png before_after.png; do
+for f in points.ply features.ply lines.polylines.txt lines.ply augmented.ply enhanced.ply segments.ply summary.json \
+         mean_curvature.png epd.png lines.png before_after.png segments.png; do
   [ -s "$work/run/sine_surface_$f" ] || { echo "FAIL: missing output sine_surface_$f"; failures=$((failures + 1)); }
 done
 no_partial "$work/run"
@@ -346,6 +346,26 @@ sys.exit(0 if ok else 1)
 EOF
 expect 2 'expected even, random or scans' sample "$work/cube.off" --sampling grid
 expect 2 'expected 1 to 50 spacings' sample "$work/cube.off" --sampling scans --scan-gap 0.5
+
+# --twofold-normals: the augmented cloud holds each inserted node twice, at one position, with the
+# normals of its two sides; on the blurred cube every node lies on an edge between two faces, so the two
+# normals lean toward two different axes (the faces' normals), where a node inserted once has one normal
+expect 0 '' lines "$work/sample/cube_blurred.ply" -o "$work/once" --ascii --quiet
+expect 0 '' lines "$work/sample/cube_blurred.ply" -o "$work/twofold" --ascii --quiet --twofold-normals
+python3 - "$work/sample/cube_blurred.ply" "$work/once/cube_blurred_summary.json" "$work/twofold/cube_blurred_augmented.ply" <<'EOF' || failures=$((failures + 1))
+import json, sys
+def rows(f):
+    header, body = open(f).read().split("end_header\n")
+    return [list(map(float, l.split())) for l in body.split("\n") if l.strip()]
+n_in = len(rows(sys.argv[1]))
+once, extra = json.load(open(sys.argv[2]))["lines"]["augmented_points"] - n_in, rows(sys.argv[3])[n_in:]
+pairs = [(extra[k], extra[k + 1]) for k in range(0, len(extra) - 1, 2)]
+axis = lambda p: max(range(3), key=lambda c: abs(p[3 + c]))
+split = sum(axis(a) != axis(b) for a, b in pairs)
+ok = once > 0 and len(extra) == 2 * once and all(a[:3] == b[:3] for a, b in pairs) and split >= 0.9 * len(pairs)
+if not ok: print("FAIL: --twofold-normals: %d points inserted (once: %d), two faces' normals at %d of %d pairs" % (len(extra), once, split, len(pairs)))
+sys.exit(0 if ok else 1)
+EOF
 
 # --- a 10^5-point scan with every defect at once (issue 16): the blurred cube with 2 % uniform
 # outliers in its bounding box (random normals), 2000 exact copies of one point and 500 of a scanner's

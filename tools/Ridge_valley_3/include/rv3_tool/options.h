@@ -51,6 +51,7 @@ struct Options
   std::string curvature_estimator;  // --curvature-estimator slope|mls (empty: the package's default)
   // lines
   Length max_link, min_spur, min_line, merge_distance;
+  bool twofold_normals = false;  // the augmented cloud: each node twice, with its two side normals
   // segmentation
   Length barrier_width, gap_closing;
   std::size_t min_patch_size = 0;  // 0: the package's default
@@ -85,7 +86,7 @@ inline const char* usage_text()
     "  lines       detect, then feature polylines and the augmented cloud P' = P u Pf\n"
     "  enhance     lines, then feature enhancement (--mode)\n"
     "  segment     lines, then the patches that the lines bound (_segments.ply, property patch)\n"
-    "  all         every step and every output (the same as enhance)\n"
+    "  all         every step and every output (enhance and segment)\n"
     "  sample      sample the surface of an OFF triangle mesh into a point cloud with normals\n"
     "INPUT         PLY, XYZ, OFF (vertices) or PWN point file, with or without normals\n"
     "              (absent normals are estimated by jet fitting and oriented by a spanning tree)\n"
@@ -118,6 +119,9 @@ inline const char* usage_text()
     "  --min-spur L             spurs shorter than this are pruned (default 4s)\n"
     "  --min-line L             lines shorter than this are dropped (default 5s)\n"
     "  --merge-distance L       feature points closer than this are merged (default 0.5s)\n"
+    "  --twofold-normals        _augmented.ply holds each line node twice, with the normals of its\n"
+    "                           two sides (the paper's twofold normal at sharp edges); by default once,\n"
+    "                           with the node's normal; the enhancement starts from the latter\n"
     "Segmentation\n"
     "  --barrier-width L        points closer than this to a line are barrier points (default 1.5rho)\n"
     "  --gap-closing L          longest extension of a free line end (default 8rho)\n"
@@ -284,6 +288,7 @@ inline Options parse_options(int argc, char** argv, bool& help, bool& version)
     else if (a == "--min-spur") o.min_spur = parse_length(a, value());
     else if (a == "--min-line") o.min_line = parse_length(a, value());
     else if (a == "--merge-distance") o.merge_distance = parse_length(a, value());
+    else if (a == "--twofold-normals") o.twofold_normals = true;
     else if (a == "--mode") {
       o.mode = value();
       if (o.mode != "conformal" && o.mode != "sharp" && o.mode != "cad")

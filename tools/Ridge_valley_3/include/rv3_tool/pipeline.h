@@ -55,6 +55,7 @@ struct Results
   std::vector<RV::Feature_point<Kernel> > features;
   std::vector<RV::Feature_line<Kernel> > lines;
   Point_set augmented;       // P' = P u Pf (line nodes inserted)
+  Point_set twofold;         // with --twofold-normals: P' with each node twice, with its side normals
   Point_set enhanced;        // the augmented cloud after enhancement
   bool has_enhanced = false;
   std::vector<std::size_t> patch;  // per input point, its patch (segment step)
@@ -209,6 +210,10 @@ public:
     timing("lines", bar.finish());
     r.augmented = r.input;
     const std::size_t inserted = RV::augment_point_set(r.augmented, r.lines);
+    if (o_.twofold_normals) {  // written instead of r.augmented; the enhancement wants one point per position
+      r.twofold = r.input;
+      RV::augment_point_set(r.twofold, r.lines, RV::parameters::twofold_normals(true));
+    }
 
     std::size_t ridge_lines = 0, nodes = 0;
     double length = 0.;
@@ -224,6 +229,7 @@ public:
     json_.value("nodes", nodes);
     json_.value("total_length", length);
     json_.value("augmented_points", r.augmented.size());
+    if (o_.twofold_normals) json_.value("twofold_augmented_points", r.twofold.size());
     const std::string measures = line_measures(r.lines);
     json_.end();
     say() << r.lines.size() << " feature lines (" << ridge_lines << " ridge, " << r.lines.size() - ridge_lines
