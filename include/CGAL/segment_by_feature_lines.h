@@ -47,8 +47,8 @@ double crease_angle(const Line& line)
   std::vector<double> angles;
   for (const auto& node : line.nodes) {
     const Dvector a = to_double_vector(node.side_normals[0]), b = to_double_vector(node.side_normals[1]);
-    const double la = a.squared_length(), lb = b.squared_length();
-    if (!(la > 0.) || !(lb > 0.) || !std::isfinite(la) || !std::isfinite(lb)) continue;
+    const double a2 = a.squared_length(), b2 = b.squared_length();
+    if (!(a2 > 0.) || !(b2 > 0.) || !std::isfinite(a2) || !std::isfinite(b2)) continue;
     angles.push_back(angle_between(a, b) * 180. / CGAL_PI);
   }
   if (angles.empty()) return -1.;

@@ -62,6 +62,7 @@ public:
       write_polylines(output("_lines.polylines.txt"), o_, r);
       write_lines_ply(output("_lines.ply"), o_, r);
       write_flagged_cloud(output("_augmented.ply"), o_, o_.twofold_normals ? r.twofold : r.augmented);
+      r.twofold = Point_set();  // only written: no second copy of the cloud through the later steps
     }
     if (o_.step == Step::SEGMENT || o_.step == Step::ALL) {
       pipeline_.segment(r);
