@@ -43,3 +43,8 @@ add_executable(bench_segmentation_quality Quality/bench_segmentation_quality.cpp
 target_link_libraries(bench_segmentation_quality PRIVATE ridge_valley_3_programs rv3_samples)
 target_compile_definitions(bench_segmentation_quality PRIVATE RV3_CGAL_DATA_DIR="${RIDGE_VALLEY_3_CGAL_DATA_DIR}")
 target_compile_options(bench_segmentation_quality PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)
+
+# Curvature, detection and enhancement on one cloud, each preparing it and sharing one prepared cloud
+add_executable(bench_prepared_cloud bench_prepared_cloud.cpp)
+target_link_libraries(bench_prepared_cloud PRIVATE ridge_valley_3_programs rv3_samples)
+target_compile_options(bench_prepared_cloud PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)

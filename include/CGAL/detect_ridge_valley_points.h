@@ -118,6 +118,14 @@ FT no_epd_value()
        \cgalParamDefault{the mean distance of a point to its 6 nearest other points, stray points left
                          out; with sparser regions, that of the densest one (\ref RV3_def_cloud)}
      \cgalParamNEnd
+     \cgalParamNBegin{prepared_cloud}
+       \cgalParamDescription{(package parameter) the points prepared once for several calls: their
+                             kd-tree, \f$ \rho \f$, stray points, given normals}
+       \cgalParamType{`CGAL::Ridge_valley_3::Prepared_cloud`, from `CGAL::Ridge_valley_3::prepare_cloud()`
+                     on the same points, normals and `average_spacing`}
+       \cgalParamDefault{none: the call prepares the points itself}
+       \cgalParamExtra{the results are the same; other points or normals throw `std::invalid_argument`}
+     \cgalParamNEnd
      \cgalParamNBegin{gaussian_width}
        \cgalParamDescription{(package parameter) the width \f$ h \f$ of the Gaussian weight of the MLS surface}
        \cgalParamType{floating scalar value}

@@ -145,6 +145,14 @@ namespace CGAL {
        \cgalParamType{floating scalar value}
        \cgalParamDefault{as for the detection (\ref RV3_def_cloud); pass the value given to the detection}
      \cgalParamNEnd
+     \cgalParamNBegin{prepared_cloud}
+       \cgalParamDescription{(package parameter) the points prepared once for several calls: their
+                             kd-tree, \f$ \rho \f$, stray points}
+       \cgalParamType{`CGAL::Ridge_valley_3::Prepared_cloud`, from `CGAL::Ridge_valley_3::prepare_cloud()`
+                     on the same points (the normals are not compared) and `average_spacing`}
+       \cgalParamDefault{none: the call prepares the points itself}
+       \cgalParamExtra{the results are the same; other points throw `std::invalid_argument`}
+     \cgalParamNEnd
      \cgalParamNBegin{sparse_linear_solver}
        \cgalParamDescription{an instance of the sparse linear solver used for the normal equations (symmetric
                              positive definite) of the enhancement and of the rotation optimisation}
@@ -232,8 +240,11 @@ enhance_features(PointRange& points, const FeatureLineRange& lines,
   Result result;
   result.message = "enhance_features(): no feature line";
   if (nodes.empty()) return result;  // NOTHING_TO_ENHANCE
+  std::vector<char> stray;
+  double spacing = 0.;
+  RVI::stray_points_and_spacing<ConcurrencyTag>(points, np, par.user_spacing, "enhance_features()", stray, spacing);
   RVI::Enh_outcome out;
-  RVI::enhance_cloud<ConcurrencyTag>(cloud, nodes, par, solver, out);
+  RVI::enhance_cloud<ConcurrencyTag>(cloud, nodes, std::move(stray), spacing, par, solver, out);
   result.status = out.status;
   result.message = "enhance_features(): " + out.message;
   if (out.status != RV::Enhancement_status::SUCCESS) return result;

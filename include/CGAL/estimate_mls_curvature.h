@@ -125,6 +125,14 @@ Mls_curvature<GeomTraits> to_user_curvature(const Point_curvature& pc)
                          distances but divides by 7, so it returns 6/7 of this value; stray points,
                          whose own mean exceeds 10 times the median, are left out of the mean}
      \cgalParamNEnd
+     \cgalParamNBegin{prepared_cloud}
+       \cgalParamDescription{(package parameter) the points prepared once for several calls: their
+                             kd-tree, \f$ \rho \f$, stray points, given normals}
+       \cgalParamType{`CGAL::Ridge_valley_3::Prepared_cloud`, from `CGAL::Ridge_valley_3::prepare_cloud()`
+                     on the same points, normals and `average_spacing`}
+       \cgalParamDefault{none: the call prepares the points itself}
+       \cgalParamExtra{the results are the same; other points or normals throw `std::invalid_argument`}
+     \cgalParamNEnd
      \cgalParamNBegin{curvature_estimator}
        \cgalParamDescription{(package parameter) the local surface whose curvature is taken}
        \cgalParamType{`CGAL::Ridge_valley_3::Curvature_estimator`}

@@ -4,6 +4,7 @@
 // RidgeValleyTraits_3 of the test's own (no CGAL kernel) through every public function; the models
 // that are not are in compile_fail/ (negative compile tests). segment_by_feature_lines() with
 // Simple_cartesian<double>, Epick and Epeck on a crease, whose ridge splits it in two, and its bad input.
+// A prepared cloud (Prepared_cloud.h) changes no result, with each kernel, and is refused for other input.
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -17,6 +18,7 @@
 #include <CGAL/Ridge_valley_3/augment_point_set.h>
 #include <CGAL/enhance_features.h>
 #include <CGAL/segment_by_feature_lines.h>
+#include <CGAL/Ridge_valley_3/Prepared_cloud.h>
 #include <CGAL/Eigen_solver_traits.h>
 
 #include "test_utils.h"
@@ -25,6 +27,7 @@
 #include <functional>
 #include <iterator>
 #include <limits>
+#include <random>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -311,6 +314,142 @@ bool test_segmentation_bad_input()
   return true;
 }
 
+/*
+  What the functions wrote on `cloud` (curvatures, fit statuses, feature points, enhanced points),
+  each given the prepared cloud `prepared` if it is not empty; `with_normals`: the curvature and the
+  detection read the normals (otherwise they estimate them; the enhancement always reads them).
+*/
+template <typename Kernel>
+std::vector<double> results_of_calls(const std::vector<std::pair<typename Kernel::Point_3, typename Kernel::Vector_3> >& cloud,
+                                     bool with_normals, const RV::Prepared_cloud& prepared, std::size_t& features)
+{
+  std::vector<typename Kernel::Point_3> points;
+  std::vector<typename Kernel::Vector_3> normals;
+  for (const auto& item : cloud) { points.push_back(item.first); normals.push_back(item.second); }
+  std::vector<std::size_t> index(cloud.size());
+  for (std::size_t i = 0; i < index.size(); ++i) index[i] = i;
+  const auto point_map = CGAL::make_property_map(points);
+  const auto normal_map = CGAL::make_property_map(normals);
+  std::vector<double> values;
+  auto keep = [&](const auto& p) {
+    values.push_back(CGAL::to_double(p.x()));
+    values.push_back(CGAL::to_double(p.y()));
+    values.push_back(CGAL::to_double(p.z()));
+  };
+  std::vector<RV::Mls_curvature<Kernel> > curvature(cloud.size());
+  std::vector<RV::Fit_status> status(cloud.size());
+  std::vector<RV::Feature_point<Kernel> > found;
+  // every call with the prepared cloud if there is one
+  auto with_prepared = [&](const auto& np, const auto& call) {
+    if (prepared.number_of_points() > 0) call(RV_np::combine(np, RV_np::prepared_cloud(prepared)));
+    else call(np);
+  };
+  auto curvature_and_points = [&](const auto& np) {
+    CGAL::estimate_mls_curvature<CGAL::Sequential_tag>(
+      index, CGAL::make_property_map(curvature), RV_np::combine(np, RV_np::fit_status_map(CGAL::make_property_map(status))));
+    CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(index, std::back_inserter(found), np);
+  };
+  if (with_normals) with_prepared(RV_np::point_map(point_map).normal_map(normal_map), curvature_and_points);
+  else with_prepared(RV_np::point_map(point_map), curvature_and_points);
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    values.push_back(CGAL::to_double(curvature[i].mean_curvature));
+    values.push_back(double(int(status[i])));
+  }
+  for (const auto& f : found) { keep(f.position); keep(f.normal); }
+  std::vector<RV::Feature_line<Kernel> > lines;
+  CGAL::extract_ridge_valley_lines(found, std::back_inserter(lines));
+  typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > > Solver;
+  with_prepared(RV_np::point_map(point_map).normal_map(normal_map).sparse_linear_solver(Solver())
+                  .enhancement_mode(RV::Enhancement_mode::CAD),
+                [&](const auto& np) { CGAL::enhance_features<CGAL::Sequential_tag>(index, lines, np); });
+  for (std::size_t i = 0; i < cloud.size(); ++i) { keep(points[i]); keep(normals[i]); }
+  features = found.size();
+  return values;
+}
+
+/// the crease with Gaussian noise of 0.2 rho along z and `outliers` points 10 rho above it
+template <typename Kernel>
+std::vector<std::pair<typename Kernel::Point_3, typename Kernel::Vector_3> > noisy_crease(std::size_t outliers)
+{
+  typedef typename Kernel::Point_3 Point;
+  std::vector<std::pair<Point, typename Kernel::Vector_3> > cloud = crease_cloud<Point, typename Kernel::Vector_3>();
+  std::mt19937 random(7);
+  std::normal_distribution<double> noise(0., 0.01);  // rho = 0.05
+  for (auto& item : cloud)
+    item.first = Point(item.first.x(), item.first.y(), item.first.z() + noise(random));
+  for (std::size_t k = 0; k < outliers; ++k) {
+    auto item = cloud[(k * 337) % cloud.size()];
+    item.first = Point(item.first.x(), item.first.y(), item.first.z() + 0.5);
+    cloud.push_back(item);
+  }
+  return cloud;
+}
+
+/*
+  The same calls with and without a prepared cloud write the same numbers, bit for bit: on the crease
+  with its normals, and on a noisy crease with 5 outliers without normals (estimated normals, the
+  noise smoothing, the stray points left out).
+*/
+template <typename Kernel>
+bool test_prepared_cloud_with_kernel(const char* name)
+{
+  typedef std::pair<typename Kernel::Point_3, typename Kernel::Vector_3> Item;
+  typedef CGAL::First_of_pair_property_map<Item> Pmap;
+  for (int with_normals = 1; with_normals >= 0; --with_normals) {
+    const std::vector<Item> cloud = with_normals ? crease_cloud<typename Kernel::Point_3, typename Kernel::Vector_3>()
+                                                 : noisy_crease<Kernel>(5);
+    const RV::Prepared_cloud prepared =
+      with_normals ? RV::prepare_cloud(cloud, RV_np::point_map(Pmap()).normal_map(CGAL::Second_of_pair_property_map<Item>()))
+                   : RV::prepare_cloud(cloud, RV_np::point_map(Pmap()));
+    std::size_t features_alone = 0, features_prepared = 0;
+    const std::vector<double> alone = results_of_calls<Kernel>(cloud, with_normals, RV::Prepared_cloud(), features_alone);
+    const std::vector<double> shared = results_of_calls<Kernel>(cloud, with_normals, prepared, features_prepared);
+    std::cout << "  " << name << (with_normals ? ", crease with normals: " : ", noisy crease without normals: ")
+              << prepared.number_of_points() << " points, " << prepared.number_of_stray_points() << " stray, rho "
+              << prepared.average_spacing() << ", " << features_alone << " / " << features_prepared
+              << " feature points, " << alone.size() << " numbers, " << (alone == shared ? "identical" : "DIFFERENT")
+              << std::endl;
+    CHECK(features_alone > 0 && alone.size() > 4 * cloud.size());
+    CHECK(alone == shared);
+    CHECK(prepared.has_normals() == bool(with_normals));
+    CHECK(with_normals || prepared.number_of_stray_points() == 5);
+  }
+  return true;
+}
+
+// a prepared cloud is refused for other points, other normals, another spacing or no normals
+bool test_prepared_cloud_refused()
+{
+  typedef std::pair<K::Point_3, K::Vector_3> Item;
+  typedef CGAL::First_of_pair_property_map<Item> Pmap;
+  typedef CGAL::Second_of_pair_property_map<Item> Nmap;
+  std::vector<Item> cloud = crease_cloud<K::Point_3, K::Vector_3>();
+  const RV::Prepared_cloud prepared = RV::prepare_cloud(cloud, RV_np::point_map(Pmap()).normal_map(Nmap()));
+  auto throws = [&](const std::vector<Item>& points, const auto& np) {
+    std::vector<RV::Feature_point<K> > found;
+    try {
+      CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(points, std::back_inserter(found),
+                                                             RV_np::combine(RV_np::point_map(Pmap()), np));
+    } catch (const std::invalid_argument&) {
+      return true;
+    }
+    return false;
+  };
+  CHECK(!throws(cloud, RV_np::normal_map(Nmap()).prepared_cloud(prepared)));
+  CHECK(throws(cloud, RV_np::normal_map(Nmap()).prepared_cloud(RV::Prepared_cloud())));
+  CHECK(throws(cloud, RV_np::prepared_cloud(prepared)));  // without the normals it was prepared with
+  CHECK(throws(cloud, RV_np::normal_map(Nmap()).prepared_cloud(prepared).average_spacing(0.05)));
+  std::vector<Item> moved = cloud;
+  moved[17].first = K::Point_3(moved[17].first.x(), moved[17].first.y(), moved[17].first.z() + 1e-9);
+  CHECK(throws(moved, RV_np::normal_map(Nmap()).prepared_cloud(prepared)));
+  std::vector<Item> turned = cloud;
+  turned[3].second = K::Vector_3(0., 0.1, 1.);
+  CHECK(throws(turned, RV_np::normal_map(Nmap()).prepared_cloud(prepared)));
+  std::vector<Item> fewer(cloud.begin(), cloud.end() - 1);
+  CHECK(throws(fewer, RV_np::normal_map(Nmap()).prepared_cloud(prepared)));
+  return true;
+}
+
 int main()
 {
   bool ok = true;
@@ -322,5 +461,11 @@ int main()
   segmentation = test_segmentation_with_kernel<CGAL::Epeck>("Epeck") && segmentation;
   ok = test::report("segmentation with each kernel", segmentation) && ok;
   ok = test::report("segmentation: bad input", test_segmentation_bad_input()) && ok;
+  bool prepared = test_prepared_cloud_with_kernel<K>("Simple_cartesian<double>");
+  prepared = test_prepared_cloud_with_kernel<CGAL::Epick>("Epick") && prepared;
+  prepared = test_prepared_cloud_with_kernel<CGAL::Epeck>("Epeck") && prepared;
+  prepared = test_prepared_cloud_with_kernel<Minimal_traits>("minimal traits") && prepared;
+  ok = test::report("a prepared cloud changes no result", prepared) && ok;
+  ok = test::report("a prepared cloud refused for other input", test_prepared_cloud_refused()) && ok;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -11,6 +11,7 @@ CGAL_RV3_add_named_parameter(gaussian_width_t, gaussian_width, gaussian_width)
 CGAL_RV3_add_named_parameter(average_spacing_t, average_spacing, average_spacing)
 CGAL_RV3_add_named_parameter(fit_status_t, fit_status, fit_status_map)
 CGAL_RV3_add_named_parameter(curvature_estimator_t, curvature_estimator, curvature_estimator)
+CGAL_RV3_add_named_parameter(prepared_cloud_t, prepared_cloud, prepared_cloud)
 
 // detect_ridge_valley_points()
 CGAL_RV3_add_named_parameter(epd_threshold_t, epd_threshold, epd_threshold)

@@ -128,31 +128,6 @@ std::vector<Enh_node> enh_nodes_of(const FeatureLineRange& lines, const Dvector&
   return nodes;
 }
 
-/// rho of the cloud's first `n` items: the mean distance to the 6 nearest other input points
-/// (copies and inserted nodes left out), stray points left out; a small fraction of the extent when
-/// all points coincide
-inline double enh_spacing(const Enh_items& items, std::size_t n, const Neighbor_query& query,
-                          const std::vector<char>& stray, double extent)
-{
-  std::vector<double> spacings;
-  std::vector<std::size_t> nn;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!stray.empty() && stray[i]) continue;
-    query.k_nearest(items.pts[i], (std::min<std::size_t>)(items.pts.size(), 7 + 6), nn);
-    std::size_t found = 0;
-    double sum = 0.;
-    for (std::size_t j : nn) {
-      if (j >= n || items.pts[j] == items.pts[i] || found == 6) continue;  // itself, or a copy of it
-      sum += std::sqrt(CGAL::squared_distance(items.pts[i], items.pts[j]));
-      ++found;
-    }
-    if (found > 0) spacings.push_back(sum / double(found));
-  }
-  const double rho = trimmed_mean_spacing(spacings);
-  if (rho > 0.) return rho;
-  return extent > 0. ? 1e-3 * extent : 1.;
-}
-
 /// the enhance and maintain radii (R_e, R_m) of the parameters, or their defaults from rho
 inline void enh_region_radii(const Enh_parameters& p, double rho, double& R_e, double& R_m)
 {
@@ -179,13 +154,15 @@ struct Enh_outcome
 
 /*
   The stages of the enhancement on the recentred cloud (points and unit normals) and the nodes of
-  its lines (non-empty): stray points, rho, the regions, the rotation optimisation (8)-(9), the
-  expected positions and normals of the mode, and the solve of (7). Throws std::invalid_argument
-  when the radii contradict each other; every other outcome is out.status.
+  its lines (non-empty): the regions, the rotation optimisation (8)-(9), the expected positions and
+  normals of the mode, and the solve of (7). `stray`: the stray points of the cloud (empty: none),
+  which are in no neighbourhood and never move; `spacing`: rho of the other points (prepare_points()
+  in internal/Input/Input.h, as for the detection). Throws std::invalid_argument when the radii
+  contradict each other; every other outcome is out.status.
 */
 template <typename ConcurrencyTag, typename SolverTraits>
-void enhance_cloud(Point_cloud& cloud, std::vector<Enh_node>& nodes, const Enh_parameters& p, SolverTraits& solver,
-                   Enh_outcome& out)
+void enhance_cloud(Point_cloud& cloud, std::vector<Enh_node>& nodes, std::vector<char> stray, double spacing,
+                   const Enh_parameters& p, SolverTraits& solver, Enh_outcome& out)
 {
   auto stop = [&out](Enhancement_status st, const std::string& why) { out.status = st; out.message = why; };
   const std::size_t N = cloud.size();
@@ -193,7 +170,7 @@ void enhance_cloud(Point_cloud& cloud, std::vector<Enh_node>& nodes, const Enh_p
   progress.start_stage(1, 0., 0.1);
   if (!progress.step()) return stop(Enhancement_status::CANCELLED, "cancelled by the callback");
 
-  // ---- working items (the points and the inserted nodes), stray points, spacing
+  // ---- working items (the points and the inserted nodes), spacing
   double extent = 0.;
   for (const Dpoint& q : cloud.points)
     extent = (std::max)(extent, (std::max)(std::abs(q.x()), (std::max)(std::abs(q.y()), std::abs(q.z()))));
@@ -202,14 +179,9 @@ void enhance_cloud(Point_cloud& cloud, std::vector<Enh_node>& nodes, const Enh_p
   const Neighbor_query node_query(node_points);
   Enh_items items;
   enh_build_items(cloud.points, cloud.normals, nodes, node_query, 1e-9 * (1. + extent), items);
-  // stray points (internal/Input/Stray_points.h): in no neighbourhood, never moved
-  build_search_structure<ConcurrencyTag>(cloud, p.user_spacing);
-  measure_anisotropy<ConcurrencyTag>(cloud);
-  std::vector<char> stray = find_stray_points<ConcurrencyTag>(cloud);
-  cloud.query.reset();
   if (!stray.empty()) stray.resize(items.pts.size(), 0);  // the nodes' own items are no stray points
   const Neighbor_query query(items.pts, Coincident_points::ONCE, false, &stray);  // the cloud's repeated points count once
-  const double rho = p.user_spacing > 0. ? p.user_spacing : enh_spacing(items, N, query, stray, extent);
+  const double rho = spacing > 0. ? spacing : (extent > 0. ? 1e-3 * extent : 1.);  // all points coincide: a small length
 
   // ---- radii and regions
   double R_e = 0., R_m = 0.;

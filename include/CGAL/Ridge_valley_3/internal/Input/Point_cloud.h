@@ -31,7 +31,9 @@ namespace internal {
 /*
   The working copy of a call: the user's points in double, recentred on their bounding-box centre
   (so geo-referenced coordinates keep their precision), unit normals (given or estimated), the
-  average spacing rho and the one kd-tree that every step queries.
+  average spacing rho and the one kd-tree that every step queries. Copies share the kd-tree (a
+  prepared cloud's, see Prepared_cloud.h): it indexes the positions of the cloud it was built on,
+  which the copies hold too.
 */
 struct Point_cloud
 {
@@ -45,7 +47,7 @@ struct Point_cloud
   // estimated normals only: 1 where no surface spans the point's neighbourhood (collinear or
   // coincident neighbours), whose normal is then a placeholder and no fit may use it as its own
   std::vector<char> normal_unknown;
-  std::unique_ptr<Neighbor_query> query;
+  std::shared_ptr<Neighbor_query> query;
 
   std::size_t size() const { return points.size(); }
   Dpoint to_world(const Dpoint& p) const { return p + offset; }

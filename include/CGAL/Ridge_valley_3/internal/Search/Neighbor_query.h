@@ -107,6 +107,7 @@ class Neighbor_query
     of the consecutive cells of one column are one contiguous run.
   */
   double m_cell = 0.;                           // 0: no grid
+  double m_grid_request = -1.;                  // the cell of the last build_grid() (-1: none yet)
   double m_lo[3] = {0., 0., 0.};                // grid origin
   std::int64_t m_dim[3] = {0, 0, 0};            // cells per axis
   std::vector<std::uint64_t> m_slot_column;     // hash table: kx * m_dim[1] + ky + 1 (0: empty)
@@ -300,6 +301,7 @@ public:
   */
   void build_grid(double cell)
   {
+    m_grid_request = cell;
     m_cell = 0.;
     const std::vector<Dpoint>& pts = keyed_points();
     if (!(cell > 0.) || !std::isfinite(cell) || pts.empty() || pts.size() >= (std::size_t(1) << 32)) return;
@@ -350,6 +352,13 @@ public:
       m_slot_column[slot] = columns[c];
       m_slot_index[slot] = std::uint32_t(c);
     }
+  }
+
+  /// the grid of cell side `cell`, built unless it is the one built last (a call on a prepared
+  /// cloud asks for its own grid: the same structures as when it builds the tree itself)
+  void use_grid(double cell)
+  {
+    if (cell != m_grid_request) build_grid(cell);
   }
 
   /*
