@@ -4,10 +4,11 @@
 #   install_dependencies.sh           the build, the tests, the program and the demo
 #   install_dependencies.sh --fuzz    the libFuzzer targets only (scripts/run_fuzzers.sh)
 set -euo pipefail
-# build, tests, program (libpng: its PNG pictures; nlohmann-json3-dev: its JSON summary; python3: the checks of
-# tools/Ridge_valley_3/test/test_cli.sh), manual (doxygen, and libjs-mathjax so that its formulas render offline)
+# build, tests, program (libpng: its PNG pictures; nlohmann-json3-dev: its JSON summary; libcli11-dev: its
+# command line; python3: the checks of tools/Ridge_valley_3/test/test_cli.sh), manual (doxygen, and
+# libjs-mathjax so that its formulas render offline)
 base=(g++ make cmake libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libtbb-dev libpng-dev
-      nlohmann-json3-dev ccache python3 doxygen libjs-mathjax)
+      nlohmann-json3-dev libcli11-dev ccache python3 doxygen libjs-mathjax)
 # clang 14 provides -fsanitize=fuzzer, but its runtime libraries (libclang_rt.fuzzer, .asan_static, ...)
 # are in libclang-rt-14-dev, which clang-14 only recommends: --no-install-recommends leaves it out
 fuzz=(clang libclang-rt-14-dev libgmp-dev libmpfr-dev libeigen3-dev libcgal-dev libboost-dev)

@@ -2,10 +2,12 @@
 # (target rv3_tool: the name ridge_valley_3 is the library's; the program keeps it as file name)
 find_package(PNG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)  # the JSON summary (Debian: nlohmann-json3-dev)
+find_package(CLI11 REQUIRED)  # the command-line parsing (Debian: libcli11-dev, header-only)
 
 add_executable(rv3_tool ridge_valley_3.cpp)
 set_target_properties(rv3_tool PROPERTIES OUTPUT_NAME ridge_valley_3)
-target_link_libraries(rv3_tool PRIVATE ridge_valley_3_programs rv3_samples PNG::PNG nlohmann_json::nlohmann_json)
+target_link_libraries(rv3_tool PRIVATE ridge_valley_3_programs rv3_samples PNG::PNG nlohmann_json::nlohmann_json
+  CLI11::CLI11)
 target_include_directories(rv3_tool PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(rv3_tool PRIVATE -Wall -Wextra -pedantic)
 target_compile_definitions(rv3_tool PRIVATE RV3_VERSION="${PROJECT_VERSION}")

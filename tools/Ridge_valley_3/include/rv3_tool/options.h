@@ -1,12 +1,18 @@
 // Command-line options of ridge_valley_3: one flag per parameter of the package's functions.
 // Lengths are given in the unit of the coordinates or, with the suffix "rho", in multiples of the
 // average spacing (for example `--radius 3rho`); the values used are printed and saved in the summary.
+// CLI11 parses and checks them; the errors are worded by the program and name the flag or value.
 
 #ifndef RV3_TOOL_OPTIONS_H
 #define RV3_TOOL_OPTIONS_H
 
+#include <CLI/CLI.hpp>
+
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -154,39 +160,286 @@ inline const char* usage_text()
 
 namespace detail {
 
-inline double parse_number(const std::string& flag, const std::string& text)
+// ---- values: the checks return the error message, empty when the text is good
+
+inline std::string not_a_number(const std::string& text) { return "'" + text + "' is not a finite number"; }
+
+/// strtod's value of the whole `text`, if it is a finite number
+inline bool finite_number(const std::string& text, double& value)
 {
   char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
-    throw Usage_error("option " + flag + ": '" + text + "' is not a finite number");
-  return v;
+  value = std::strtod(text.c_str(), &end);
+  return !text.empty() && end == text.c_str() + text.size() && std::isfinite(value);
 }
 
-inline unsigned long parse_count(const std::string& flag, const std::string& text)
+/// a finite number, its text rewritten with 17 significant digits: CLI11 converts with strtold, and rounding
+/// that to a double differs from strtod in the last bit for some decimals (0.002877, for one); 17 digits of
+/// strtod's value convert back to exactly that double
+inline CLI::Validator finite_number_text()
 {
-  const double v = parse_number(flag, text);
-  if (v < 0. || v != std::floor(v) || v > 1e12)
-    throw Usage_error("option " + flag + ": '" + text + "' is not a non-negative integer");
-  return static_cast<unsigned long>(v);
+  return CLI::Validator([](std::string& text) {
+    double value;
+    if (!finite_number(text, value)) return not_a_number(text);
+    char digits[32];
+    std::snprintf(digits, sizeof digits, "%.17g", value);
+    text = digits;
+    return std::string();
+  }, "NUMBER");
+}
+
+/// counts may be written as any number ("1e5"), as in the usage text
+inline std::string count_error(const std::string& text)
+{
+  double value;
+  if (!finite_number(text, value)) return not_a_number(text);
+  if (value < 0. || value != std::floor(value) || value > 1e12) return "'" + text + "' is not a non-negative integer";
+  return std::string();
+}
+
+inline unsigned long long count_value(const std::string& text)  // text passed count_error
+{
+  return static_cast<unsigned long long>(std::strtod(text.c_str(), nullptr));
+}
+
+/// a count, its text rewritten as the digits that CLI11's integer conversion reads
+inline CLI::Validator count_text()
+{
+  return CLI::Validator([](std::string& text) {
+    const std::string error = count_error(text);
+    if (error.empty()) text = std::to_string(count_value(text));
+    return error;
+  }, "N");
+}
+
+/// a CLI11 check that reports its failure in the program's words
+inline CLI::Validator worded(const CLI::Validator& check, std::function<std::string(const std::string&)> message)
+{
+  return CLI::Validator([check, message](std::string& text) {
+    const std::string& unchanged = text;  // CLI11's checks read a copy of it
+    return check(unchanged).empty() ? std::string() : message(text);
+  }, "");
+}
+
+inline CLI::Validator worded(const CLI::Validator& check, const std::string& message)
+{
+  return worded(check, [message](const std::string&) { return message; });
+}
+
+/// "3rho": the number before the suffix, and whether there is one
+inline bool strip_rho(const std::string& text, std::string& number)
+{
+  const bool in_rho = text.size() > 3 && text.compare(text.size() - 3, 3, "rho") == 0;
+  number = in_rho ? text.substr(0, text.size() - 3) : text;
+  return in_rho;
 }
 
 /// "0.02" or "3rho"; `allow_negative` only for the conformal amplitude
-inline Length parse_length(const std::string& flag, const std::string& text, bool allow_negative = false)
+inline std::string length_error(const std::string& text, bool allow_negative)
+{
+  std::string number;
+  strip_rho(text, number);
+  double value;
+  if (!finite_number(number, value)) return not_a_number(number);
+  if (value < 0. && !allow_negative) return "a length must not be negative (got " + text + ")";
+  if (value == 0. && !allow_negative) return "a length must be positive (omit the flag for the default)";
+  return std::string();
+}
+
+inline Length length_value(const std::string& text)  // text passed length_error
 {
   Length l;
   l.set = true;
-  std::string number = text;
-  if (number.size() > 3 && number.compare(number.size() - 3, 3, "rho") == 0) {
-    l.in_rho = true;
-    number.resize(number.size() - 3);
-  }
-  l.value = parse_number(flag, number);
-  if (l.value < 0. && !allow_negative)
-    throw Usage_error("option " + flag + ": a length must not be negative (got " + text + ")");
-  if (l.value == 0. && !allow_negative)
-    throw Usage_error("option " + flag + ": a length must be positive (omit the flag for the default)");
+  std::string number;
+  l.in_rho = strip_rho(text, number);
+  l.value = std::strtod(number.c_str(), nullptr);
   return l;
+}
+
+inline std::string amplitude_error(const std::string& text)
+{
+  if (text == "auto") return std::string();
+  const std::string error = length_error(text, true);
+  if (!error.empty()) return error;
+  return length_value(text).value == 0. ? "must not be 0 (use auto or omit it)" : std::string();
+}
+
+/// "30,35": the texts either side of the first `separator`
+inline bool split_at(const std::string& text, char separator, std::string& first, std::string& second)
+{
+  const std::size_t at = text.find(separator);
+  if (at == std::string::npos) return false;
+  first = text.substr(0, at);
+  second = text.substr(at + 1);
+  return true;
+}
+
+inline std::string view_error(const std::string& text)
+{
+  std::string azimuth, elevation;
+  if (!split_at(text, ',', azimuth, elevation)) return "expected AZ,EL in degrees, got '" + text + "'";
+  double az, el;
+  if (!finite_number(azimuth, az)) return not_a_number(azimuth);
+  if (!finite_number(elevation, el)) return not_a_number(elevation);
+  return std::abs(el) > 90. ? "the elevation must lie in [-90, 90]" : std::string();
+}
+
+inline std::string image_size_error(const std::string& text)
+{
+  std::string width, height;
+  if (!split_at(text, 'x', width, height)) return "expected WxH, got '" + text + "'";
+  for (const std::string& side : {width, height}) {
+    const std::string error = count_error(side);
+    if (!error.empty()) return error;
+  }
+  for (const std::string& side : {width, height})
+    if (count_value(side) < 16 || count_value(side) > 8192) return "16 to 8192 pixels per side";
+  return std::string();
+}
+
+// ---- kinds of option: CLI11 checks the text, then converts it into the option's field
+
+/// a flag that sets `target` to `value`; a value given to it (--quiet=yes) is refused
+inline void add_switch(CLI::App& app, const std::string& flag, bool& target, bool value)
+{
+  app.add_flag_callback(flag, [&target, value] { target = value; })->disable_flag_override();
+}
+
+template <typename Number>
+CLI::Option* add_number(CLI::App& app, const std::string& flag, Number& target)
+{
+  return app.add_option(flag, target)->transform(finite_number_text());
+}
+
+template <typename Count>
+CLI::Option* add_count(CLI::App& app, const std::string& flag, Count& target)
+{
+  return app.add_option(flag, target)->transform(count_text());
+}
+
+inline void add_length(CLI::App& app, const std::string& flag, Length& target)
+{
+  app.add_option_function<std::string>(flag, [&target](const std::string& text) { target = length_value(text); })
+    ->check([](const std::string& text) { return length_error(text, false); });
+}
+
+inline void add_choice(CLI::App& app, const std::string& flag, std::string& target,
+                       const std::vector<std::string>& choices, const std::string& expected)
+{
+  app.add_option(flag, target)->check(worded(CLI::IsMember(choices), expected));
+}
+
+// ---- the options, grouped as in the usage text
+
+inline void add_output_options(CLI::App& app, Options& o)
+{
+  app.add_option("-o,--output-dir", o.output_dir);
+  app.add_option("--name", o.name);
+  add_switch(app, "--ascii", o.ascii, true);
+  add_switch(app, "--render", o.render, true);
+  app.add_option_function<std::string>("--view", [&o](const std::string& text) {
+       std::string azimuth, elevation;
+       split_at(text, ',', azimuth, elevation);
+       o.azimuth = std::strtod(azimuth.c_str(), nullptr);
+       o.elevation = std::strtod(elevation.c_str(), nullptr);
+     })->check(view_error);
+  app.add_option_function<std::string>("--image-size", [&o](const std::string& text) {
+       std::string width, height;
+       split_at(text, 'x', width, height);
+       o.image_width = static_cast<int>(count_value(width));
+       o.image_height = static_cast<int>(count_value(height));
+     })->check(image_size_error);
+  add_switch(app, "--quiet", o.quiet, true);
+  add_count(app, "--threads", o.threads)->check(worded(CLI::Range(1ull, 4096ull), "expected 1 to 4096"));
+}
+
+inline void add_detection_options(CLI::App& app, Options& o)
+{
+  add_length(app, "--spacing", o.spacing);
+  add_length(app, "--radius", o.radius);
+  add_length(app, "--gaussian-width", o.gaussian_width);
+  add_length(app, "--normal-radius", o.normal_radius);
+  add_length(app, "--epd-threshold", o.epd_threshold);
+  add_count(app, "--scales", o.scales)->check(worded(CLI::Range(0ull, 16ull), "expected 0 (automatic) to 16"));
+  add_switch(app, "--no-screening", o.screening, false);
+  app.add_option_function<std::string>("--criterion", [&o](const std::string& c) { o.paper_criterion = c == "paper"; })
+    ->check(worded(CLI::IsMember({"default", "paper"}), "expected default or paper"));
+  add_choice(app, "--curvature-estimator", o.curvature_estimator, {"slope", "mls"}, "expected slope or mls");
+}
+
+inline void add_line_options(CLI::App& app, Options& o)
+{
+  add_length(app, "--max-link", o.max_link);
+  add_length(app, "--min-spur", o.min_spur);
+  add_length(app, "--min-line", o.min_line);
+  add_length(app, "--merge-distance", o.merge_distance);
+  add_switch(app, "--twofold-normals", o.twofold_normals, true);
+}
+
+inline void add_segmentation_options(CLI::App& app, Options& o)
+{
+  add_length(app, "--barrier-width", o.barrier_width);
+  add_length(app, "--gap-closing", o.gap_closing);
+  add_number(app, "--min-crease-angle", o.min_crease_angle)
+    ->check(worded(CLI::Range(0., 180.), "an angle in [0, 180] degrees"));
+  add_count(app, "--min-patch-size", o.min_patch_size);
+}
+
+inline void add_enhancement_options(CLI::App& app, Options& o)
+{
+  app.add_option("--mode", o.mode)->check(worded(CLI::IsMember({"conformal", "sharp", "cad"}), [](const std::string& m) {
+    return "expected conformal, sharp or cad, got '" + m + "'";
+  }));
+  app.add_option_function<std::string>("--amplitude", [&o](const std::string& text) {
+       if (text == "auto") o.amplitude_auto = true;
+       else o.amplitude = length_value(text);
+     })->check(amplitude_error);
+  // lambda lies in (0, 1]: the smallest positive double bounds it below
+  add_number(app, "--position-weight", o.position_weight)
+    ->check(worded(CLI::Range(std::numeric_limits<double>::denorm_min(), 1.), "lambda must lie in (0, 1]"));
+  add_length(app, "--enhance-radius", o.enhance_radius);
+  add_length(app, "--maintain-radius", o.maintain_radius);
+  add_switch(app, "--adaptive", o.adaptive, true);
+  add_switch(app, "--free-3d", o.free_3d, true);
+  add_switch(app, "--no-rotation", o.rotation, false);
+}
+
+inline void add_sample_options(CLI::App& app, Options& o)
+{
+  add_count(app, "--points", o.sample_points)
+    ->check(worded(CLI::Range(100ull, 100000000ull), "expected 100 to 1e8"));
+  add_choice(app, "--sampling", o.sampling, {"even", "random", "scans"}, "expected even, random or scans");
+  add_number(app, "--scan-gap", o.scan_gap)->check(worded(CLI::Range(1., 50.), "expected 1 to 50 spacings"));
+  add_number(app, "--blur", o.blur)->check(worded(CLI::Range(0., 100.), "expected 0 to 100 spacings"));
+  add_number(app, "--noise", o.noise)->check(worded(CLI::Range(0., 10.), "expected 0 to 10 spacings"));
+  // any count up to 1e12 is a seed, taken modulo 2^32
+  app.add_option_function<unsigned long long>("--seed", [&o](unsigned long long s) {
+       o.seed = static_cast<unsigned int>(s);
+     })->transform(count_text());
+}
+
+// ---- errors
+
+/// CLI11's error in the program's words, which name the flag: "option --radius needs a value"
+inline Usage_error in_program_words(const CLI::ParseError& e)
+{
+  const std::string message = e.what();
+  if (dynamic_cast<const CLI::ValidationError*>(&e)) return Usage_error("option " + message);  // "--radius: ..."
+  if (!dynamic_cast<const CLI::ArgumentMismatch*>(&e)) return Usage_error(message);
+  // "--radius: 1 required TEXT missing", or "quiet was given a disallowed flag override" (no dashes)
+  std::string flag = message.substr(0, message.find_first_of(": "));
+  if (!flag.empty() && flag[0] != '-') flag = (flag.size() == 1 ? "-" : "--") + flag;
+  const bool value_given_to_flag = message.find("flag override") != std::string::npos;
+  return Usage_error("option " + flag + (value_given_to_flag ? " takes no value" : " needs a value"));
+}
+
+/// CLI11 keeps the arguments that match no option nor free positional; a misspelt option is the likelier
+/// mistake, so it is reported first
+inline void reject_extras(const std::vector<std::string>& extras)
+{
+  for (const std::string& a : extras)
+    if (a.size() > 1 && a[0] == '-')
+      throw Usage_error("unknown option '" + (a.compare(0, 2, "--") == 0 ? a.substr(0, a.find('=')) : a) + "'");
+  if (!extras.empty()) throw Usage_error("unexpected argument '" + extras.front() + "'");
 }
 
 inline Step parse_step(const std::string& s)
@@ -201,6 +454,16 @@ inline Step parse_step(const std::string& s)
   throw Usage_error("unknown step '" + s + "' (curvature, detect, lines, enhance, segment, all or sample)");
 }
 
+/// the checks that involve several options
+inline void check_combinations(const Options& o)
+{
+  if (o.amplitude_auto && o.mode == "conformal")
+    throw Usage_error("option --amplitude auto: only for --mode sharp or cad (conformal needs a value)");
+  if (o.enhance_radius.set && o.maintain_radius.set && o.maintain_radius.in_rho == o.enhance_radius.in_rho &&
+      o.maintain_radius.value < o.enhance_radius.value)
+    throw Usage_error("option --maintain-radius must not be smaller than --enhance-radius");
+}
+
 } // namespace detail
 
 /// Parses argv; throws Usage_error. Sets `help` / `version` instead of failing for those flags.
@@ -209,146 +472,40 @@ inline Options parse_options(int argc, char** argv, bool& help, bool& version)
   using namespace detail;
   Options o;
   help = version = false;
-  std::vector<std::string> positional;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    // --flag=value as well as --flag value (a negative number after a flag is a value)
-    std::string inline_value;
-    bool has_inline = false;
-    const std::size_t eq = a.find('=');
-    if (a.compare(0, 2, "--") == 0 && eq != std::string::npos) {
-      inline_value = a.substr(eq + 1);
-      a.resize(eq);
-      has_inline = true;
-    }
-    auto value = [&]() -> std::string {
-      if (has_inline) { has_inline = false; return inline_value; }
-      if (i + 1 >= argc) throw Usage_error("option " + a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "-h" || a == "--help") { help = true; return o; }
-    else if (a == "--version") { version = true; return o; }
-    else if (a == "-o" || a == "--output-dir") o.output_dir = value();
-    else if (a == "--name") o.name = value();
-    else if (a == "--ascii") o.ascii = true;
-    else if (a == "--render") o.render = true;
-    else if (a == "--view") {
-      const std::string v = value();
-      const std::size_t comma = v.find(',');
-      if (comma == std::string::npos) throw Usage_error("option --view: expected AZ,EL in degrees, got '" + v + "'");
-      o.azimuth = parse_number(a, v.substr(0, comma));
-      o.elevation = parse_number(a, v.substr(comma + 1));
-      if (std::abs(o.elevation) > 90.) throw Usage_error("option --view: the elevation must lie in [-90, 90]");
-    }
-    else if (a == "--image-size") {
-      const std::string v = value();
-      const std::size_t x = v.find('x');
-      if (x == std::string::npos) throw Usage_error("option --image-size: expected WxH, got '" + v + "'");
-      const unsigned long w = parse_count(a, v.substr(0, x)), h = parse_count(a, v.substr(x + 1));
-      if (w < 16 || h < 16 || w > 8192 || h > 8192) throw Usage_error("option --image-size: 16 to 8192 pixels per side");
-      o.image_width = static_cast<int>(w);
-      o.image_height = static_cast<int>(h);
-    }
-    else if (a == "--quiet") o.quiet = true;
-    else if (a == "--threads") {
-      const unsigned long t = parse_count(a, value());
-      if (t == 0 || t > 4096) throw Usage_error("option --threads: expected 1 to 4096");
-      o.threads = static_cast<unsigned int>(t);
-    }
-    else if (a == "--spacing") o.spacing = parse_length(a, value());
-    else if (a == "--radius") o.radius = parse_length(a, value());
-    else if (a == "--gaussian-width") o.gaussian_width = parse_length(a, value());
-    else if (a == "--normal-radius") o.normal_radius = parse_length(a, value());
-    else if (a == "--epd-threshold") o.epd_threshold = parse_length(a, value());
-    else if (a == "--scales") {
-      const unsigned long s = parse_count(a, value());
-      if (s > 16) throw Usage_error("option --scales: expected 0 (automatic) to 16");
-      o.scales = static_cast<unsigned int>(s);
-    }
-    else if (a == "--no-screening") o.screening = false;
-    else if (a == "--curvature-estimator") {
-      o.curvature_estimator = value();
-      if (o.curvature_estimator != "slope" && o.curvature_estimator != "mls")
-        throw Usage_error("option --curvature-estimator: expected slope or mls");
-    }
-    else if (a == "--criterion") {
-      const std::string c = value();
-      if (c != "default" && c != "paper") throw Usage_error("option --criterion: expected default or paper");
-      o.paper_criterion = c == "paper";
-    }
-    else if (a == "--max-link") o.max_link = parse_length(a, value());
-    else if (a == "--barrier-width") o.barrier_width = parse_length(a, value());
-    else if (a == "--gap-closing") o.gap_closing = parse_length(a, value());
-    else if (a == "--min-crease-angle") {
-      o.min_crease_angle = parse_number(a, value());
-      if (o.min_crease_angle < 0. || o.min_crease_angle > 180.)
-        throw Usage_error("option " + a + ": an angle in [0, 180] degrees");
-    }
-    else if (a == "--min-patch-size") o.min_patch_size = std::size_t(parse_count(a, value()));
-    else if (a == "--min-spur") o.min_spur = parse_length(a, value());
-    else if (a == "--min-line") o.min_line = parse_length(a, value());
-    else if (a == "--merge-distance") o.merge_distance = parse_length(a, value());
-    else if (a == "--twofold-normals") o.twofold_normals = true;
-    else if (a == "--mode") {
-      o.mode = value();
-      if (o.mode != "conformal" && o.mode != "sharp" && o.mode != "cad")
-        throw Usage_error("option --mode: expected conformal, sharp or cad, got '" + o.mode + "'");
-    }
-    else if (a == "--amplitude") {
-      const std::string v = value();
-      if (v == "auto") o.amplitude_auto = true;
-      else {
-        o.amplitude = parse_length(a, v, true);
-        if (o.amplitude.value == 0.) throw Usage_error("option --amplitude: must not be 0 (use auto or omit it)");
-      }
-    }
-    else if (a == "--position-weight") {
-      o.position_weight = parse_number(a, value());
-      if (!(o.position_weight > 0. && o.position_weight <= 1.))
-        throw Usage_error("option --position-weight: lambda must lie in (0, 1]");
-    }
-    else if (a == "--enhance-radius") o.enhance_radius = parse_length(a, value());
-    else if (a == "--maintain-radius") o.maintain_radius = parse_length(a, value());
-    else if (a == "--adaptive") o.adaptive = true;
-    else if (a == "--free-3d") o.free_3d = true;
-    else if (a == "--no-rotation") o.rotation = false;
-    else if (a == "--points") {
-      const unsigned long n = parse_count(a, value());
-      if (n < 100 || n > 100000000ul) throw Usage_error("option --points: expected 100 to 1e8");
-      o.sample_points = n;
-    }
-    else if (a == "--sampling") {
-      o.sampling = value();
-      if (o.sampling != "even" && o.sampling != "random" && o.sampling != "scans")
-        throw Usage_error("option --sampling: expected even, random or scans");
-    }
-    else if (a == "--scan-gap") {
-      o.scan_gap = parse_number(a, value());
-      if (!(o.scan_gap >= 1. && o.scan_gap <= 50.)) throw Usage_error("option --scan-gap: expected 1 to 50 spacings");
-    }
-    else if (a == "--blur") {
-      o.blur = parse_number(a, value());
-      if (o.blur < 0. || o.blur > 100.) throw Usage_error("option --blur: expected 0 to 100 spacings");
-    }
-    else if (a == "--noise") {
-      o.noise = parse_number(a, value());
-      if (o.noise < 0. || o.noise > 10.) throw Usage_error("option --noise: expected 0 to 10 spacings");
-    }
-    else if (a == "--seed") o.seed = static_cast<unsigned int>(parse_count(a, value()));
-    else if (a.size() > 1 && a[0] == '-') throw Usage_error("unknown option '" + a + "'");
-    else positional.push_back(a);
-    if (has_inline) throw Usage_error("option " + a + " takes no value");
+  CLI::App app("", "ridge_valley_3");
+  // --help and --version answer where they stand (before any later bad option); the help is usage_text()
+  app.set_help_flag();
+  app.add_flag_callback("-h,--help", [] { throw CLI::CallForHelp(); })->disable_flag_override();
+  app.set_version_flag("--version", "");
+  app.allow_extras();  // reported in the program's words by reject_extras
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
+  std::string step;
+  app.add_option("STEP", step);
+  app.add_option("INPUT", o.input);
+  add_output_options(app, o);
+  add_detection_options(app, o);
+  add_line_options(app, o);
+  add_segmentation_options(app, o);
+  add_enhancement_options(app, o);
+  add_sample_options(app, o);
+  // each option checked where it stands: the first bad value on the command line is the one reported
+  for (CLI::Option* option : app.get_options()) option->trigger_on_parse();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    help = true;
+    return o;
+  } catch (const CLI::CallForVersion&) {
+    version = true;
+    return o;
+  } catch (const CLI::ParseError& e) {
+    throw in_program_words(e);
   }
-  if (positional.size() != 2)
-    throw Usage_error(positional.empty() ? "missing STEP and INPUT"
-                      : positional.size() == 1 ? "missing INPUT" : "unexpected argument '" + positional[2] + "'");
-  o.step = parse_step(positional[0]);
-  o.input = positional[1];
-  if (o.amplitude_auto && o.mode == "conformal")
-    throw Usage_error("option --amplitude auto: only for --mode sharp or cad (conformal needs a value)");
-  if (o.enhance_radius.set && o.maintain_radius.set && o.maintain_radius.in_rho == o.enhance_radius.in_rho &&
-      o.maintain_radius.value < o.enhance_radius.value)
-    throw Usage_error("option --maintain-radius must not be smaller than --enhance-radius");
+  reject_extras(app.remaining());
+  if (app.count("STEP") == 0) throw Usage_error("missing STEP and INPUT");
+  if (app.count("INPUT") == 0) throw Usage_error("missing INPUT");
+  o.step = parse_step(step);  // after the options: a bad option is reported before a bad step
+  check_combinations(o);
   return o;
 }
 
