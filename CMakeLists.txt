@@ -7,7 +7,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 option(RIDGE_VALLEY_3_BUILD_EXAMPLES "Build the examples (run by ctest)" ON)
-option(RIDGE_VALLEY_3_BUILD_TOOLS "Build the command-line program ridge_valley_3 (needs libpng)" ON)
+option(RIDGE_VALLEY_3_BUILD_TOOLS "Build the command-line program ridge_valley_3 (needs libpng, nlohmann-json, CLI11)" ON)
 option(RIDGE_VALLEY_3_BUILD_BENCHMARKS "Build the benchmarks (never run by ctest)" OFF)
 option(RIDGE_VALLEY_3_BUILD_DOC "Add the doc target (needs Doxygen)" OFF)
 option(RIDGE_VALLEY_3_SANITIZE "Build tests and examples with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
