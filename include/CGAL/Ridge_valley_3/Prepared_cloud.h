@@ -33,9 +33,9 @@ namespace Ridge_valley_3 {
   `CGAL::enhance_features()` accept it; their results are the same as without it, bit for bit. Each
   call checks that it gets the points (and, except the enhancement, the normals or their absence) and
   the `average_spacing` the cloud was prepared from, and throws `std::invalid_argument` otherwise.
-  Normals that the input does not have are estimated by each call (their radius is a parameter of
-  the call). The enhancement moves the points: a cloud prepared before it is one of the points
-  before it.
+  Normals that the input does not have are estimated by the first call that needs them, with that
+  call's radius (`normal_radius`), and kept for the next calls that ask for the same radii. The
+  enhancement moves the points: a cloud prepared before it is one of the points before it.
 
   A prepared cloud is a handle: copies share the data, which lives as long as one of them. Calls that
   share it run one after another, not concurrently (each may rebuild the kd-tree's grid of cells for

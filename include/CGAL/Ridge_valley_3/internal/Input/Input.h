@@ -124,7 +124,46 @@ struct Shared_input
   double user_spacing = 0.;
   std::size_t input_size = 0;
   std::uint64_t point_print = 0, normal_print = 0;
+
+  /// the normals that the last call estimated (no normals given), with what they depend on: a later
+  /// call that asks for the same radii takes them instead of estimating them again
+  struct Estimated_normals
+  {
+    bool valid = false;
+    double radius = 0.;
+    std::vector<unsigned char> levels;
+    std::vector<double> radius_of_level;
+    std::vector<Dvector> normals;
+    std::vector<char> unknown;
+  };
+  mutable Estimated_normals estimated;
 };
+
+/// the normals of `in.cloud` estimated with these radii (estimate_normals()), taken from `shared`
+/// (null: no prepared cloud) when an earlier call estimated them with the same
+template <typename ConcurrencyTag>
+void estimate_or_reuse_normals(Prepared_input& in, double radius, const std::vector<double>& radius_of_level,
+                               const Shared_input* shared)
+{
+  if (shared == nullptr) {
+    estimate_normals<ConcurrencyTag>(in.cloud, radius, in.density.level, radius_of_level);
+    return;
+  }
+  Shared_input::Estimated_normals& e = shared->estimated;
+  if (!(e.valid && e.radius == radius && e.levels == in.density.level && e.radius_of_level == radius_of_level)) {
+    estimate_normals<ConcurrencyTag>(in.cloud, radius, in.density.level, radius_of_level);
+    e.valid = true;
+    e.radius = radius;
+    e.levels = in.density.level;
+    e.radius_of_level = radius_of_level;
+    e.normals = in.cloud.normals;
+    e.unknown = in.cloud.normal_unknown;
+    return;
+  }
+  in.cloud.normals = e.normals;
+  in.cloud.normal_unknown = e.unknown;
+  in.cloud.normals_estimated = true;
+}
 
 /// `average_spacing` of `np` (0: not given), checked
 template <typename FT, typename NamedParameters>
@@ -271,12 +310,13 @@ void prepare_input(const PointRange& points, const NamedParameters& np, const ch
   check_length_parameter(user_normal_radius, "normal_radius", caller);
 
   bool has_normals = false;
+  const Shared_input* shared = nullptr;
   if constexpr (!parameters::is_default_parameter<NamedParameters, Ridge_valley_3::internal_np::prepared_cloud_t>::value) {
-    const Shared_input& shared = get_parameter(np, Ridge_valley_3::internal_np::prepared_cloud).shared_input();
-    check_shared_input(shared, points, np, user_spacing, true, caller);
-    in = shared.in;  // shares the kd-tree
+    shared = &get_parameter(np, Ridge_valley_3::internal_np::prepared_cloud).shared_input();
+    check_shared_input(*shared, points, np, user_spacing, true, caller);
+    in = shared->in;  // shares the kd-tree
     in.cloud.query->use_grid(3. * in.cloud.spacing);  // the grid of build_search_structure()
-    has_normals = shared.given_normals;
+    has_normals = shared->given_normals;
   } else {
     prepare_points<ConcurrencyTag>(points, np, user_spacing, caller, in, has_normals);
   }
@@ -298,8 +338,7 @@ void prepare_input(const PointRange& points, const NamedParameters& np, const ch
   std::vector<double> radius_of_level;  // empty: in.normal_radius for all
   if (!in.density.level.empty() && user_normal_radius == 0.)
     for (double sp : in.density.spacing) radius_of_level.push_back(sp > 0. ? in.normal_radius * sp / in.cloud.spacing : 0.);
-  if (!has_normals)
-    estimate_normals<ConcurrencyTag>(in.cloud, in.normal_radius, in.density.level, radius_of_level);
+  if (!has_normals) estimate_or_reuse_normals<ConcurrencyTag>(in, in.normal_radius, radius_of_level, shared);
 }
 
 } // namespace internal
