@@ -7,9 +7,11 @@
 // cloud in the same process.
 //
 //   bench_prepared_cloud [--n N] [--threads T] [--normals given|estimated|both] [--seed S]
+//                        [--cloud uniform|scans|clustered]
 //
 // The cloud: the rounded box 2 x 1.5 x 1, fillet radius 0.1, N points at random by area
-// (rv3_samples::random_rounded_box()), with its analytic normals ("given") or without them, the package
+// (rv3_samples::random_rounded_box(); --cloud: anisotropic and clustered variants, see rounded_box()),
+// with its analytic normals ("given") or without them, the package
 // then estimating them in each call of the curvature and the detection ("estimated"; the enhancement
 // always reads the analytic normals). Output, one line per measurement:
 //   step, normals, N, threads, seconds
@@ -54,10 +56,24 @@ struct Cloud
   std::vector<std::size_t> index;
 };
 
-Cloud rounded_box(std::size_t n, unsigned int seed)
+/*
+  The rounded box as `kind`: "uniform" (random by area), "scans" (scan lines 2.5 rho_even apart, dense
+  along each: an anisotropic cloud) or "clustered" (half the points at random by area, the other half in
+  a disc of radius 0.2 at the centre of the top face: a region about 130 times denser than the rest).
+*/
+Cloud rounded_box(std::size_t n, unsigned int seed, const std::string& kind)
 {
-  const double A[3] = {1., 0.75, 0.5};
-  const rv3_samples::Rounded_box_sample s = rv3_samples::random_rounded_box(A, 0.1, n, seed);
+  const double A[3] = {1., 0.75, 0.5}, R = 0.1;
+  double rho_even = 0.;
+  rv3_samples::Rounded_box_sample s = kind == "scans" ? rv3_samples::scan_line_rounded_box(A, R, n, 2.5, seed, rho_even)
+                                      : rv3_samples::random_rounded_box(A, R, kind == "clustered" ? n / 2 : n, seed);
+  CGAL::Random random(seed + 1);
+  while (kind == "clustered" && s.points.size() < n) {
+    const double x = random.get_double(-0.2, 0.2), y = random.get_double(-0.2, 0.2);
+    if (x * x + y * y > 0.04) continue;
+    s.points.push_back({{x, y, A[2] + R}});
+    s.normals.push_back({{0., 0., 1.}});
+  }
   Cloud c;
   for (std::size_t i = 0; i < s.points.size(); ++i) {
     c.points.push_back(Point(s.points[i][0], s.points[i][1], s.points[i][2]));
@@ -155,13 +171,14 @@ int main(int argc, char** argv)
 {
   std::size_t n = 1000000;
   unsigned int threads = 2, seed = 1;
-  std::string normals = "both";
+  std::string normals = "both", kind = "uniform";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
     if (a == "--n") n = std::size_t(std::atof(v.c_str()));
     else if (a == "--threads") threads = unsigned(std::atoi(v.c_str()));
     else if (a == "--normals") normals = v;
     else if (a == "--seed") seed = unsigned(std::atoi(v.c_str()));
+    else if (a == "--cloud") kind = v;
     else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
   }
 #ifdef CGAL_LINKED_WITH_TBB
@@ -169,9 +186,9 @@ int main(int argc, char** argv)
 #else
   threads = 1;
 #endif
-  const Cloud cloud = rounded_box(n, seed);
+  const Cloud cloud = rounded_box(n, seed, kind);
   const double jet = jet_normals_seconds(cloud);
-  std::printf("# step, normals, N, threads, seconds\n");
+  std::printf("# %s cloud; step, normals, N, threads, seconds\n", kind.c_str());
   std::printf("jet_estimate_normals, -, %zu, %u, %.3f\n", cloud.points.size(), threads, jet);
   const auto points = RV_np::point_map(CGAL::make_property_map(cloud.points));
   if (normals != "estimated") compare(cloud, points.normal_map(CGAL::make_property_map(cloud.normals)), "given", threads, jet);
