@@ -5,6 +5,7 @@
 #define CGAL_RIDGE_VALLEY_3_INTERNAL_DETECTION_SMOOTHING_H
 
 #include <CGAL/Ridge_valley_3/internal/Detection/Detection_scales.h>
+#include <CGAL/Ridge_valley_3/internal/Curvature/Height_quadric.h>
 #include <CGAL/Ridge_valley_3/internal/Curvature/Mls_surface.h>
 #include <CGAL/Ridge_valley_3/internal/Input/Point_cloud.h>
 
@@ -108,10 +109,11 @@ inline void frame_of(const Dvector& n, Dvector& ex, Dvector& ey)
 }
 
 /*
-  Least-squares height quadric z = a0 x^2 + a1 y^2 + a2 xy + a3 x + a4 y + a5 in the frame
-  (p, ex, ey, n) of the neighbours `idx`, coordinates divided by rho, weights exp(-d^2 / w^2)
-  (w in rho; w <= 0: unweighted). Writes the coefficients and, if `rss` is given, the unweighted
-  residual sum of squares. Returns false for too few points or an ill-conditioned system.
+  Least-squares height quadric z = a0 x^2 + a1 y^2 + a2 xy + a3 x + a4 y + a5 (Height_quadric.h) in
+  the frame (p, ex, ey, n) of the neighbours `idx`, coordinates divided by rho, weights
+  exp(-d^2 / w^2) (w in rho; w <= 0: unweighted). Writes the coefficients and, if `rss` is given,
+  the unweighted residual sum of squares. Returns false for too few points or an ill-conditioned
+  system.
 */
 inline bool fit_height_quadric(const std::vector<Dpoint>& points, const Dpoint& p, const Dvector& n,
                                const std::vector<std::size_t>& idx, double rho, double w,
@@ -122,29 +124,19 @@ inline bool fit_height_quadric(const std::vector<Dpoint>& points, const Dpoint& 
   frame_of(n, ex, ey);
   const double inv_rho = 1. / rho;
   const double inv_w2 = w > 0. ? 1. / (w * w) : 0.;
-  Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
-  Eigen::Matrix<double, 6, 1> atb = Eigen::Matrix<double, 6, 1>::Zero();
+  Height_quadric_system<1> system;
   for (std::size_t j : idx) {
     const Dvector d = (points[j] - p) * inv_rho;
-    const double x = d * ex, y = d * ey, z = d * n;
-    const double wt = w > 0. ? std::exp(-(x * x + y * y) * inv_w2) : 1.;
-    Eigen::Matrix<double, 6, 1> v;
-    v << x * x, y * y, x * y, x, y, 1.;
-    ata.noalias() += wt * v * v.transpose();
-    atb.noalias() += (wt * z) * v;
+    const double x = d * ex, y = d * ey;
+    const double weight = w > 0. ? std::exp(-(x * x + y * y) * inv_w2) : 1.;
+    system.add(x, y, d * n, weight);
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6> > eig(ata);
-  if (eig.info() != Eigen::Success) return false;
-  const Eigen::Matrix<double, 6, 1>& ev = eig.eigenvalues();
-  if (!(ev(0) > 1e-10 * ev(5))) return false;
-  a = eig.eigenvectors() * (ev.cwiseInverse().asDiagonal() * (eig.eigenvectors().transpose() * atb));
-  if (!a.allFinite()) return false;
+  if (!system.solve(a)) return false;
   if (rss) {
     double s = 0.;
     for (std::size_t j : idx) {
       const Dvector d = (points[j] - p) * inv_rho;
-      const double x = d * ex, y = d * ey, z = d * n;
-      const double r = a(0) * x * x + a(1) * y * y + a(2) * x * y + a(3) * x + a(4) * y + a(5) - z;
+      const double r = height_quadric_value(a, d * ex, d * ey) - d * n;
       s += r * r;
     }
     *rss = s;

@@ -4,6 +4,7 @@
 #ifndef CGAL_RIDGE_VALLEY_3_INTERNAL_EPD_FIT_H
 #define CGAL_RIDGE_VALLEY_3_INTERNAL_EPD_FIT_H
 
+#include <CGAL/Ridge_valley_3/internal/Curvature/Height_quadric.h>
 #include <CGAL/Ridge_valley_3/internal/Curvature/Mls_curvature.h>
 #include <CGAL/Ridge_valley_3/internal/Detection/Neighbor_screening.h>
 #include <CGAL/Ridge_valley_3/internal/Input/Point_cloud.h>
@@ -35,7 +36,7 @@ struct Epd_settings
   bool screening = true;     // Fig. 4 screening on/off
 
   std::size_t min_points = 10;     // screened neighbours needed (6 unknowns + 4 of redundancy)
-  double max_condition = 1e6;      // sigma_max / sigma_min of the design matrix (coordinates / rho)
+  double max_condition = height_quadric_max_condition;  // sigma_max / sigma_min of the design matrix (coordinates / rho)
   double min_reach = 0.5;          // the neighbourhood reaches 0.5 r in every tangent direction: not near a border
   std::size_t min_side_points = 3; // neighbours on each side of x_max, beyond rho / 2
   double min_contrast = 0.1;       // |b0| r^2 >= 0.1 |f(x_max)|: |c| drops by 10 % at distance r
@@ -123,31 +124,6 @@ inline double smallest_reach(const Point_cloud& cloud, const Dpoint& p, const Dv
 }
 
 /*
-  The inverse of the normal matrix A^T A (symmetric 6 x 6) when its condition number is below
-  `max_condition` (the solution, condition and standard errors of an SVD of A: cond(A)^2 = cond(A^T A)
-  <= 1e12 stays well within double precision). Fast path: a Cholesky factorization and the bound
-  cond <= trace(A^T A) ||(A^T A)^-1||_F, which overestimates by at most 6 sqrt(6) and so decides
-  almost every fit; only when it cannot, an eigen-decomposition gives the exact condition number
-  (the decomposition took 8 % of a detection run when it served every fit).
-*/
-inline bool invert_well_conditioned(const Eigen::Matrix<double, 6, 6>& ata, double max_condition,
-                                    Eigen::Matrix<double, 6, 6>& inverse)
-{
-  const Eigen::LLT<Eigen::Matrix<double, 6, 6> > llt(ata);
-  if (llt.info() == Eigen::Success) {
-    inverse = llt.solve(Eigen::Matrix<double, 6, 6>::Identity());
-    const double bound = ata.trace() * inverse.norm();
-    if (inverse.allFinite() && bound < max_condition) return true;
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6> > eig(ata);
-  if (eig.info() != Eigen::Success) return false;
-  const Eigen::Matrix<double, 6, 1>& ev = eig.eigenvalues();  // increasing
-  if (!(ev(0) > 0.) || !(ev(5) < max_condition * ev(0))) return false;
-  inverse = eig.eigenvectors() * ev.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
-  return true;
-}
-
-/*
   How much the data drop on the weaker side of a fitted peak, as a share of what the fitted
   profile f(x) = b0 x^2 + b3 x + b5 predicts. The neighbours are split across the line into the
   near ones (|x - x_max| <= rho / 2) and the two sides beyond; on each side the drop is the mean
@@ -196,7 +172,7 @@ double side_drop(const Buffers& buf, const Coefficients& b, double xm, double fm
   magnitude, y = z x x), neighbourhood within r screened as in Fig. 4, least-squares fits of
   c ~ b0 x^2 + b1 y^2 + b2 xy + b3 x + b4 y + b5 (neighbours' mean curvature) and of the height
   z ~ a0 x^2 + ... + a5 (neighbours' positions), both in coordinates divided by rho and solved with
-  one solve of the shared normal equations; x_max = -b3 / (2 b0).
+  one solve of the shared normal equations (Height_quadric.h); x_max = -b3 / (2 b0).
 */
 inline Epd_point epd_at(const Point_cloud& cloud, const std::vector<Point_curvature>& curv, std::size_t i,
                         const Epd_settings& s, Epd_buffers& buf)
@@ -240,32 +216,20 @@ inline Epd_point epd_at(const Point_cloud& cloud, const std::vector<Point_curvat
   const double inv_rho = 1. / s.spacing;
   buf.design.resize(Eigen::Index(n), 6);
   buf.rhs.resize(Eigen::Index(n), 2);
-  // the normal equations are accumulated with the rows (upper triangle), not through an n x 6 product
-  Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
-  Eigen::Matrix<double, 6, 2> atb = Eigen::Matrix<double, 6, 2>::Zero();
+  Height_quadric_system<2> system;
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t j = buf.neighbors[k];
     const Dvector d = (cloud.points[j] - p) * inv_rho;
-    const double x = d * ex, y = d * ey;
-    const double row[6] = {x * x, y * y, x * y, x, y, 1.};
-    const double rhs[2] = {signed_curvature(j), d * ez};
-    const Eigen::Index r = Eigen::Index(k);
-    for (int c = 0; c < 6; ++c) {
-      buf.design(r, c) = row[c];
-      for (int e = c; e < 6; ++e) ata(c, e) += row[c] * row[e];
-      atb(c, 0) += row[c] * rhs[0];
-      atb(c, 1) += row[c] * rhs[1];
-    }
-    buf.rhs(r, 0) = rhs[0];
-    buf.rhs(r, 1) = rhs[1];
+    const Height_quadric_monomials m = height_quadric_monomials(d * ex, d * ey);
+    const Height_quadric_system<2>::Values values(signed_curvature(j), d * ez);
+    buf.design.row(Eigen::Index(k)) = m.transpose();
+    buf.rhs.row(Eigen::Index(k)) = values;
+    system.add(m, values);
   }
   if (!buf.design.allFinite() || !buf.rhs.allFinite()) return out;
-  for (int c = 0; c < 6; ++c)
-    for (int e = c + 1; e < 6; ++e) ata(e, c) = ata(c, e);
+  Eigen::Matrix<double, 6, 2> coef;
   Eigen::Matrix<double, 6, 6> inverse;
-  if (!invert_well_conditioned(ata, s.max_condition * s.max_condition, inverse)) return out;
-  const Eigen::Matrix<double, 6, 2> coef = inverse * atb;
-  if (!coef.allFinite()) return out;
+  if (!system.solve(coef, &inverse, s.max_condition)) return out;
   const Eigen::Matrix<double, 6, 1> b = coef.col(0), a = coef.col(1);
 
   // standard errors of b0 and a0 from the residuals: se^2 = sigma^2 [(A^T A)^-1]_00

@@ -8,6 +8,7 @@
 // reads a cloud leaves them out of all neighbourhoods, so that no fit, plane sample or target
 // rests on them, and reports nothing for them.
 
+#include <CGAL/Ridge_valley_3/internal/Curvature/Height_quadric.h>
 #include <CGAL/Ridge_valley_3/internal/Input/Point_cloud.h>
 
 #include <CGAL/for_each.h>
@@ -66,46 +67,38 @@ constexpr double stray_sparse = 4.;
   `mean` and principal axes `axes`, the normal first), fitted to them by least squares. `off`: the
   distance of `p` from it along the normal; `thickness`: the RMS distance of the neighbours. A
   quadric, not the plane: on curved parts (fillets a few rho wide) the plane's residuals are the
-  curvature's, and they hid outliers 3 rho away. Returns false when the fit is singular.
+  curvature's, and they hid outliers 3 rho away. Returns false when the fit is ill-conditioned
+  (Height_quadric.h).
 */
 inline bool quadric_residuals(const std::vector<Dpoint>& local, const Dpoint& p, const Eigen::Vector3d& mean,
                               const Eigen::Matrix3d& axes, double& off, double& thickness)
 {
-  typedef Eigen::Matrix<double, 6, 1> Vector6;
   double scale = 0.;  // the coordinates in units of the neighbourhood's extent: a well-conditioned system
   auto local_frame = [&](const Dpoint& q) {
     return Eigen::Vector3d(axes.transpose() * (Eigen::Vector3d(q.x(), q.y(), q.z()) - mean));
   };
-  auto monomials = [](const Eigen::Vector3d& l) {
-    Vector6 m;
-    m << l(1) * l(1), l(1) * l(2), l(2) * l(2), l(1), l(2), 1.;
-    return m;
+  // the height l(0) along the normal over the tangent coordinates (l(1), l(2))
+  auto height_off_quadric = [](const Eigen::Matrix<double, 6, 1>& c, const Eigen::Vector3d& l) {
+    return l(0) - height_quadric_value(c, l(1), l(2));
   };
   for (const Dpoint& q : local) scale = (std::max)(scale, local_frame(q).norm());
   if (!(scale > 0.) || local.size() < 9) return false;
   // normal equations (6 x 6): a few times faster than a QR of the neighbours' rows, and as exact
   // in these scaled coordinates
-  Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
-  Vector6 rhs = Vector6::Zero();
+  Height_quadric_system<1> system;
   for (const Dpoint& q : local) {
     const Eigen::Vector3d l = local_frame(q) / scale;
-    const Vector6 m = monomials(l);
-    normal.selfadjointView<Eigen::Lower>().rankUpdate(m);
-    rhs += l(0) * m;
+    system.add(l(1), l(2), l(0));
   }
-  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>, Eigen::Lower> ldlt(normal);
-  const Vector6 d = ldlt.vectorD().cwiseAbs();
-  if (ldlt.info() != Eigen::Success || !(d.minCoeff() > 1e-10 * d.maxCoeff())) return false;
-  const Vector6 c = ldlt.solve(rhs);
+  Eigen::Matrix<double, 6, 1> c;
+  if (!system.solve(c)) return false;
   double sum = 0.;
   for (const Dpoint& q : local) {
-    const Eigen::Vector3d l = local_frame(q) / scale;
-    const double e = l(0) - monomials(l).dot(c);
+    const double e = height_off_quadric(c, local_frame(q) / scale);
     sum += e * e;
   }
   thickness = scale * std::sqrt(sum / double(local.size()));
-  const Eigen::Vector3d l = local_frame(p) / scale;
-  off = scale * std::abs(l(0) - monomials(l).dot(c));
+  off = scale * std::abs(height_off_quadric(c, local_frame(p) / scale));
   return std::isfinite(off) && std::isfinite(thickness);
 }
 
