@@ -38,10 +38,11 @@ inline double height_quadric_value(const Eigen::Matrix<double, 6, 1>& c, double 
 
 /*
   The largest ratio sigma_max / sigma_min of the (weighted) design matrix A for which a fit is
-  solved: cond(A^T W A) = cond(W^1/2 A)^2 <= 1e12 keeps about four significant digits of the
-  coefficients in double precision, where an SVD of A would keep them too. The coordinates are
-  in a unit of the neighbourhood's size (rho, or its extent), so that the bound judges the spread
-  of the points and not the unit of the input.
+  solved. Solving the normal equations costs up to cond(A^T W A) eps = cond(W^1/2 A)^2 eps of
+  relative precision: at this bound 1e12 x 1.1e-16, about 1e-4, so the coefficients and their
+  standard errors still agree with those of an SVD of A to about four digits. One bound for every
+  fit: they all take their coordinates in a unit of the neighbourhood's size (rho, or its extent),
+  so that the bound judges how the points spread over the tangent plane, not the unit of the input.
 */
 constexpr double height_quadric_max_condition = 1e6;
 
@@ -73,8 +74,8 @@ inline bool invert_well_conditioned(const Height_quadric_matrix& normal, double 
 /*
   The weighted normal equations A^T W A c = A^T W b of a height quadric, with `Columns`
   right-hand sides that share the design matrix (the EPD fits the neighbours' curvature and their
-  height with one solve). Only the upper triangle is accumulated, row by row: a few times faster
-  than an n x 6 product or a full outer product per row.
+  height with one solve). The samples are added one by one, so no n x 6 design matrix is needed;
+  only the upper triangle of the symmetric A^T W A is accumulated.
 */
 template <int Columns = 1>
 class Height_quadric_system

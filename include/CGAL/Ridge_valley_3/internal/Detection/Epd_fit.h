@@ -87,7 +87,7 @@ struct Epd_buffers
 {
   std::vector<std::size_t> neighbors;
   Screening_buffers screening;
-  Eigen::Matrix<double, Eigen::Dynamic, 6> design;
+  Eigen::Matrix<double, Eigen::Dynamic, 6> design;  // per neighbour its height_quadric_monomials(): x in column 3, y in 4
   Eigen::Matrix<double, Eigen::Dynamic, 2> rhs;  // column 0: curvature, column 1: height
 };
 
