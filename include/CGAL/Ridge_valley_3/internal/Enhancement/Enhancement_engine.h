@@ -7,7 +7,6 @@
 #include <CGAL/Ridge_valley_3/parameters.h>
 #include <CGAL/Ridge_valley_3/Feature_types.h>
 #include <CGAL/Ridge_valley_3/internal/Input/Point_cloud.h>
-#include <CGAL/Ridge_valley_3/internal/Input/Stray_points.h>
 #include <CGAL/Ridge_valley_3/internal/Progress.h>
 #include <CGAL/Ridge_valley_3/internal/Enhancement/Enhancement_regions.h>
 #include <CGAL/Ridge_valley_3/internal/Enhancement/Enhancement_frames.h>
