@@ -40,7 +40,7 @@ int main(int argc, char** argv)
   // The sine's ridge and valley are smooth (no crease): every line bounds patches, whatever the
   // angle between its side normals (the default, 20 degrees, keeps the creases of CAD parts only).
   Point_set::Property_map<int> patch = points.add_property_map<int>("patch", 0).first;
-  const std::size_t patches = CGAL::segment_by_feature_lines(
+  const std::size_t patches = CGAL::segment_by_feature_lines<Concurrency_tag>(
     points, lines, patch, RV::parameters::combine(points.parameters(), RV::parameters::minimum_crease_angle(0.)));
 
   std::cout << points.size() << " points, " << lines.size() << " feature lines: " << patches << " patches" << std::endl;

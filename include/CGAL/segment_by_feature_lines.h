@@ -124,6 +124,9 @@ constexpr double segmentation_graph_radius = 2.;
    A fillet between two faces is split at the line on its crest: a rounded box gives its 6 faces.
    A line that bounds nothing (a line ending in the middle of a face) cuts no patch.
 
+   \tparam ConcurrencyTag enables sequential versus parallel algorithm (the kd-tree, the neighbour
+           graph and the barrier test): `Sequential_tag` (default), `Parallel_tag` or
+           `Parallel_if_available_tag`. The patches are the same for every tag.
    \tparam PointRange is a model of `ConstRange`. The value type of its iterator is the key type
            of the named parameter `point_map`.
    \tparam LineRange is a model of `ConstRange` whose value type is
@@ -200,7 +203,7 @@ constexpr double segmentation_graph_radius = 2.;
 
    \return the number of patches
 */
-template <typename PointRange, typename LineRange, typename PatchIdMap,
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename PointRange, typename LineRange, typename PatchIdMap,
           typename NamedParameters = parameters::Default_named_parameters>
 std::size_t segment_by_feature_lines(const PointRange& points, const LineRange& lines, PatchIdMap patch_id_map,
                                      const NamedParameters& np = parameters::default_values())
@@ -235,7 +238,7 @@ std::size_t segment_by_feature_lines(const PointRange& points, const LineRange& 
 
   RVI::Point_cloud cloud;
   RVI::copy_points(points, NP_helper::get_const_point_map(points, np), cloud, caller);
-  RVI::build_search_structure<CGAL::Sequential_tag>(cloud, user_spacing);
+  RVI::build_search_structure<ConcurrencyTag>(cloud, user_spacing);
   const double rho = cloud.spacing > 0. ? cloud.spacing : 1.;  // all points identical: any unit
 
   RVI::Barrier_settings barrier;
@@ -246,9 +249,12 @@ std::size_t segment_by_feature_lines(const PointRange& points, const LineRange& 
   const RVI::Line_barrier line_barrier(RVI::barrier_polylines(lines, cloud, min_angle, caller), barrier, *cloud.query);
 
   const std::vector<std::vector<std::size_t> > adjacent =
-    RVI::neighbour_graph(*cloud.query, RVI::segmentation_graph_radius * rho);
+    RVI::neighbour_graph<ConcurrencyTag>(*cloud.query, RVI::segmentation_graph_radius * rho);
   std::vector<char> grows(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) grows[i] = !line_barrier.blocks(cloud.points[i]);
+  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, cloud.size()), [&](std::size_t i) -> bool {
+    grows[i] = !line_barrier.blocks(cloud.points[i]);
+    return true;
+  });
   std::vector<std::size_t> patch;
   std::size_t patches = RVI::grow_regions(adjacent, grows, patch);
   patches = RVI::fill_unassigned(adjacent, cloud.points, patches, patch);

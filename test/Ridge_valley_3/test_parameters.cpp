@@ -3,7 +3,8 @@
 // functions (which ignore the package's tags). Geometric traits: a minimal model of the concept
 // RidgeValleyTraits_3 of the test's own (no CGAL kernel) through every public function; the models
 // that are not are in compile_fail/ (negative compile tests). segment_by_feature_lines() with
-// Simple_cartesian<double>, Epick and Epeck on a crease, whose ridge splits it in two, and its bad input.
+// Simple_cartesian<double>, Epick and Epeck on a crease, whose ridge splits it in two (the same patches
+// sequentially and in parallel), and its bad input.
 // A prepared cloud (Prepared_cloud.h) changes no result, with each kernel, and is refused for other input.
 
 #include <CGAL/Simple_cartesian.h>
@@ -278,9 +279,14 @@ bool test_segmentation_with_kernel(const char* name)
     if (side == patches) side = patch[i];
     wrong += patch[i] != side;
   }
+  std::vector<std::size_t> parallel_patch(cloud.size());
+  const std::size_t parallel_patches = CGAL::segment_by_feature_lines<CGAL::Parallel_if_available_tag>(
+    index, lines, CGAL::make_property_map(parallel_patch), RV_np::point_map(CGAL::make_property_map(points)));
   std::cout << "  " << name << ": " << lines.size() << " lines, " << patches << " patches, " << wrong
-            << " points off their side's patch" << std::endl;
+            << " points off their side's patch; Parallel_if_available_tag "
+            << (parallel_patches == patches && parallel_patch == patch ? "identical" : "DIFFERENT") << std::endl;
   CHECK(patches == 2 && left != right && wrong == 0);
+  CHECK(parallel_patches == patches && parallel_patch == patch);
   return true;
 }
 

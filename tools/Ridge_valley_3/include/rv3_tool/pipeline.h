@@ -282,7 +282,7 @@ public:
                       .gap_closing_length(o_.gap_closing.resolve(r.rho))
                       .minimum_patch_size(o_.min_patch_size);
     auto run = [&](const auto& parameters) {
-      return CGAL::segment_by_feature_lines(indices, r.lines, CGAL::make_property_map(r.patch), parameters);
+      return CGAL::segment_by_feature_lines<Concurrency_tag>(indices, r.lines, CGAL::make_property_map(r.patch), parameters);
     };
     // the crease angle is passed only when given: its default is the package's
     r.patches = o_.min_crease_angle < 0. ? run(np) : run(np.minimum_crease_angle(o_.min_crease_angle));

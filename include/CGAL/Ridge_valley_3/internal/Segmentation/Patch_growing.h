@@ -10,6 +10,9 @@
 
 #include <CGAL/Ridge_valley_3/internal/Search/Neighbor_query.h>
 
+#include <CGAL/for_each.h>
+#include <CGAL/Iterator_range.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -26,15 +29,22 @@ namespace internal {
 
 constexpr std::size_t no_patch = (std::numeric_limits<std::size_t>::max)();
 
-/// the symmetric neighbour graph: the points within `radius` of each point (itself left out)
-inline std::vector<std::vector<std::size_t> > neighbour_graph(const Neighbor_query& query, double radius)
+/// the symmetric neighbour graph: the points within `radius` of each point (itself left out); the
+/// queries run in parallel with Parallel_tag, the graph is the same for every tag
+template <typename ConcurrencyTag>
+std::vector<std::vector<std::size_t> > neighbour_graph(const Neighbor_query& query, double radius)
 {
-  std::vector<std::vector<std::size_t> > adjacent(query.size());
-  std::vector<std::size_t> near;
-  for (std::size_t i = 0; i < query.size(); ++i) {
-    query.in_radius(query.point(i), radius, near);
-    for (std::size_t j : near)
+  const std::size_t n = query.size();
+  std::vector<std::vector<std::size_t> > near(n);
+  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
+    query.in_radius(query.point(i), radius, near[i]);
+    return true;
+  });
+  std::vector<std::vector<std::size_t> > adjacent(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j : near[i])
       if (j != i) { adjacent[i].push_back(j); adjacent[j].push_back(i); }
+    std::vector<std::size_t>().swap(near[i]);
   }
   // a query returns one point per position: the reverse edges give the repeated points theirs
   for (std::vector<std::size_t>& a : adjacent) {
