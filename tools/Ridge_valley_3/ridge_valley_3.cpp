@@ -15,6 +15,7 @@
 
 #include <CGAL/Random.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -53,24 +54,26 @@ public:
       pipeline_.curvature(r);
     } else {
       pipeline_.detect(r);
-      write_feature_points(output("_features.ply"), o_, r);
+      if (wanted("features")) write_feature_points(output("_features.ply"), o_, r);
     }
-    write_annotated_cloud(output("_points.ply"), o_, r);
+    if (wanted("points")) write_annotated_cloud(output("_points.ply"), o_, r);
     const bool lines = o_.step == Step::LINES || o_.step == Step::ENHANCE || o_.step == Step::ALL || o_.step == Step::SEGMENT;
     if (lines) {
       pipeline_.lines(r);
-      write_polylines(output("_lines.polylines.txt"), o_, r);
-      write_lines_ply(output("_lines.ply"), o_, r);
-      write_flagged_cloud(output("_augmented.ply"), o_, o_.twofold_normals ? r.twofold : r.augmented);
+      if (wanted("lines")) {
+        write_polylines(output("_lines.polylines.txt"), o_, r);
+        write_lines_ply(output("_lines.ply"), o_, r);
+      }
+      if (wanted("augmented")) write_flagged_cloud(output("_augmented.ply"), o_, o_.twofold_normals ? r.twofold : r.augmented);
       r.twofold = Point_set();  // only written: no second copy of the cloud through the later steps
     }
     if (o_.step == Step::SEGMENT || o_.step == Step::ALL) {
       pipeline_.segment(r);
-      write_segments(output("_segments.ply"), o_, r);
+      if (wanted("segments")) write_segments(output("_segments.ply"), o_, r);
     }
     if (o_.step == Step::ENHANCE || o_.step == Step::ALL) {
       pipeline_.enhance(r);
-      if (r.has_enhanced) write_flagged_cloud(output("_enhanced.ply"), o_, r.enhanced);
+      if (r.has_enhanced && wanted("enhanced")) write_flagged_cloud(output("_enhanced.ply"), o_, r.enhanced);
     }
     if (o_.render) render(r);
     finish();
@@ -188,6 +191,12 @@ private:
   std::string path(const std::string& suffix) const
   {
     return (std::filesystem::path(o_.output_dir) / (name_ + suffix)).string();
+  }
+
+  /// whether --outputs asks for the file `name` (no --outputs: every file)
+  bool wanted(const char* name) const
+  {
+    return o_.outputs.empty() || std::find(o_.outputs.begin(), o_.outputs.end(), name) != o_.outputs.end();
   }
 
   /// the path of an output, recorded for the summary

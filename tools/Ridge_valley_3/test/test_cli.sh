@@ -367,6 +367,18 @@ if not ok: print("FAIL: --twofold-normals: %d points inserted (once: %d), two fa
 sys.exit(0 if ok else 1)
 EOF
 
+# --outputs: only the files asked for, and the summary; the same lines as the run that writes everything
+expect 2 "unknown output 'picture'" all "$work/sample/cube_blurred.ply" -o "$work/some" --outputs lines,picture
+expect 0 '' all "$work/sample/cube_blurred.ply" -o "$work/some" --ascii --quiet --outputs lines,enhanced
+written="$(cd "$work/some" && ls | sort | tr '\n' ' ')"
+expected="cube_blurred_enhanced.ply cube_blurred_lines.ply cube_blurred_lines.polylines.txt cube_blurred_summary.json "
+if [ "$written" != "$expected" ]; then
+  echo "FAIL: --outputs lines,enhanced wrote '$written' (expected '$expected')"; failures=$((failures + 1))
+fi
+if ! cmp -s "$work/some/cube_blurred_lines.polylines.txt" "$work/once/cube_blurred_lines.polylines.txt"; then
+  echo "FAIL: --outputs changed the lines"; failures=$((failures + 1))
+fi
+
 # --- a 10^5-point scan with every defect at once (issue 16): the blurred cube with 2 % uniform
 # outliers in its bounding box (random normals), 2000 exact copies of one point and 500 of a scanner's
 # (0,0,0), three in four of the points with x < 0.5 dropped (a density step) and one point 10^6 away.

@@ -48,6 +48,7 @@ struct Options
   int image_width = 1200, image_height = 900;
   bool quiet = false;
   unsigned int threads = 0;  // 0: all cores
+  std::vector<std::string> outputs;  // --outputs: the files to write (empty: every one of the step)
 
   // curvature and detection
   Length spacing, radius, gaussian_width, normal_radius, epd_threshold;
@@ -100,6 +101,8 @@ inline const char* usage_text()
     "Output\n"
     "  -o, --output-dir DIR     directory of the outputs (default out; created)\n"
     "  --name NAME              prefix of the output files (default: the input's file stem)\n"
+    "  --outputs LIST           write only these files, comma-separated among points, features, lines,\n"
+    "                           augmented, segments, enhanced (default: all of the step; the summary always)\n"
     "  --ascii                  ASCII PLY instead of binary\n"
     "  --render                 also write PNG pictures (curvature, EPD heat map, lines, before/after)\n"
     "  --view AZ,EL             camera azimuth and elevation in degrees (default 30,35)\n"
@@ -330,10 +333,22 @@ inline void add_choice(CLI::App& app, const std::string& flag, std::string& targ
 
 // ---- the options, grouped as in the usage text
 
+/// the names of --outputs: the files of the steps, by their suffix (_points.ply, _features.ply, ...)
+inline const std::vector<std::string>& output_names()
+{
+  static const std::vector<std::string> names = {"points", "features", "lines", "augmented", "segments", "enhanced"};
+  return names;
+}
+
 inline void add_output_options(CLI::App& app, Options& o)
 {
   app.add_option("-o,--output-dir", o.output_dir);
   app.add_option("--name", o.name);
+  app.add_option("--outputs", o.outputs)
+    ->delimiter(',')
+    ->check(worded(CLI::IsMember(output_names()), [](const std::string& text) {
+      return "unknown output '" + text + "' (expected points, features, lines, augmented, segments or enhanced)";
+    }));
   add_switch(app, "--ascii", o.ascii, true);
   add_switch(app, "--render", o.render, true);
   app.add_option_function<std::string>("--view", [&o](const std::string& text) {
