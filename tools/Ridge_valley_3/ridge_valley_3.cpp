@@ -178,9 +178,7 @@ private:
   void finish()
   {
     pipeline_.record_timings();
-    json_.begin("outputs");
-    for (std::size_t i = 0; i < outputs_.size(); ++i) json_.value(std::to_string(i), outputs_[i]);
-    json_.end();
+    json_.value("outputs", outputs_);
     const std::string summary = path("_summary.json");
     write_text_atomically(summary, o_.input, json_.str());
     pipeline_.say() << "outputs in " << o_.output_dir << ":";

@@ -1,4 +1,4 @@
-// The JSON summary of a run: nested objects of numbers, strings and Booleans, in the order they are
+// The JSON summary of a run: nested objects of numbers, strings, Booleans and lists of strings, in the order they are
 // written, on nlohmann::json (Debian: nlohmann-json3-dev).
 
 #ifndef RV3_TOOL_JSON_WRITER_H
@@ -38,6 +38,7 @@ public:
   void value(const std::string& key, std::size_t v) { current()[key] = v; }
   void value(const std::string& key, int v) { current()[key] = v; }
   void value(const std::string& key, unsigned int v) { current()[key] = v; }
+  void value(const std::string& key, const std::vector<std::string>& v) { current()[key] = v; }
 
   /// the summary, indented by 2; bytes of a string that are no UTF-8 (a file name) become U+FFFD
   std::string str() const
