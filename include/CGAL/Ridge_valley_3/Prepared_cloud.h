@@ -48,12 +48,12 @@ public:
   Prepared_cloud() = default;
 
   /// the number of input points it was prepared from
-  std::size_t number_of_points() const { return m_shared ? m_shared->input_size : 0; }
+  std::size_t number_of_points() const { return m_shared ? m_shared->in.input_size() : 0; }
 
   /// the number of stray points (`Fit_status::STRAY_POINT`), left out of every fit
   std::size_t number_of_stray_points() const
   {
-    return m_shared ? m_shared->input_size - m_shared->in.cloud.size() : 0;
+    return m_shared ? m_shared->in.input_size() - m_shared->in.cloud.size() : 0;
   }
 
   /// the average spacing \f$ \rho \f$ of the points that are not stray (the named parameter
@@ -133,7 +133,6 @@ Prepared_cloud prepare_cloud(const PointRange& points, const NamedParameters& np
   std::shared_ptr<internal::Shared_input> shared = std::make_shared<internal::Shared_input>();
   shared->user_spacing = internal::user_spacing_of<typename Geom_traits::FT>(np, caller);
   internal::prepare_points<ConcurrencyTag>(points, np, shared->user_spacing, caller, shared->in, shared->given_normals);
-  shared->input_size = shared->in.cloud_index.empty() ? shared->in.cloud.size() : shared->in.cloud_index.size();
   shared->point_print = internal::fingerprint(points, NP_helper::get_const_point_map(points, np));
   internal::given_normal_print(points, np, shared->normal_print);
   return Prepared_cloud(std::move(shared));

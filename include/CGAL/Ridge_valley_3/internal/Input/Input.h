@@ -60,6 +60,7 @@ struct Prepared_input
   static constexpr std::size_t no_cloud_point = std::size_t(-1);
 
   std::size_t input_of(std::size_t k) const { return input_index.empty() ? k : input_index[k]; }
+  std::size_t input_size() const { return cloud_index.empty() ? cloud.size() : cloud_index.size(); }
   std::size_t cloud_of(std::size_t i) const { return cloud_index.empty() ? i : cloud_index[i]; }
 };
 
@@ -122,7 +123,6 @@ struct Shared_input
   Prepared_input in;  // the cloud, its kd-tree, rho and the stray points; the given normals
   bool given_normals = false;
   double user_spacing = 0.;
-  std::size_t input_size = 0;
   std::uint64_t point_print = 0, normal_print = 0;
 
   /// the normals that the last call estimated (no normals given), with what they depend on: a later
@@ -234,8 +234,8 @@ void check_shared_input(const Shared_input& shared, const PointRange& points, co
   };
   using std::begin;
   using std::end;
-  if (shared.input_size == 0) reject("is empty (default-constructed)");
-  if (std::size_t(std::distance(begin(points), end(points))) != shared.input_size ||
+  if (shared.in.input_size() == 0) reject("is empty (default-constructed)");
+  if (std::size_t(std::distance(begin(points), end(points))) != shared.in.input_size() ||
       fingerprint(points, NP_helper::get_const_point_map(points, np)) != shared.point_print)
     reject("was prepared from other points");
   if (user_spacing != shared.user_spacing) reject("was prepared with another `average_spacing`");
