@@ -2,17 +2,20 @@
 # Fetches meshes of CGAL's data set (Debian package libcgal-demo, data/meshes/) into data/cgal/:
 # the CAD parts fandisk (the blurred input of the enhancement tests and of the demo), joint, rotor,
 # couplingdown, anchor and part (the detection tests and benchmarks), and elephant with and without
-# holes (the detection test of open rims). Does nothing if they
+# holes (the detection test of open rims); and the freeform models of the line significance benchmark,
+# armadillo, bunny00 (data/meshes/) and the kitten scan (data/points_3/kitten.xyz). Does nothing if they
 # are already there (safe to re-run). Needs apt-get (Debian 12) and dpkg-deb; no root needed unless
 # the package lists must be updated.
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 dest="$top/data/cgal"
-meshes=(fandisk.off joint.off rotor.off couplingdown.off anchor.off part.off elephant.off elephant-with-holes.off)
+# paths inside CGAL's data/ directory; each is copied to data/cgal/ under its file name
+meshes=(meshes/fandisk.off meshes/joint.off meshes/rotor.off meshes/couplingdown.off meshes/anchor.off meshes/part.off
+        meshes/elephant.off meshes/elephant-with-holes.off meshes/armadillo.off meshes/bunny00.off points_3/kitten.xyz)
 
 missing=()
 for m in "${meshes[@]}"; do
-  [ -s "$dest/$m" ] || missing+=("$m")
+  [ -s "$dest/$(basename "$m")" ] || missing+=("$m")
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "CGAL data already in $dest (${meshes[*]})"
@@ -47,13 +50,14 @@ dpkg-deb -x "$deb" "$tmp/root" || fail "dpkg-deb -x $deb failed"
 archive="$(find "$tmp/root" -name 'data.tar.gz' | head -n 1)"
 [ -n "$archive" ] || fail "no data.tar.gz in $deb"
 members=()
-for m in "${missing[@]}"; do members+=("data/meshes/$m"); done
+for m in "${missing[@]}"; do members+=("data/$m"); done
 mkdir -p "$tmp/data"
 tar xzf "$archive" -C "$tmp/data" "${members[@]}" || fail "tar could not extract ${members[*]} from $archive"
 
 mkdir -p "$dest"
 for m in "${missing[@]}"; do
-  [ -s "$tmp/data/data/meshes/$m" ] || fail "$m is empty or missing in $archive"
-  cp "$tmp/data/data/meshes/$m" "$dest/$m.part" && mv "$dest/$m.part" "$dest/$m"
+  b="$(basename "$m")"
+  [ -s "$tmp/data/data/$m" ] || fail "$m is empty or missing in $archive"
+  cp "$tmp/data/data/$m" "$dest/$b.part" && mv "$dest/$b.part" "$dest/$b"
 done
 echo "CGAL data in $dest: ${meshes[*]} (from $(basename "$deb"))"

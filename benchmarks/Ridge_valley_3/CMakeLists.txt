@@ -44,6 +44,14 @@ target_link_libraries(bench_segmentation_quality PRIVATE ridge_valley_3_programs
 target_compile_definitions(bench_segmentation_quality PRIVATE RV3_CGAL_DATA_DIR="${RIDGE_VALLEY_3_CGAL_DATA_DIR}")
 target_compile_options(bench_segmentation_quality PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)
 
+# Line significance: the rule's kept lines against hand-labelled lines (kitten) and CAD crest lines
+add_executable(bench_line_significance Quality/bench_line_significance.cpp)
+target_link_libraries(bench_line_significance PRIVATE ridge_valley_3_programs rv3_samples)
+target_include_directories(bench_line_significance PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/Quality)
+target_compile_definitions(bench_line_significance PRIVATE RV3_CGAL_DATA_DIR="${RIDGE_VALLEY_3_CGAL_DATA_DIR}"
+                           RV3_LINE_LABELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Quality/line_labels")
+target_compile_options(bench_line_significance PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)
+
 # Curvature, detection and enhancement on one cloud, each preparing it and sharing one prepared cloud
 add_executable(bench_prepared_cloud bench_prepared_cloud.cpp)
 target_link_libraries(bench_prepared_cloud PRIVATE ridge_valley_3_programs rv3_samples)

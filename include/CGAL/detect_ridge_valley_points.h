@@ -301,6 +301,7 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
     f.strength = FT(e.strength);
     f.k_max = FT(e.k_max);
     f.width = FT(e.width);
+    f.contrast = FT((std::min)(e.contrast, 1.));
     f.epd = FT(e.epd);
     f.spacing = FT(sf.spacing);
     f.source_index = in.input_of(sf.source);

@@ -44,6 +44,126 @@ struct Feature_point_traits<Feature_point<GeomTraits> >
 } // namespace internal
 /// \endcond
 
+/// \ingroup PkgRidgeValley3Algorithms
+/// The value of the named parameters `minimum_line_crease_angle` and `minimum_line_contrast` that
+/// asks for the automatic threshold of the line significance rule (see `line_significance_thresholds()`).
+constexpr double automatic_threshold = -1.;
+
+/// \ingroup PkgRidgeValley3Algorithms
+/// The thresholds of the line significance rule, resolved for one set of lines by
+/// `line_significance_thresholds()` and applied by `is_significant_line()`.
+struct Line_significance_thresholds
+{
+  double crease_angle = 0.;  ///< the smallest crease angle of a kept line, in degrees
+  double contrast = 0.;      ///< the smallest `Feature_line::contrast` of a kept line
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+/// the thresholds of the significance rule for `lines`: `angle` and `contrast` as given, or, when
+/// negative (automatic_threshold), half the length-weighted 90th percentile of the lines' values
+/// (over the lines that have one: side normals, a contrast above 0)
+inline void check_significance_thresholds(double angle, double contrast, const char* caller)
+{
+  if (!(angle >= 0. || angle == automatic_threshold) || !(angle <= 180.))
+    throw std::invalid_argument(std::string(caller) + ": `minimum_line_crease_angle` must be in [0, 180] degrees or automatic_threshold");
+  if (!(contrast >= 0. || contrast == automatic_threshold) || !(contrast <= 1.))
+    throw std::invalid_argument(std::string(caller) + ": `minimum_line_contrast` must be in [0, 1] or automatic_threshold");
+}
+
+template <typename LineRange>
+Line_significance_thresholds significance_thresholds(const LineRange& lines, double angle, double contrast,
+                                                     const char* caller)
+{
+  check_significance_thresholds(angle, contrast, caller);
+  std::vector<std::pair<double, double> > angles, contrasts;
+  for (const auto& line : lines) {
+    const double length = CGAL::to_double(line.length), a = crease_angle(line), c = CGAL::to_double(line.contrast);
+    if (!(length > 0.) || !std::isfinite(length)) continue;
+    if (a >= 0.) angles.emplace_back(a, length);
+    if (c > 0. && std::isfinite(c)) contrasts.emplace_back(c, length);
+  }
+  const double share = 0.5, quantile = 0.9;
+  Line_significance_thresholds t;
+  t.crease_angle = angle == automatic_threshold ? share * weighted_quantile(angles, quantile) : angle;
+  t.contrast = contrast == automatic_threshold ? share * weighted_quantile(contrasts, quantile) : contrast;
+  return t;
+}
+} // namespace internal
+/// \endcond
+
+/// \ingroup PkgRidgeValley3Algorithms
+/// The crease angle of a line, in degrees: the median over its nodes of the angle between their two
+/// `side_normals` (the dihedral angle as the detection sees it: on a blurred edge, smaller than the
+/// true one); -1 for a line whose nodes carry no side normals (null vectors, as in lines made by hand).
+template <typename GeomTraits>
+double crease_angle(const Feature_line<GeomTraits>& line)
+{
+  return internal::crease_angle(line);
+}
+
+/**
+   \ingroup PkgRidgeValley3Algorithms
+   resolves the thresholds of the line significance rule for `lines`: a line is significant when its
+   crease angle (`crease_angle()`) and its `contrast` both reach their threshold
+   (`is_significant_line()`).
+
+   The rule separates the features of a model from the gentle crests of its rounded parts: a crest of
+   a blob has a small crease angle and a small contrast (its curvature hardly falls across the
+   neighbourhood), an edge, a fold, an ear's rim or a neck's valley a large one. Each threshold is
+   either given in absolute terms or automatic (`automatic_threshold`): half the value reached by the
+   model's most pronounced lines, the 90th percentile of the lines' values weighted by their length.
+   Relative thresholds keep the lines of a model whose only features are gentle (the sine surface of
+   the paper's Fig. 5: crease angles about 30 degrees and contrast 0.3 on both of its lines) and drop
+   the crests of a model that also has pronounced features (CGAL's kitten: 19 of its 60 lines kept,
+   the rims of its ears and base, its tail, the valley of its neck). The measured precision and recall
+   against lines labelled by hand are in the benchmarks' README, section "Line significance".
+
+   \param lines the lines, typically the output of `CGAL::extract_ridge_valley_lines()` with the rule off
+   \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones below
+
+   \cgalNamedParamsBegin
+     \cgalParamNBegin{minimum_line_crease_angle}
+       \cgalParamDescription{(package parameter) the smallest crease angle of a significant line, in
+                             degrees, or `automatic_threshold`}
+       \cgalParamType{floating scalar value}
+       \cgalParamDefault{`automatic_threshold`}
+     \cgalParamNEnd
+     \cgalParamNBegin{minimum_line_contrast}
+       \cgalParamDescription{(package parameter) the smallest `contrast` of a significant line, in [0, 1],
+                             or `automatic_threshold`}
+       \cgalParamType{floating scalar value}
+       \cgalParamDefault{`automatic_threshold`}
+     \cgalParamNEnd
+   \cgalNamedParamsEnd
+
+   \pre each threshold is `automatic_threshold`, or the angle in [0, 180] and the contrast in [0, 1]
+        (otherwise `std::invalid_argument` is thrown)
+*/
+template <typename LineRange, typename NamedParameters = CGAL::parameters::Default_named_parameters>
+Line_significance_thresholds line_significance_thresholds(const LineRange& lines,
+                                                          const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const double angle = CGAL::to_double(choose_parameter(get_parameter(np, internal_np::minimum_line_crease_angle),
+                                                        automatic_threshold));
+  const double contrast = CGAL::to_double(choose_parameter(get_parameter(np, internal_np::minimum_line_contrast),
+                                                           automatic_threshold));
+  return internal::significance_thresholds(lines, angle, contrast, "line_significance_thresholds()");
+}
+
+/// \ingroup PkgRidgeValley3Algorithms
+/// whether `line` passes the significance rule of `thresholds`: its crease angle and its `contrast`
+/// reach theirs. A line without side normals passes the angle test, a line of contrast 0 (made from
+/// feature points without one) the contrast test.
+template <typename GeomTraits>
+bool is_significant_line(const Feature_line<GeomTraits>& line, const Line_significance_thresholds& thresholds)
+{
+  const double angle = internal::crease_angle(line), contrast = CGAL::to_double(line.contrast);
+  return (angle < 0. || angle >= thresholds.crease_angle) && (!(contrast > 0.) || contrast >= thresholds.contrast);
+}
+
 } // namespace Ridge_valley_3
 
 /**
@@ -82,7 +202,12 @@ struct Feature_point_traits<Feature_point<GeomTraits> >
       angle between its side normals) and `width` are those of the feature points merged into it;
    9. each line receives its measures, integrals of the nodes' values along it (trapezoid rule):
       `length`, `strength` (\f$ \int |k_{max}| ds \f$), `sharpness` (\f$ \int \theta ds \f$, \f$ \theta \f$
-      the angle between the side normals) and the mean `width` (see `CGAL::Ridge_valley_3::Feature_line`).
+      the angle between the side normals) and the means of `width` and `contrast` (see
+      `CGAL::Ridge_valley_3::Feature_line`);
+   10. only with `minimum_line_crease_angle` or `minimum_line_contrast` (the significance rule, off by
+      default): the lines that do not reach the thresholds that
+      `CGAL::Ridge_valley_3::line_significance_thresholds()` resolves for all the lines are not written
+      (the lines that ended at the junction of a dropped line keep its index).
 
    \tparam FeatureRange a model of `ConstRange` with value type `CGAL::Ridge_valley_3::Feature_point<GeomTraits>`
    \tparam OutputIterator an output iterator accepting `CGAL::Ridge_valley_3::Feature_line<GeomTraits>`
@@ -127,9 +252,24 @@ struct Feature_point_traits<Feature_point<GeomTraits> >
        \cgalParamType{unsigned int}
        \cgalParamDefault{`10`}
      \cgalParamNEnd
+     \cgalParamNBegin{minimum_line_crease_angle}
+       \cgalParamDescription{(package parameter) lines of a smaller crease angle
+                             (`CGAL::Ridge_valley_3::crease_angle()`) are not written, in degrees, or
+                             `CGAL::Ridge_valley_3::automatic_threshold` (half that of the most
+                             pronounced lines, see `CGAL::Ridge_valley_3::line_significance_thresholds()`)}
+       \cgalParamType{floating scalar value}
+       \cgalParamDefault{`0` (every line)}
+     \cgalParamNEnd
+     \cgalParamNBegin{minimum_line_contrast}
+       \cgalParamDescription{(package parameter) lines of a smaller `contrast` are not written, in [0, 1],
+                             or `CGAL::Ridge_valley_3::automatic_threshold`}
+       \cgalParamType{floating scalar value}
+       \cgalParamDefault{`0` (every line)}
+     \cgalParamNEnd
    \cgalNamedParamsEnd
 
-   \pre lengths are finite and non-negative (otherwise `std::invalid_argument` is thrown)
+   \pre lengths are finite and non-negative, the significance thresholds as in
+        `CGAL::Ridge_valley_3::line_significance_thresholds()` (otherwise `std::invalid_argument` is thrown)
 
    Complexity: \f$ O(N \log N) \f$ for \f$ N \f$ feature points (grid-based neighbour search, Kruskal).
 
@@ -163,8 +303,10 @@ OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIt
     q.type = RVI::sign_of(f.type);
     q.k_max = std::abs(CGAL::to_double(f.k_max));
     q.width = CGAL::to_double(f.width);
+    q.contrast = CGAL::to_double(f.contrast);
     if (!std::isfinite(q.k_max)) q.k_max = 0.;
     if (!std::isfinite(q.width)) q.width = 0.;
+    q.contrast = std::isfinite(q.contrast) ? (std::min)((std::max)(q.contrast, 0.), 1.) : 0.;
     for (int k = 0; k < 2; ++k) {  // a side normal that is not finite counts as none
       const RVI::Dvector v = RVI::to_double_vector(f.side_normals[std::size_t(k)]);
       if (std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z())) q.side[k] = v;
@@ -212,6 +354,11 @@ OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIt
                                          get_parameter(np, RV::internal_np::minimum_spur_length), FT(0)))), "minimum_spur_length");
   const double shortest = length_parameter(CGAL::to_double(FT(choose_parameter(
                                              get_parameter(np, RV::internal_np::minimum_line_length), FT(0)))), "minimum_line_length");
+  // the significance rule: off (0) unless asked for
+  const double min_angle = CGAL::to_double(choose_parameter(get_parameter(np, RV::internal_np::minimum_line_crease_angle), 0.));
+  const double min_contrast = CGAL::to_double(choose_parameter(get_parameter(np, RV::internal_np::minimum_line_contrast), 0.));
+  RVI::check_significance_thresholds(min_angle, min_contrast, caller);
+
   auto median = [](std::vector<double>& d) {
     if (d.empty()) return 0.;
     std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
@@ -262,14 +409,16 @@ OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIt
   std::vector<RVI::Dpoint> junctions;
   graph.extract(result, junctions);
 
+  std::vector<RV::Feature_line<Geom_traits> > all;
   for (const RVI::Line_result& l : result) {
     RV::Feature_line<Geom_traits> line;
     line.type = RVI::feature_type_of(l.type);
     line.start_junction = l.start_junction;
     line.end_junction = l.end_junction;
     line.is_closed = l.closed;
-    std::vector<double> sharpness;  // the angle between the side normals of each node
-    for (const std::array<RVI::Dvector, 2>& side : l.side) sharpness.push_back(RVI::angle_between(side[0], side[1]));
+    RVI::Line_node_values values{l.k_max, {}, l.width, l.contrast};
+    // the sharpness of each node: the angle between its side normals
+    for (const std::array<RVI::Dvector, 2>& side : l.side) values.sharpness.push_back(RVI::angle_between(side[0], side[1]));
     for (std::size_t i = 0; i < l.p.size(); ++i) {
       RV::Feature_line_node<Geom_traits> node;
       const RVI::Dpoint w = l.p[i] + offset;
@@ -282,18 +431,23 @@ OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIt
         node.side_normals[k] = Vector_3(FT(v.x()), FT(v.y()), FT(v.z()));
       }
       node.strength = FT(l.k_max[i]);
-      node.sharpness = FT(sharpness[i]);
+      node.sharpness = FT(values.sharpness[i]);
       node.width = FT(l.width[i]);
+      node.contrast = FT(l.contrast[i]);
       line.nodes.push_back(node);
     }
     // the one place the measures are set, on the final nodes
-    const RVI::Line_measures m = RVI::measure_line(l.p, l.k_max, sharpness, l.width, l.closed);
+    const RVI::Line_measures m = RVI::measure_line(l.p, values, l.closed);
     line.length = FT(m.length);
     line.strength = FT(m.strength);
     line.sharpness = FT(m.sharpness);
     line.width = FT(m.width);
-    *lines++ = line;
+    line.contrast = FT(m.contrast);
+    all.push_back(line);
   }
+  const RV::Line_significance_thresholds thresholds = RVI::significance_thresholds(all, min_angle, min_contrast, caller);
+  for (const RV::Feature_line<Geom_traits>& line : all)
+    if (RV::is_significant_line(line, thresholds)) *lines++ = line;
   return lines;
 }
 

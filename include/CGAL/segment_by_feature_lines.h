@@ -36,26 +36,6 @@ namespace Ridge_valley_3 {
 namespace internal {
 
 
-/*
-  The crease angle of a line, in degrees: the median over its nodes of the angle between their two
-  side normals (the dihedral angle as the detection sees it, smaller than the true one on a blurred
-  edge); -1 for a line whose nodes carry no side normals (null vectors, as lines made by hand).
-*/
-template <typename Line>
-double crease_angle(const Line& line)
-{
-  std::vector<double> angles;
-  for (const auto& node : line.nodes) {
-    const Dvector a = to_double_vector(node.side_normals[0]), b = to_double_vector(node.side_normals[1]);
-    const double a2 = a.squared_length(), b2 = b.squared_length();
-    if (!(a2 > 0.) || !(b2 > 0.) || !std::isfinite(a2) || !std::isfinite(b2)) continue;
-    angles.push_back(angle_between(a, b) * 180. / CGAL_PI);
-  }
-  if (angles.empty()) return -1.;
-  std::nth_element(angles.begin(), angles.begin() + std::ptrdiff_t(angles.size() / 2), angles.end());
-  return angles[angles.size() / 2];
-}
-
 /// the lines of crease angle `min_angle` or more (and those without side normals) in the local
 /// coordinates of `cloud`; throws std::invalid_argument for a non-finite node
 template <typename LineRange>

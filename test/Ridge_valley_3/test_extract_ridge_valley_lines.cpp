@@ -11,7 +11,9 @@
 //      split at its crest line, against the analytic labelling (the face of the largest normal component);
 //  (5) the lines' measures (length, strength, sharpness, width): on hand-made feature points with known
 //      values (a straight line and a loop, three kernels), on the sine surface against its curvature and
-//      normals, on the rounded boxes against the fillet's curvature 1/R and the faces' right angle.
+//      normals, on the rounded boxes against the fillet's curvature 1/R and the faces' right angle;
+//  (6) the significance rule: its thresholds on hand-made lines (three kernels), and on a rounded roof
+//      crossed by gentle waves, where it keeps the roof's crest only; the sine's two lines are kept.
 // Ground truth comes from the surface equations only, never from the package.
 
 #include <CGAL/Simple_cartesian.h>
@@ -366,6 +368,144 @@ bool test_synthetic_measures(const std::string& kernel)
   return true;
 }
 
+/*
+  (6) The significance rule on hand-made lines, whose crease angles, contrasts and lengths are set:
+  lines of length 1, 1, 1 and 7 with crease angles 10, 20, 30 and 80 degrees and contrasts 0.2, 0.9,
+  0.4 and 0.8. The length-weighted 90th percentile is the value of the 7-long line (the cumulated
+  length reaches 9 of 10 there), so the automatic thresholds are 40 degrees and 0.4; kept: the
+  80-degree line only (the 30-degree one fails the angle, the 20-degree one both). Given thresholds
+  15 degrees and 0.5: the 20- and 80-degree lines. A line without side normals passes the angle test,
+  one of contrast 0 the contrast test. Out-of-range thresholds throw.
+*/
+template <typename K>
+RV::Feature_line<K> line_with(double angle_degrees, double contrast, double length, bool side_normals = true)
+{
+  typedef typename K::Vector_3 KV;
+  RV::Feature_line<K> line;
+  const double h = 0.5 * angle_degrees * PI / 180.;
+  for (int k = 0; k < 3; ++k) {
+    RV::Feature_line_node<K> node;
+    node.position = typename K::Point_3(k, 0, 0);
+    if (side_normals) {
+      node.side_normals[0] = KV(0., -std::sin(h), std::cos(h));
+      node.side_normals[1] = KV(0., std::sin(h), std::cos(h));
+    }
+    line.nodes.push_back(node);
+  }
+  line.length = length;
+  line.contrast = contrast;
+  return line;
+}
+
+template <typename K>
+bool test_significance_rule()
+{
+  std::vector<RV::Feature_line<K> > lines = {line_with<K>(10., 0.2, 1.), line_with<K>(20., 0.9, 1.),
+                                             line_with<K>(30., 0.4, 1.), line_with<K>(80., 0.8, 7.)};
+  const RV::Line_significance_thresholds automatic = RV::line_significance_thresholds(lines);
+  CHECK(std::abs(automatic.crease_angle - 40.) < 1e-9 && std::abs(automatic.contrast - 0.4) < 1e-9);
+  CHECK(std::abs(RV::crease_angle(lines[3]) - 80.) < 1e-9);
+  std::vector<bool> kept;
+  for (const auto& l : lines) kept.push_back(RV::is_significant_line(l, automatic));
+  CHECK((kept == std::vector<bool>{false, false, false, true}));
+  const RV::Line_significance_thresholds given =
+    RV::line_significance_thresholds(lines, RV_np::minimum_line_crease_angle(15.).minimum_line_contrast(0.5));
+  CHECK(given.crease_angle == 15. && given.contrast == 0.5);
+  kept.clear();
+  for (const auto& l : lines) kept.push_back(RV::is_significant_line(l, given));
+  CHECK((kept == std::vector<bool>{false, true, false, true}));
+  // one threshold automatic, the other given
+  const RV::Line_significance_thresholds mixed =
+    RV::line_significance_thresholds(lines, RV_np::minimum_line_crease_angle(0.));
+  CHECK(mixed.crease_angle == 0. && std::abs(mixed.contrast - 0.4) < 1e-9);
+  // unknown values pass their test
+  CHECK(RV::crease_angle(line_with<K>(5., 0.9, 1., false)) < 0.);
+  CHECK(RV::is_significant_line(line_with<K>(5., 0.9, 1., false), given));
+  CHECK(RV::is_significant_line(line_with<K>(20., 0., 1.), given));
+  CHECK(!RV::is_significant_line(line_with<K>(10., 0., 1.), given));
+  // bad thresholds
+  bool threw = false;
+  try { RV::line_significance_thresholds(lines, RV_np::minimum_line_crease_angle(181.)); } catch (const std::invalid_argument&) { threw = true; }
+  CHECK(threw);
+  threw = false;
+  try { RV::line_significance_thresholds(lines, RV_np::minimum_line_contrast(-0.5)); } catch (const std::invalid_argument&) { threw = true; }
+  CHECK(threw);
+  threw = false;
+  std::vector<RV::Feature_point<K> > none;
+  std::vector<RV::Feature_line<K> > out;
+  try { CGAL::extract_ridge_valley_lines(none, std::back_inserter(out), RV_np::minimum_line_contrast(1.5)); } catch (const std::invalid_argument&) { threw = true; }
+  CHECK(threw);
+  return true;
+}
+
+/*
+  (6) The significance rule on detected lines: a rounded roof z = -s sqrt(x^2 + R^2) (slope s = 1, so
+  its faces meet at 90 degrees; fillet radius R about 1.4 rho) with gentle waves a cos(2 pi y / L) across
+  it (L = 40 rho, a = 1.5 rho: |k| = a (2 pi / L)^2 = 0.037 / rho on the wave crests, against 1 / (2 R) on
+  the roof's crest), sampled at random, uniformly in (x, y), exact normals. Without the rule the lines
+  include the waves' crests and troughs, gentle lines across the faces; the rule (automatic thresholds)
+  keeps the roof's crest (x = 0) and drops every line farther than 3 rho from it. The bounds: every kept
+  node within 1.5 rho of the crest (the detection's feature points lie within rho of it, plus the
+  wave's lift of the crest, 0.1 rho over a 3-rho fit), the kept lines covering 90 % of the crest
+  within rho, away from the domain's borders (3 rho, where the detection's fits are cut).
+*/
+bool test_significance_on_roof()
+{
+  const double rho_even = 0.01, half = 40. * rho_even, s = 1., R = 1.4 * rho_even, L = 40. * rho_even, a = 1.5 * rho_even;
+  CGAL::Random rnd(7);
+  std::vector<PN> pts;
+  const std::size_t n = std::size_t(std::lround(4. * half * half / (rho_even * rho_even)));
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = rnd.get_double(-half, half), y = rnd.get_double(-half, half);
+    const double q = std::sqrt(x * x + R * R), w = 2. * PI / L;
+    const double z = -s * q + a * std::cos(w * y);
+    const double zx = -s * x / q, zy = -a * w * std::sin(w * y);
+    pts.push_back(PN(Point(x, y, z), unit(Vector(-zx, -zy, 1.))));
+  }
+  const double rho = spacing_of(pts);
+  const std::vector<RV::Feature_point<Sc> > features = detect(pts);
+  std::vector<RV::Feature_line<Sc> > all, kept;
+  CGAL::extract_ridge_valley_lines(features, std::back_inserter(all));
+  CGAL::extract_ridge_valley_lines(features, std::back_inserter(kept),
+                                   RV_np::minimum_line_crease_angle(RV::automatic_threshold)
+                                     .minimum_line_contrast(RV::automatic_threshold));
+  auto off_crest = [&](const RV::Feature_line<Sc>& l) {
+    std::size_t far = 0;
+    for (const auto& nd : l.nodes) far += std::abs(nd.position.x()) > 3. * rho;
+    return 2 * far > l.nodes.size();
+  };
+  std::size_t gentle = 0, kept_off = 0;
+  double worst = 0.;
+  for (const auto& l : all) gentle += off_crest(l);
+  for (const auto& l : kept) {
+    kept_off += off_crest(l);
+    for (const auto& nd : l.nodes) worst = (std::max)(worst, std::abs(nd.position.x()));
+  }
+  int covered = 0, total = 0;
+  for (double y = -half + 3. * rho; y <= half - 3. * rho; y += rho / 4.) {
+    ++total;
+    const Point q(0., y, -s * R + a * std::cos(2. * PI / L * y));
+    bool near = false;
+    for (const auto& l : kept)
+      for (std::size_t i = 0; i + 1 < l.nodes.size() && !near; ++i) {
+        const Point& p0 = l.nodes[i].position;
+        const Point& p1 = l.nodes[i + 1].position;
+        near = Segment_truth{p0, unit(p1 - p0), std::sqrt(CGAL::squared_distance(p0, p1))}.distance(q) <= rho;
+      }
+    covered += near;
+  }
+  const RV::Line_significance_thresholds t = RV::line_significance_thresholds(all);
+  std::cout << "  roof with waves: " << all.size() << " lines (" << gentle << " off the crest), " << kept.size()
+            << " significant (thresholds " << t.crease_angle << " degrees, contrast " << t.contrast << "), "
+            << kept_off << " of them off the crest; farthest kept node " << worst / rho << " rho; crest covered "
+            << double(covered) / total << std::endl;
+  CHECK(gentle >= 2);  // the rule has lines to drop
+  CHECK(kept_off == 0);
+  CHECK(worst <= 1.5 * rho);
+  CHECK(double(covered) >= 0.9 * double(total));
+  return true;
+}
+
 // ------------------------------------------------------------------------------------------------
 // (2) The sine surface
 
@@ -527,6 +667,14 @@ bool test_sine_surface()
     // no zig-zag: the polyline is at most 5 % longer than the whole true line
     CHECK(CGAL::to_double(line.nodes.back().arc_length) <= 1.05 * truth.len);
   }
+  // the significance rule with automatic thresholds keeps both: the sine's gentle lines are its
+  // most pronounced ones (crease angles about 30 degrees, contrast 0.3)
+  std::vector<RV::Feature_line<Sc> > significant;
+  CGAL::extract_ridge_valley_lines(features, std::back_inserter(significant),
+                                   RV_np::average_spacing(rho)
+                                     .minimum_line_crease_angle(RV::automatic_threshold)
+                                     .minimum_line_contrast(RV::automatic_threshold));
+  CHECK(significant.size() == 2);
   // the default average spacing, estimated from the feature points, gives the same two lines
   std::vector<RV::Feature_line<Sc> > by_default;
   CGAL::extract_ridge_valley_lines(features, std::back_inserter(by_default));
@@ -984,6 +1132,10 @@ int main()
   ok = test_feature_order() && ok;
   ok = test::report("augmented cloud", test_augmented_cloud()) && ok;
   ok = test::report("segmentation of the rounded box", test_segmented_rounded_box(20000)) && ok;
+  ok = test::report("significance rule, Simple_cartesian<double>", test_significance_rule<Sc>()) && ok;
+  ok = test::report("significance rule, Epick", test_significance_rule<Epick>()) && ok;
+  ok = test::report("significance rule, Epeck", test_significance_rule<Epeck>()) && ok;
+  ok = test::report("significance rule, roof with waves", test_significance_on_roof()) && ok;
   std::cout << (ok ? "OK" : "FAILED") << std::endl;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

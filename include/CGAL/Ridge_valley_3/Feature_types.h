@@ -88,6 +88,13 @@ struct Feature_point
   /// the fitted curvature profile \f$ f \f$ (the distance between the two places across the line where
   /// the parabola \f$ f \f$ falls to \f$ f(x_{max})/2 \f$); a measure of the fit at the scale that found the point
   FT width = FT(0);
+  /// the share by which the fitted curvature profile \f$ f \f$ falls from its extremum within the
+  /// neighbourhood radius \f$ r \f$ of the scale that found the point, on either side of the line:
+  /// \f$ 1 - f(x_{max} \pm r) / f(x_{max}) = 2 r^2 / w^2 \f$ with \f$ w \f$ the `width`, capped at 1
+  /// (no unit). Near 1 where the feature is narrower than the neighbourhood (an edge, a fold), small
+  /// on a gentle crest of a rounded shape, whose curvature stays nearly the same across the whole
+  /// neighbourhood (the detection accepts down to 0.1)
+  FT contrast = FT(0);
   FT epd = FT(0);               ///< extremum point distance \f$ d = |x_{max}| \f$ of the source point (unit of the coordinates)
   FT spacing = FT(0);           ///< sampling spacing of the scale that found the point: the average spacing \f$ \rho \f$ at the finest scale, about \f$ 2^k \rho \f$ at scale \f$ k \f$ (see `number_of_scales`); `position` is accurate to a fraction of it
   std::size_t source_index = 0; ///< position of the source point in the input range
@@ -127,6 +134,8 @@ struct Feature_line_node
   FT sharpness = FT(0);
   /// the mean `Feature_point::width` of the feature points merged into it (unit of the coordinates)
   FT width = FT(0);
+  /// the mean `Feature_point::contrast` of the feature points merged into it (no unit, in [0, 1])
+  FT contrast = FT(0);
 };
 
 /*!
@@ -162,6 +171,9 @@ struct Feature_line
   /// dihedral angle at a sharp edge, about \f$ |k_{max}| \f$ times the neighbourhood's width on a gentle crest.
   FT sharpness = FT(0);
   FT width = FT(0);      ///< mean of the nodes' `width` along the line, \f$ \frac{1}{length} \int w \, ds \f$ (\f$ L \f$; 0 for a line of length 0)
+  /// mean of the nodes' `contrast` along the line, \f$ \frac{1}{length} \int c \, ds \f$ (no unit, in [0, 1];
+  /// 0 for a line of length 0): how much the line's curvature stands out from the surface beside it
+  FT contrast = FT(0);
   /// @}
 };
 

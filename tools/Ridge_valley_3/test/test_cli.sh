@@ -57,6 +57,9 @@ expect 2 'unexpected argument' all "$sine" extra
 expect 2 'an angle in \[0, 180\] degrees' segment "$sine" --min-crease-angle 200
 expect 2 'must not be negative' segment "$sine" --barrier-width -1
 expect 2 'non-negative integer' segment "$sine" --min-patch-size 2.5
+expect 2 'an angle in \[0, 180\] degrees or auto' lines "$sine" --min-line-angle 200
+expect 2 'a contrast in \[0, 1\] or auto' lines "$sine" --min-line-contrast 2
+expect 2 "'x' is not a finite number" lines "$sine" --min-line-contrast x
 
 # --- bad files (exit 3), nothing written
 expect 3 'no such file' all "$work/missing.ply" -o "$work/o1"
@@ -235,6 +238,27 @@ for line in open(sys.argv[2]):
     check(min(abs(mean_x - math.pi / 2), abs(mean_x - 3 * math.pi / 2)) < 0.1, "line at x = pi/2 or 3pi/2, got %.3f" % mean_x)
 sys.exit(0 if ok else 1)
 EOF
+# the significance rule: the sine's two lines are its most pronounced ones, kept by the automatic
+# thresholds; a crease angle above theirs (29-31 degrees, the median angle between their side
+# normals) drops both, and the summary says which test dropped them
+python3 - "$summary" <<'EOF' || failures=$((failures + 1))
+import json, sys
+g = json.load(open(sys.argv[1]))["lines"]["significance"]
+ok = g["kept"] == 2 and g["dropped"] == 0 and g["crease_angle_rule"] == "auto" and g["contrast_rule"] == "auto"
+if not ok: print("FAIL: the sine's lines and the automatic significance rule:", g)
+sys.exit(0 if ok else 1)
+EOF
+expect 0 '' lines "$sine" -o "$work/strict" --quiet --min-line-angle 60 --min-line-contrast 0
+python3 - "$work/strict/sine_surface_summary.json" <<'EOF' || failures=$((failures + 1))
+import json, sys
+s = json.load(open(sys.argv[1]))["lines"]
+g = s["significance"]
+ok = (s["lines"] == 0 and g["kept"] == 0 and g["dropped"] == 2 and g["dropped_below_crease_angle"] == 2
+      and g["dropped_below_contrast"] == 0 and g["minimum_crease_angle"] == 60 and g["crease_angle_rule"] == "given")
+if not ok: print("FAIL: --min-line-angle 60 on the sine:", s)
+sys.exit(0 if ok else 1)
+EOF
+
 # a noisy scan without options: the detection widens its radius by itself (the program passes no
 # radius unless --radius is given), and still finds the one ridge and one valley. Noise: Gaussian,
 # 0.2 rho on every coordinate (rho = 0.0774 for this file), fixed seed.

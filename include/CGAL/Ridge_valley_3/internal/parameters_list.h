@@ -39,6 +39,8 @@ CGAL_RV3_add_named_parameter(maximum_link_length_t, maximum_link_length, maximum
 CGAL_RV3_add_named_parameter(minimum_spur_length_t, minimum_spur_length, minimum_spur_length)
 CGAL_RV3_add_named_parameter(minimum_line_length_t, minimum_line_length, minimum_line_length)
 CGAL_RV3_add_named_parameter(merge_distance_t, merge_distance, merge_distance)
+CGAL_RV3_add_named_parameter(minimum_line_crease_angle_t, minimum_line_crease_angle, minimum_line_crease_angle)
+CGAL_RV3_add_named_parameter(minimum_line_contrast_t, minimum_line_contrast, minimum_line_contrast)
 
 // segment_by_feature_lines()
 CGAL_RV3_add_named_parameter(barrier_width_t, barrier_width, barrier_width)

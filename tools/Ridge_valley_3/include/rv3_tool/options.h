@@ -59,6 +59,8 @@ struct Options
   // lines
   Length max_link, min_spur, min_line, merge_distance;
   bool twofold_normals = false;  // the augmented cloud: each node twice, with its two side normals
+  // the significance rule: thresholds, or RV::automatic_threshold (--min-line-angle/--min-line-contrast auto)
+  double min_line_angle = -1., min_line_contrast = -1.;
   // segmentation
   Length barrier_width, gap_closing;
   std::size_t min_patch_size = 0;  // 0: the package's default
@@ -131,6 +133,12 @@ inline const char* usage_text()
     "  --twofold-normals        _augmented.ply holds each line node twice, with the normals of its\n"
     "                           two sides (the paper's twofold normal at sharp edges); by default once,\n"
     "                           with the node's normal; the enhancement starts from the latter\n"
+    "  --min-line-angle A|auto  lines of a smaller crease angle (degrees, the median angle between\n"
+    "                           their side normals) are dropped; auto (default): half that of the\n"
+    "                           most pronounced lines (length-weighted 90th percentile); 0 keeps all\n"
+    "  --min-line-contrast C|auto  lines of a smaller contrast (in [0, 1], how much their curvature\n"
+    "                           falls across the neighbourhood) are dropped; auto (default) as above\n"
+    "                           The later steps (segment, enhance) use the lines kept.\n"
     "Segmentation\n"
     "  --barrier-width L        points closer than this to a line are barrier points (default 1.5rho)\n"
     "  --gap-closing L          longest extension of a free line end (default 8rho)\n"
@@ -381,6 +389,19 @@ inline void add_detection_options(CLI::App& app, Options& o)
   add_choice(app, "--curvature-estimator", o.curvature_estimator, {"slope", "mls"}, "expected slope or mls");
 }
 
+/// "auto" (the automatic threshold, -1) or a number in [0, `high`]
+inline CLI::Option* add_threshold(CLI::App& app, const std::string& flag, double& target, double high, const std::string& what)
+{
+  return app.add_option_function<std::string>(flag, [&target](const std::string& text) {
+       target = text == "auto" ? -1. : std::strtod(text.c_str(), nullptr);
+     })->check([high, what](const std::string& text) {
+       double value;
+       if (text == "auto") return std::string();
+       if (!finite_number(text, value)) return not_a_number(text);
+       return value >= 0. && value <= high ? std::string() : what + " or auto, got '" + text + "'";
+     });
+}
+
 inline void add_line_options(CLI::App& app, Options& o)
 {
   add_length(app, "--max-link", o.max_link);
@@ -388,6 +409,8 @@ inline void add_line_options(CLI::App& app, Options& o)
   add_length(app, "--min-line", o.min_line);
   add_length(app, "--merge-distance", o.merge_distance);
   add_switch(app, "--twofold-normals", o.twofold_normals, true);
+  add_threshold(app, "--min-line-angle", o.min_line_angle, 180., "an angle in [0, 180] degrees");
+  add_threshold(app, "--min-line-contrast", o.min_line_contrast, 1., "a contrast in [0, 1]");
 }
 
 inline void add_segmentation_options(CLI::App& app, Options& o)

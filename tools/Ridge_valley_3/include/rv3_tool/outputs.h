@@ -176,9 +176,10 @@ inline void write_polylines(const std::string& file, const Options& o, const Res
 }
 
 /// the lines as a PLY of vertices (normal, tangent, arc length, the twofold normal side0/side1, the node's
-/// strength (|k_max|), sharpness (angle between side0 and side1, radians) and width, line index, type,
-/// colour, and the measures of the vertex's line, repeated on each of its vertices: line_length,
-/// line_strength, line_sharpness, line_width) and edges
+/// strength (|k_max|), sharpness (angle between side0 and side1, radians), width and contrast, line
+/// index, type, colour, and the measures of the vertex's line, repeated on each of its vertices:
+/// line_length, line_strength, line_sharpness, line_width, line_contrast, line_crease_angle (degrees))
+/// and edges
 inline void write_lines_ply(const std::string& file, const Options& o, const Results& r)
 {
   std::size_t vertices = 0, edges = 0;
@@ -193,19 +194,22 @@ inline void write_lines_ply(const std::string& file, const Options& o, const Res
          "property float nz\nproperty float tx\nproperty float ty\nproperty float tz\nproperty float arc_length\n"
          "property float side0_nx\nproperty float side0_ny\nproperty float side0_nz\n"
          "property float side1_nx\nproperty float side1_ny\nproperty float side1_nz\n"
-         "property float strength\nproperty float sharpness\nproperty float width\n"
+         "property float strength\nproperty float sharpness\nproperty float width\nproperty float contrast\n"
          "property int line\nproperty int feature_type\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
          "property float line_length\nproperty float line_strength\nproperty float line_sharpness\nproperty float line_width\n"
+         "property float line_contrast\nproperty float line_crease_angle\n"
          "element edge "
       << edges << "\nproperty int vertex1\nproperty int vertex2\nend_header\n";
   for (std::size_t l = 0; l < r.lines.size(); ++l) {
     const auto& line = r.lines[l];
     const Rgb c = feature_color(line.type);
+    const double crease = RV::internal::crease_angle(line);
     for (const auto& n : line.nodes)
       out << n.position << " " << n.normal << " " << n.tangent << " " << n.arc_length << " " << n.side_normals[0]
-          << " " << n.side_normals[1] << " " << n.strength << " " << n.sharpness << " " << n.width << " " << l << " "
+          << " " << n.side_normals[1] << " " << n.strength << " " << n.sharpness << " " << n.width << " " << n.contrast << " " << l << " "
           << RV::internal::sign_of(line.type) << " " << int(c.r) << " " << int(c.g) << " " << int(c.b) << " "
-          << line.length << " " << line.strength << " " << line.sharpness << " " << line.width << "\n";
+          << line.length << " " << line.strength << " " << line.sharpness << " " << line.width << " " << line.contrast << " "
+          << crease << "\n";
   }
   std::size_t first = 0;
   for (const auto& line : r.lines) {

@@ -73,7 +73,9 @@ public:
     Renderer renderer(view_, box_);
     renderer.draw_points(cloud_.positions, cloud_.normals, std::vector<Rgb>(cloud_.positions.size(), surface_color),
                          splat_radius());
-    draw_lines(renderer);
+    const Rgb dropped{120, 120, 120};  // the lines that the significance rule dropped: thin, grey
+    draw_lines(renderer, r_.dropped_lines, &dropped, 1.5);
+    draw_lines(renderer, r_.lines);
     return renderer.image();
   }
 
@@ -83,7 +85,7 @@ public:
     Renderer renderer(view_, box_);
     renderer.draw_points(cloud_.positions, cloud_.normals, patch_colors(r_), splat_radius());
     const Rgb dark{40, 40, 40};
-    draw_lines(renderer, &dark, 2.);
+    draw_lines(renderer, r_.lines, &dark, 2.);
     return renderer.image();
   }
 
@@ -94,10 +96,11 @@ public:
   }
 
 private:
-  /// the feature lines, in their type's colour or in `color` if given, `width` pixels wide
-  void draw_lines(Renderer& renderer, const Rgb* color = nullptr, double width = 3.) const
+  /// `lines`, in their type's colour or in `color` if given, `width` pixels wide
+  void draw_lines(Renderer& renderer, const std::vector<RV::Feature_line<Kernel> >& lines, const Rgb* color = nullptr,
+                  double width = 3.) const
   {
-    for (const auto& line : r_.lines) {
+    for (const auto& line : lines) {
       std::vector<Vec3> v;
       for (const auto& n : line.nodes) v.push_back(Vec3{n.position.x(), n.position.y(), n.position.z()});
       if (line.is_closed && !v.empty()) v.push_back(v.front());

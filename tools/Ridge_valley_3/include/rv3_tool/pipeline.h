@@ -53,7 +53,8 @@ struct Results
   std::size_t stray_points = 0;  // points every function left out (Fit_status::STRAY_POINT)
   std::vector<double> epd;                            // per input point, +inf without a peak
   std::vector<RV::Feature_point<Kernel> > features;
-  std::vector<RV::Feature_line<Kernel> > lines;
+  std::vector<RV::Feature_line<Kernel> > lines;          // the lines kept by the significance rule
+  std::vector<RV::Feature_line<Kernel> > dropped_lines;  // the lines it dropped
   Point_set augmented;       // P' = P u Pf (line nodes inserted)
   Point_set twofold;         // with --twofold-normals: P' with each node twice, with its side normals
   Point_set enhanced;        // the augmented cloud after enhancement
@@ -201,12 +202,16 @@ public:
     // "rho" in the line flags is the cloud's spacing printed above; unset lengths keep the package's
     // defaults (which follow the spacing of the scales that found the points)
     const double rho_lines = r.rho;
+    std::vector<RV::Feature_line<Kernel> > all;  // every line; the significance rule below splits them
     CGAL::extract_ridge_valley_lines(
-      r.features, std::back_inserter(r.lines),
+      r.features, std::back_inserter(all),
       RV::parameters::maximum_link_length(o_.max_link.resolve(rho_lines))
         .minimum_spur_length(o_.min_spur.resolve(rho_lines))
         .minimum_line_length(o_.min_line.resolve(rho_lines))
         .merge_distance(o_.merge_distance.resolve(rho_lines)));
+    const RV::Line_significance_thresholds thresholds = RV::line_significance_thresholds(
+      all, RV::parameters::minimum_line_crease_angle(o_.min_line_angle).minimum_line_contrast(o_.min_line_contrast));
+    for (const auto& l : all) (RV::is_significant_line(l, thresholds) ? r.lines : r.dropped_lines).push_back(l);
     timing("lines", bar.finish());
     r.augmented = r.input;
     const std::size_t inserted = RV::augment_point_set(r.augmented, r.lines);
@@ -231,11 +236,42 @@ public:
     json_.value("augmented_points", r.augmented.size());
     if (o_.twofold_normals) json_.value("twofold_augmented_points", r.twofold.size());
     const std::string measures = line_measures(r.lines);
+    const std::string significance = report_significance(r, thresholds);
     json_.end();
     say() << r.lines.size() << " feature lines (" << ridge_lines << " ridge, " << r.lines.size() - ridge_lines
           << " valley), " << nodes << " nodes, total length " << length << "; augmented cloud "
           << r.augmented.size() << " points (" << inserted << " inserted)\n";
+    say() << significance << "\n";
     if (!r.lines.empty()) say() << measures << "\n";
+  }
+
+  // the summary's "significance" object (in the current one): the thresholds and how many lines each
+  // one dropped; and the same as a line of text
+  std::string report_significance(const Results& r, const RV::Line_significance_thresholds& t)
+  {
+    std::size_t by_angle = 0, by_contrast = 0;
+    for (const auto& l : r.dropped_lines) {
+      const double angle = RV::crease_angle(l), contrast = CGAL::to_double(l.contrast);
+      by_angle += angle >= 0. && angle < t.crease_angle;
+      by_contrast += contrast > 0. && contrast < t.contrast;
+    }
+    const bool auto_angle = o_.min_line_angle < 0., auto_contrast = o_.min_line_contrast < 0.;
+    json_.begin("significance");
+    json_.value("minimum_crease_angle", t.crease_angle);
+    json_.value("crease_angle_rule", auto_angle ? "auto" : "given");
+    json_.value("minimum_contrast", t.contrast);
+    json_.value("contrast_rule", auto_contrast ? "auto" : "given");
+    json_.value("kept", r.lines.size());
+    json_.value("dropped", r.dropped_lines.size());
+    json_.value("dropped_below_crease_angle", by_angle);
+    json_.value("dropped_below_contrast", by_contrast);
+    json_.end();
+    std::ostringstream text;
+    text << "significance: kept " << r.lines.size() << " of " << r.lines.size() + r.dropped_lines.size()
+         << " lines (crease angle >= " << t.crease_angle << " degrees" << (auto_angle ? " (auto)" : "")
+         << ", contrast >= " << t.contrast << (auto_contrast ? " (auto)" : "") << "); dropped "
+         << r.dropped_lines.size() << ": " << by_angle << " below the angle, " << by_contrast << " below the contrast";
+    return text.str();
   }
 
   // min / median / max over the lines of each measure: the summary's "measures" object (in the current
@@ -244,11 +280,13 @@ public:
   {
     if (lines.empty()) return std::string();
     typedef double (*Measure)(const RV::Feature_line<Kernel>&);
-    const std::pair<const char*, Measure> measures[4] = {
+    const std::pair<const char*, Measure> measures[6] = {
       {"length", [](const RV::Feature_line<Kernel>& l) { return CGAL::to_double(l.length); }},
       {"strength", [](const RV::Feature_line<Kernel>& l) { return CGAL::to_double(l.strength); }},
       {"sharpness", [](const RV::Feature_line<Kernel>& l) { return CGAL::to_double(l.sharpness); }},
-      {"width", [](const RV::Feature_line<Kernel>& l) { return CGAL::to_double(l.width); }}};
+      {"width", [](const RV::Feature_line<Kernel>& l) { return CGAL::to_double(l.width); }},
+      {"contrast", [](const RV::Feature_line<Kernel>& l) { return CGAL::to_double(l.contrast); }},
+      {"crease_angle", [](const RV::Feature_line<Kernel>& l) { return RV::internal::crease_angle(l); }}};
     std::ostringstream text;
     text << "line measures (min / median / max):";
     json_.begin("measures");

@@ -33,6 +33,7 @@ struct Line_input_point
   Dvector side[2] = {CGAL::NULL_VECTOR, CGAL::NULL_VECTOR};
   double k_max = 0.;  // |k_max| at the point
   double width = 0.;  // the feature's width across the line at the point
+  double contrast = 0.;  // the fall of the fitted curvature profile within r, in [0, 1]
 };
 
 struct Line_settings
@@ -52,7 +53,7 @@ struct Line_result
   std::vector<Dpoint> p;
   std::vector<Dvector> t, n;
   std::vector<std::array<Dvector, 2> > side;  // the twofold normal of each node, sides as in Line_input_point
-  std::vector<double> k_max, width;  // means over the feature points merged into each node
+  std::vector<double> k_max, width, contrast;  // means over the feature points merged into each node
   std::vector<double> s;
   std::size_t start_junction = (std::numeric_limits<std::size_t>::max)();
   std::size_t end_junction = (std::numeric_limits<std::size_t>::max)();
@@ -77,7 +78,7 @@ class Feature_graph
     Dpoint p;
     Dvector n, t;
     Dvector side[2];  // sides of -(n x t) and n x t
-    double k_max = 0., width = 0.;  // means of the merged feature points'
+    double k_max = 0., width = 0., contrast = 0.;  // means of the merged feature points'
     int type;
     std::vector<std::size_t> adj;
     bool alive = true;
@@ -155,7 +156,7 @@ class Feature_graph
       balls.query(in[i].p, m_s.merge_distance, near);
       Dvector sp = CGAL::NULL_VECTOR, sn = CGAL::NULL_VECTOR, st = CGAL::NULL_VECTOR;
       Dvector ss[2] = {CGAL::NULL_VECTOR, CGAL::NULL_VECTOR};
-      double sk = 0., sw = 0.;
+      double sk = 0., sw = 0., sc = 0.;
       const Dvector across = CGAL::cross_product(in[i].n, in[i].t);
       double count = 0.;
       for (std::size_t j : near) {
@@ -173,6 +174,7 @@ class Feature_graph
         }
         sk += in[j].k_max;
         sw += in[j].width;
+        sc += in[j].contrast;
         count += 1.;
       }
       Node node;
@@ -183,6 +185,7 @@ class Feature_graph
       for (int k = 0; k < 2; ++k) node.side[k] = unit_or(ss[k], node.n);
       node.k_max = sk / count;
       node.width = sw / count;
+      node.contrast = sc / count;
       node.type = in[i].type;
       m_nodes.push_back(node);
     }
@@ -542,6 +545,7 @@ public:
         line.side.push_back({{node.side[swap ? 1 : 0], node.side[swap ? 0 : 1]}});
         line.k_max.push_back(node.k_max);
         line.width.push_back(node.width);
+        line.contrast.push_back(node.contrast);
         line.s.push_back(i == 0 ? 0. : line.s.back() + std::sqrt(CGAL::squared_distance(line.p[i - 1], line.p[i])));
       }
       lines.push_back(line);
