@@ -20,7 +20,7 @@ trap 'rm -rf "$work"' EXIT
 "$tool" sample "$top/data/cgal/fandisk.off" -o "$work/scans" --name fandisk_scans --sampling scans --scan-gap 2.5 \
   --points 20000 --blur 4 --quiet
 "$tool" lines "$work/scans/fandisk_scans_blurred.ply" -o "$work/scans" --render --quiet --image-size 480x480
-"$tool" all "$top/data/cgal/kitten.xyz" -o "$work/kitten" --render --quiet --image-size 480x480
+"$tool" all "$top/data/cgal/kitten.xyz" -o "$work/kitten" --render --quiet --view=0,80 --image-size 480x480
 cp "$work/sine/sine_surface_mean_curvature.png" "$fig/sine_mean_curvature.png"
 cp "$work/sine/sine_surface_epd.png" "$fig/sine_epd.png"
 cp "$work/sine/sine_surface_lines.png" "$fig/sine_lines.png"

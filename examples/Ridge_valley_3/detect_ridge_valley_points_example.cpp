@@ -45,10 +45,21 @@ int main(int argc, char** argv)
   std::vector<RV::Feature_line<Kernel> > lines;
   CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines));
 
+  // Which lines matter: the significance rule keeps the lines whose crease angle and contrast reach
+  // half those of the model's most pronounced lines (both of the sine's lines; on a freeform scan it
+  // drops the faint crests over its rounded parts). The extraction applies it when asked, with
+  // .minimum_line_crease_angle(RV::automatic_threshold).minimum_line_contrast(RV::automatic_threshold);
+  // here the lines are kept and the rule is shown line by line.
+  const RV::Line_significance_thresholds significance = RV::line_significance_thresholds(lines);
+  std::size_t significant = 0;
+  for (const RV::Feature_line<Kernel>& line : lines) significant += RV::is_significant_line(line, significance);
+
   std::size_t ridges = 0;
   for (const RV::Feature_point<Kernel>& f : features) ridges += f.type == RV::Feature_type::RIDGE;
   std::cout << points.size() << " points: " << features.size() << " feature points (" << ridges << " ridge, "
-            << features.size() - ridges << " valley), " << lines.size() << " feature lines" << std::endl;
+            << features.size() - ridges << " valley), " << lines.size() << " feature lines, " << significant
+            << " significant (crease angle >= " << significance.crease_angle << " degrees, contrast >= "
+            << significance.contrast << ")" << std::endl;
 
   // Feature points with their normals and type (+1 ridge, -1 valley) for MeshLab / CloudCompare.
   Point_set out;
@@ -66,7 +77,8 @@ int main(int argc, char** argv)
     for (std::size_t k = 0; k < count; ++k) polylines << " " << line.nodes[k % line.nodes.size()].position;
     polylines << "\n";
     std::cout << "  " << (line.type == RV::Feature_type::RIDGE ? "ridge" : "valley") << " line, "
-              << line.nodes.size() << " nodes, length " << line.nodes.back().arc_length << std::endl;
+              << line.nodes.size() << " nodes, length " << line.nodes.back().arc_length << ", crease angle "
+              << RV::crease_angle(line) << " degrees, contrast " << line.contrast << std::endl;
   }
   // P' = P u Pf with the properties "is_feature" and "feature_type"
   Point_set augmented = points;

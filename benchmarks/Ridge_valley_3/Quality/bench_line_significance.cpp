@@ -8,7 +8,7 @@
 // with their defaults (the rule off), then the rules below applied to those lines.
 //
 // Truth, never from the package's measures: a detected line is a feature when at least half of its
-// nodes lie within 2 rho (the package's spacing) of
+// nodes lie within 2 rho (the package's spacing; --tolerance) of
 //   - a CAD part's crest lines (the images of its sharp edges, dihedral angle above 30 degrees, on the
 //     blurred surface: mesh_cases.h);
 //   - a freeform model's labelled strokes (Quality/line_labels/NAME.xyz): the lines judged by hand, by
@@ -29,6 +29,9 @@
 //
 // Usage: bench_line_significance [--models kitten,armadillo,bunny00,mesh:fandisk,mesh:joint]
 //                                [--data DIR (default: the package's data/cgal)] [--labels DIR]
+//                                [--tolerance T: in rho, default 2]
+//                                [--lines yes: a `# line` row per line (length in rho, crease angle,
+//                                 contrast, feature, kept by the automatic rule)]
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/IO/read_points.h>
@@ -213,11 +216,15 @@ int main(int argc, char** argv)
 {
   std::string models = "kitten,armadillo,bunny00,mesh:fandisk,mesh:joint", data = RV3_CGAL_DATA_DIR,
               labels = RV3_LINE_LABELS_DIR;
+  bool each_line = false;
+  double tolerance = 2.;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     if (flag == "--models") models = argv[i + 1];
     else if (flag == "--data") data = argv[i + 1];
     else if (flag == "--labels") labels = argv[i + 1];
+    else if (flag == "--lines") each_line = std::string(argv[i + 1]) == "yes";
+    else if (flag == "--tolerance") tolerance = std::atof(argv[i + 1]);
     else { std::fprintf(stderr, "unknown option %s\n", argv[i]); return 2; }
   }
   const double A = RV::automatic_threshold;
@@ -256,7 +263,7 @@ int main(int argc, char** argv)
     if (!m.truth.empty()) {
       const Tree tree(m.truth.begin(), m.truth.end());
       for (std::size_t i = 0; i < lines.size(); ++i) {
-        truth[i] = is_feature(lines[i], tree, 2. * rho);
+        truth[i] = is_feature(lines[i], tree, tolerance * rho);
         feature_count += truth[i];
         if (truth[i]) feature_length += CGAL::to_double(lines[i].length);
       }
@@ -281,6 +288,15 @@ int main(int argc, char** argv)
                     m.points.size(), rho, rule.name, t.crease_angle, t.contrast, lines.size(), feature_count, kept, hits,
                     kept ? double(hits) / kept : 0., feature_count ? double(hits) / feature_count : 0.,
                     kept_length > 0. ? hit_length / kept_length : 0., feature_length > 0. ? hit_length / feature_length : 0.);
+    }
+    if (each_line) {
+      const RV::Line_significance_thresholds t = RV::line_significance_thresholds(lines);
+      for (std::size_t i = 0; i < lines.size(); ++i)
+        std::printf("# line, %s, %zu, %s, length %.1f rho, crease angle %.1f, contrast %.2f, %s, %s\n", name.c_str(), i,
+                    lines[i].type == RV::Feature_type::RIDGE ? "ridge" : "valley", CGAL::to_double(lines[i].length) / rho,
+                    RV::crease_angle(lines[i]), CGAL::to_double(lines[i].contrast),
+                    m.truth.empty() ? "unlabelled" : (truth[i] ? "feature" : "not a feature"),
+                    RV::is_significant_line(lines[i], t) ? "kept" : "dropped");
     }
     if (name.rfind("mesh:", 0) != 0) {
       const RV::Line_significance_thresholds t = RV::line_significance_thresholds(lines);
