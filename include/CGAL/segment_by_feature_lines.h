@@ -160,7 +160,7 @@ constexpr double segmentation_graph_radius = 2.;
      \cgalParamNBegin{minimum_crease_angle}
        \cgalParamDescription{(package parameter) the lines whose crease angle is smaller bound no
                              patch, in degrees; the crease angle of a line is the median over its nodes
-                             of the angle between their two `side_normals`}
+                             of the angle between their two `side_normals` (`CGAL::Ridge_valley_3::crease_angle()`)}
        \cgalParamType{floating scalar value}
        \cgalParamDefault{`20`}
        \cgalParamExtra{on blurred CAD parts the crease angles of the detected lines fall into two

@@ -540,6 +540,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK(!lines_may_throw, "lines: no invalid_argument on invalid input");
   check_lines(lines);
   if (verbose()) std::fprintf(stderr, "%zu lines\n", lines.size());
+  // ---- the significance rule (automatic thresholds): half of values in [0, 180] degrees and [0, 1]
+  const RV::Line_significance_thresholds significance = RV::line_significance_thresholds(lines);
+  FUZZ_CHECK(significance.crease_angle >= 0. && significance.crease_angle <= 90. && significance.contrast >= 0. &&
+               significance.contrast <= 0.5,
+             "significance: automatic thresholds out of range");
+  for (const RV::Feature_line<Kernel>& l : lines) {
+    const double c = CGAL::to_double(l.contrast), a = RV::crease_angle(l);
+    FUZZ_CHECK(c >= 0. && c <= 1. && (a == -1. || (a >= 0. && a <= 180.)), "lines: contrast or crease angle out of range");
+    (void)RV::is_significant_line(l, significance);
+  }
 
   // ---- normals for the enhancement: the MLS normals when the cloud has none (as the tool does)
   if (!ps.has_normal_map()) {
