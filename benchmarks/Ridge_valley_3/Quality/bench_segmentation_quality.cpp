@@ -15,7 +15,8 @@
 // before that merge) and the Rand index of the two labellings of the samples.
 //
 // Usage: bench_segmentation_quality [--meshes fandisk,joint,couplingdown] [--points 20000] [--blur 2]
-//                                   [--angle 30] [--seed 1] [--dump PREFIX]
+//                                   [--angle 30] [--seed 1] [--dump PREFIX] [--significance auto|off]
+// --significance auto segments by the lines that the automatic significance rule keeps (default: every line).
 // --dump writes PREFIX_NAME.xyz (x y z nx ny nz, one sample a line: the program's input) and
 // PREFIX_NAME_patches.txt (our patch and the mesh's, one sample a line).
 
@@ -136,6 +137,7 @@ struct Options
   double angle = 30.;
   unsigned int seed = 1;
   std::string dump;
+  bool significance = false;  // --significance auto: the lines kept by the automatic significance rule
 };
 
 Options parse(int argc, char** argv)
@@ -152,6 +154,7 @@ Options parse(int argc, char** argv)
     else if (key == "--angle") o.angle = std::stod(value);
     else if (key == "--seed") o.seed = unsigned(std::stoul(value));
     else if (key == "--dump") o.dump = value;
+    else if (key == "--significance") o.significance = value == "auto";
     else { std::fprintf(stderr, "unknown option %s\n", key.c_str()); std::exit(EXIT_FAILURE); }
   }
   return o;
@@ -180,7 +183,12 @@ int main(int argc, char** argv)
     std::vector<RV::Feature_point<K> > features;
     CGAL::detect_ridge_valley_points<CGAL::Parallel_if_available_tag>(pts, std::back_inserter(features), np);
     std::vector<RV::Feature_line<K> > lines;
-    CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines));
+    if (o.significance)
+      CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines),
+                                       RV_np::minimum_line_crease_angle(RV::automatic_threshold)
+                                         .minimum_line_contrast(RV::automatic_threshold));
+    else
+      CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines));
     // the points by index, so that the patch ids go to a vector
     std::vector<std::size_t> indices(pts.size()), ours(pts.size());
     for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = i;
