@@ -14,9 +14,11 @@
 #endif
 
 #include <CGAL/Random.h>
+#include <CGAL/Real_timer.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -48,32 +50,37 @@ public:
   {
     if (o_.step == Step::SAMPLE) return sample();
     Results r;
+    CGAL::Real_timer read_timer;
+    read_timer.start();
     read_point_cloud(o_.input, r.input);
+    read_timer.stop();
+    read_seconds_ = read_timer.time();
     pipeline_.prepare(r);
     if (o_.step == Step::CURVATURE) {
       pipeline_.curvature(r);
     } else {
       pipeline_.detect(r);
-      if (wanted("features")) write_feature_points(output("_features.ply"), o_, r);
+      if (wanted("features")) timed([&] { write_feature_points(output("_features.ply"), o_, r); });
     }
-    if (wanted("points")) write_annotated_cloud(output("_points.ply"), o_, r);
+    if (wanted("points")) timed([&] { write_annotated_cloud(output("_points.ply"), o_, r); });
     const bool lines = o_.step == Step::LINES || o_.step == Step::ENHANCE || o_.step == Step::ALL || o_.step == Step::SEGMENT;
     if (lines) {
       pipeline_.lines(r);
-      if (wanted("lines")) {
+      if (wanted("lines")) timed([&] {
         write_polylines(output("_lines.polylines.txt"), o_, r);
         write_lines_ply(output("_lines.ply"), o_, r);
-      }
-      if (wanted("augmented")) write_flagged_cloud(output("_augmented.ply"), o_, o_.twofold_normals ? r.twofold : r.augmented);
+      });
+      if (wanted("augmented"))
+        timed([&] { write_flagged_cloud(output("_augmented.ply"), o_, o_.twofold_normals ? r.twofold : r.augmented); });
       r.twofold = Point_set();  // only written: no second copy of the cloud through the later steps
     }
     if (o_.step == Step::SEGMENT || o_.step == Step::ALL) {
       pipeline_.segment(r);
-      if (wanted("segments")) write_segments(output("_segments.ply"), o_, r);
+      if (wanted("segments")) timed([&] { write_segments(output("_segments.ply"), o_, r); });
     }
     if (o_.step == Step::ENHANCE || o_.step == Step::ALL) {
       pipeline_.enhance(r);
-      if (r.has_enhanced && wanted("enhanced")) write_flagged_cloud(output("_enhanced.ply"), o_, r.enhanced);
+      if (r.has_enhanced && wanted("enhanced")) timed([&] { write_flagged_cloud(output("_enhanced.ply"), o_, r.enhanced); });
     }
     if (o_.render) render(r);
     finish();
@@ -175,9 +182,46 @@ private:
     json_.value("render_seconds", bar.finish());
   }
 
+  /// runs `write` (the writing of outputs other than pictures) and adds its time to the I/O record
+  template <typename Write>
+  void timed(Write&& write)
+  {
+    CGAL::Real_timer timer;
+    timer.start();
+    write();
+    timer.stop();
+    write_seconds_ += timer.time();
+  }
+
+  /// the summary's "io": the input read and the outputs other than pictures written, bytes, seconds and
+  /// MB/s (10^6 bytes; the summary itself not counted)
+  void record_io()
+  {
+    namespace fs = std::filesystem;
+    std::error_code input_error;
+    const std::uintmax_t input_size = fs::file_size(o_.input, input_error);
+    const double read_bytes = input_error ? 0. : double(input_size);
+    double written = 0.;
+    for (const std::string& f : outputs_)
+      if (fs::path(f).extension() != ".png") {
+        std::error_code ec;
+        const std::uintmax_t size = fs::file_size(f, ec);
+        if (!ec) written += double(size);
+      }
+    json_.begin("io");
+    json_.value("read_bytes", read_bytes);
+    json_.value("read_seconds", read_seconds_);
+    json_.value("read_MB_per_s", read_seconds_ > 0. ? read_bytes / read_seconds_ / 1e6 : 0.);
+    json_.value("written_bytes", written);
+    json_.value("write_seconds", write_seconds_);
+    json_.value("write_MB_per_s", write_seconds_ > 0. ? written / write_seconds_ / 1e6 : 0.);
+    json_.end();
+  }
+
   void finish()
   {
     pipeline_.record_timings();
+    if (o_.step != Step::SAMPLE) record_io();
     json_.value("outputs", outputs_);
     const std::string summary = path("_summary.json");
     write_text_atomically(summary, o_.input, json_.str());
@@ -222,6 +266,7 @@ private:
   Pipeline pipeline_;
   std::string name_;
   std::vector<std::string> outputs_;
+  double read_seconds_ = 0., write_seconds_ = 0.;  // the input's reading, the outputs' writing (pictures apart)
 };
 
 int fail(int code, const std::string& message)

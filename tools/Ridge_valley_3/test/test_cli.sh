@@ -238,6 +238,17 @@ for line in open(sys.argv[2]):
     check(min(abs(mean_x - math.pi / 2), abs(mean_x - 3 * math.pi / 2)) < 0.1, "line at x = pi/2 or 3pi/2, got %.3f" % mean_x)
 sys.exit(0 if ok else 1)
 EOF
+# the summary's "io": the bytes read are the input's size, the bytes written the outputs' (pictures apart)
+python3 - "$summary" "$sine" <<'EOF' || failures=$((failures + 1))
+import json, os, sys
+s = json.load(open(sys.argv[1]))
+io = s["io"]
+written = sum(os.path.getsize(f) for f in s["outputs"] if not f.endswith(".png"))
+ok = io["read_bytes"] == os.path.getsize(sys.argv[2]) and io["written_bytes"] == written and io["read_seconds"] > 0 \
+     and io["write_seconds"] > 0 and io["write_MB_per_s"] > 0
+if not ok: print("FAIL: the summary's io:", io, "expected read", os.path.getsize(sys.argv[2]), "written", written)
+sys.exit(0 if ok else 1)
+EOF
 # the significance rule: the sine's two lines are its most pronounced ones, kept by the automatic
 # thresholds; a crease angle above theirs (29-31 degrees, the median angle between their side
 # normals) drops both, and the summary says which test dropped them
