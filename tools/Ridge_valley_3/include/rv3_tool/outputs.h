@@ -203,7 +203,7 @@ inline void write_lines_ply(const std::string& file, const Options& o, const Res
   for (std::size_t l = 0; l < r.lines.size(); ++l) {
     const auto& line = r.lines[l];
     const Rgb c = feature_color(line.type);
-    const double crease = RV::internal::crease_angle(line);
+    const double crease = RV::crease_angle(line);
     for (const auto& n : line.nodes)
       out << n.position << " " << n.normal << " " << n.tangent << " " << n.arc_length << " " << n.side_normals[0]
           << " " << n.side_normals[1] << " " << n.strength << " " << n.sharpness << " " << n.width << " " << n.contrast << " " << l << " "

@@ -270,7 +270,7 @@ public:
     text << "significance: kept " << r.lines.size() << " of " << r.lines.size() + r.dropped_lines.size()
          << " lines (crease angle >= " << t.crease_angle << " degrees" << (auto_angle ? " (auto)" : "")
          << ", contrast >= " << t.contrast << (auto_contrast ? " (auto)" : "") << "); dropped "
-         << r.dropped_lines.size() << ": " << by_angle << " below the angle, " << by_contrast << " below the contrast";
+         << r.dropped_lines.size() << " (" << by_angle << " below the angle, " << by_contrast << " below the contrast; a line may fail both)";
     return text.str();
   }
 
@@ -286,7 +286,7 @@ public:
       {"sharpness", [](const RV::Feature_line<Kernel>& l) { return CGAL::to_double(l.sharpness); }},
       {"width", [](const RV::Feature_line<Kernel>& l) { return CGAL::to_double(l.width); }},
       {"contrast", [](const RV::Feature_line<Kernel>& l) { return CGAL::to_double(l.contrast); }},
-      {"crease_angle", [](const RV::Feature_line<Kernel>& l) { return RV::internal::crease_angle(l); }}};
+      {"crease_angle", [](const RV::Feature_line<Kernel>& l) { return RV::crease_angle(l); }}};
     std::ostringstream text;
     text << "line measures (min / median / max):";
     json_.begin("measures");
