@@ -20,8 +20,8 @@
 // (20 degrees, 0.5), and none. Scores: precision and recall of the kept lines, by count and by length.
 //
 // Then, on the models without a truth of crest lines (freeform), the program's default enhancement
-// (conformal, 3 rho, enhance region 9 rho) of the augmented cloud with the kept lines (auto) and with
-// every line (none), as the `# enhancement` rows: the input points moved, and over the points outside
+// (conformal, 3 rho, enhance region 9 rho) of the augmented cloud with the kept lines (auto), the same
+// with adaptive regions (the program's --adaptive), and with every line (none), as the `# enhancement` rows: the input points moved, and over the points outside
 // the enhanced band (the point and its 8 nearest farther than 9 rho from every line node) the largest
 // displacement and the normal field's variation (mean angle between a point's normal and its 8
 // nearest neighbours'), before and after. Normals of a model without them: the package's (the MLS
@@ -156,14 +156,17 @@ double normal_variation(const std::vector<Vector>& n, const std::vector<std::siz
 
 // the `# enhancement` row of `lines` on the model (see the header)
 void enhancement_row(const std::string& name, const char* rule, const std::vector<PN>& points,
-                     const std::vector<RV::Feature_line<K> >& lines, double rho)
+                     const std::vector<RV::Feature_line<K> >& lines, double rho, bool adaptive = false)
 {
   Point_set cloud(true);
   for (const PN& p : points) cloud.insert(p.first, p.second);
   RV::augment_point_set(cloud, lines);
+  // the program's defaults: 3 rho, or with --adaptive the amplitude and regions of each node from its
+  // affiliated points (amplitude 0: automatic)
   const RV::Enhancement_result<K> result = CGAL::enhance_features<CGAL::Parallel_if_available_tag>(
     cloud, lines, RV::parameters::combine(cloud.parameters(), RV::parameters::enhancement_mode(RV::Enhancement_mode::CONFORMAL)
-                                                                .enhancement_amplitude(3. * rho)
+                                                                .enhancement_amplitude(adaptive ? 0. : 3. * rho)
+                                                                .adaptive_regions(adaptive)
                                                                 .average_spacing(rho)));
   std::vector<Point> before, after;
   std::vector<Vector> n_before, n_after;
@@ -191,18 +194,20 @@ void enhancement_row(const std::string& name, const char* rule, const std::vecto
   const double band = 9. * rho;
   std::vector<std::size_t> outside;
   std::size_t moved = 0;
-  double worst = 0.;
+  double worst = 0., squared = 0.;
   for (std::size_t i = 0; i < before.size(); ++i) {
     moved += before[i] != after[i];
+    squared += CGAL::squared_distance(before[i], after[i]);
     bool out = to_line[i] > band;
     for (std::size_t j : nearest[i]) out = out && to_line[j] > band;
     if (!out) continue;
     outside.push_back(i);
     worst = (std::max)(worst, std::sqrt(CGAL::squared_distance(before[i], after[i])) / rho);
   }
-  std::printf("# enhancement, %s, %s, %zu lines, %s, moved %zu of %zu, outside the band %zu, largest move there %.3g rho, "
-              "normal variation there %.3f -> %.3f degrees\n",
-              name.c_str(), rule, lines.size(), result.message.c_str(), moved, before.size(), outside.size(), worst,
+  std::printf("# enhancement, %s, %s, %zu lines, %s, moved %zu of %zu (RMS move of all %.3f rho), outside the band %zu, "
+              "largest move there %.3g rho, normal variation there %.3f -> %.3f degrees\n",
+              name.c_str(), rule, lines.size(), result.message.c_str(), moved, before.size(),
+              std::sqrt(squared / double(before.size())) / rho, outside.size(), worst,
               normal_variation(n_before, outside, nearest), normal_variation(n_after, outside, nearest));
 }
 
@@ -304,6 +309,7 @@ int main(int argc, char** argv)
       for (const auto& l : lines)
         if (RV::is_significant_line(l, t)) kept.push_back(l);
       enhancement_row(name, "auto", points, kept, rho);
+      enhancement_row(name, "auto, adaptive regions", points, kept, rho, true);
       enhancement_row(name, "none", points, lines, rho);
     }
     std::fflush(stdout);
