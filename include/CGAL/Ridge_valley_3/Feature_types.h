@@ -93,7 +93,7 @@ struct Feature_point
   /// \f$ 1 - f(x_{max} \pm r) / f(x_{max}) = 2 r^2 / w^2 \f$ with \f$ w \f$ the `width`, capped at 1
   /// (no unit). Near 1 where the feature is narrower than the neighbourhood (an edge, a fold), small
   /// on a gentle crest of a rounded shape, whose curvature stays nearly the same across the whole
-  /// neighbourhood (the detection accepts down to 0.1)
+  /// neighbourhood (the default acceptance rules keep down to 0.1; the paper's criterion alone, lower)
   FT contrast = FT(0);
   FT epd = FT(0);               ///< extremum point distance \f$ d = |x_{max}| \f$ of the source point (unit of the coordinates)
   FT spacing = FT(0);           ///< sampling spacing of the scale that found the point: the average spacing \f$ \rho \f$ at the finest scale, about \f$ 2^k \rho \f$ at scale \f$ k \f$ (see `number_of_scales`); `position` is accurate to a fraction of it
