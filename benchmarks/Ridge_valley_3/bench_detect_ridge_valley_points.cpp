@@ -117,16 +117,6 @@ struct Options
   unsigned int seed = 42;
 };
 
-static std::vector<std::string> split(const std::string& s)
-{
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 static std::size_t parse_size(const std::string& s)
 {
   double v = std::atof(s.c_str());
@@ -142,7 +132,7 @@ static bool parse_options(int argc, char** argv, Options& o)
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
     if (a == "--n" && has_value) {
-      for (const std::string& s : split(argv[++i])) o.sizes.push_back(parse_size(s));
+      for (const std::string& s : bench::split_list(argv[++i])) o.sizes.push_back(parse_size(s));
     } else if (a == "--tags" && has_value) {
       const std::string t = argv[++i];
       o.sequential = t.find("seq") != std::string::npos;

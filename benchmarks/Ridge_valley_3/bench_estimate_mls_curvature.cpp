@@ -123,16 +123,6 @@ struct Options
   double radius_factor = 0.;  // --radius-factor F: neighbor_radius = F * average spacing (0: the default, 3)
 };
 
-static std::vector<std::string> split(const std::string& s)
-{
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 static std::size_t parse_size(const std::string& s)
 {
   // accepts 10000, 10k, 1M
@@ -149,7 +139,7 @@ static bool parse_options(int argc, char** argv, Options& o)
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
     if (a == "--n" && has_value) {
-      for (const std::string& s : split(argv[++i])) o.sizes.push_back(parse_size(s));
+      for (const std::string& s : bench::split_list(argv[++i])) o.sizes.push_back(parse_size(s));
     } else if (a == "--tags" && has_value) {
       const std::string t = argv[++i];
       o.sequential = t.find("seq") != std::string::npos;

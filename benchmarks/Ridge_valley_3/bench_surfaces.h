@@ -3,7 +3,8 @@
 //
 // Smooth test surfaces for the benchmarks: N points with analytic unit normals and the analytic
 // mean curvature at each point. Sign convention of the package: positive where the surface curves
-// away from the normal (a convex bump under outward normals).
+// away from the normal (a convex bump under outward normals). Also the benchmarks' one helper of
+// their command lines, split_list().
 
 #ifndef RIDGE_VALLEY_3_BENCH_SURFACES_H
 #define RIDGE_VALLEY_3_BENCH_SURFACES_H
@@ -13,10 +14,22 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <sstream>
 #include <string>
 #include <vector>
 
 namespace bench {
+
+/// the items of a comma-separated list ("a,b,c"), empty items left out
+inline std::vector<std::string> split_list(const std::string& text)
+{
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
 
 struct Sample
 {

@@ -463,15 +463,6 @@ quality::Row run_epd(const quality::Case& c, const quality::Cloud& cl, bool with
   return r;
 }
 
-std::vector<std::string> split(const std::string& s)
-{
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 bool has(const std::vector<std::string>& v, const std::string& x) { return std::find(v.begin(), v.end(), x) != v.end(); }
 
 // the rows among which the summary keeps the best threshold: those of one method (e.g. "jet_kmax_k=40")
@@ -491,16 +482,16 @@ int main(int argc, char** argv)
   double blur = 2.;                 // --blur: the Gaussian blur of a mesh case, in rho
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string o = argv[i], v = argv[i + 1];
-    if (o == "--surfaces") surfaces = split(v);
-    else if (o == "--noise") noises = split(v);
-    else if (o == "--methods") methods = split(v);
+    if (o == "--surfaces") surfaces = bench::split_list(v);
+    else if (o == "--noise") noises = bench::split_list(v);
+    else if (o == "--methods") methods = bench::split_list(v);
     else if (o == "--seed") seed = unsigned(std::atoi(v.c_str()));
     else if (o == "--threads") threads = std::atoi(v.c_str());
     else if (o == "--sine-step") sine_step = std::atof(v.c_str());
     else if (o == "--mesh-points") mesh_points = std::size_t(std::atol(v.c_str()));
     else if (o == "--blur") blur = std::atof(v.c_str());
     else if (o == "--epd-custom") {
-      const std::vector<std::string> f = split(v);
+      const std::vector<std::string> f = bench::split_list(v);
       for (std::size_t k = 0; k < 3 && k < f.size(); ++k) custom[k] = std::atof(f[k].c_str());
     }
     else { std::fprintf(stderr, "unknown option %s\n", o.c_str()); return EXIT_FAILURE; }

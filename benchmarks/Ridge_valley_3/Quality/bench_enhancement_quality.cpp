@@ -590,15 +590,6 @@ void run_upsample(const Input& in, const std::string& method_name)
   report(in, method_name, pts, t.time());
 }
 
-std::vector<std::string> split(const std::string& s)
-{
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) out.push_back(item);
-  return out;
-}
-
 std::string fixed(double v, int digits)
 {
   char buf[64];
@@ -622,9 +613,9 @@ int main(int argc, char** argv)
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool more = i + 1 < argc;
-    if (a == "--inputs" && more) inputs = split(argv[++i]);
-    else if (a == "--noise" && more) noises = split(argv[++i]);
-    else if (a == "--methods" && more) methods = split(argv[++i]);
+    if (a == "--inputs" && more) inputs = bench::split_list(argv[++i]);
+    else if (a == "--noise" && more) noises = bench::split_list(argv[++i]);
+    else if (a == "--methods" && more) methods = bench::split_list(argv[++i]);
     else if (a == "--box-n" && more) box_n = std::size_t(std::atof(argv[++i]));
     else if (a == "--fandisk-n" && more) fandisk_n = std::size_t(std::atof(argv[++i]));
     else if (a == "--mesh-n" && more) mesh_n = std::size_t(std::atof(argv[++i]));

@@ -77,16 +77,6 @@ struct Model
   std::vector<Point> truth;  // points along the lines a person would draw (empty: not labelled)
 };
 
-std::vector<std::string> split(const std::string& text)
-{
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 // x y z per line, '#' comments
 std::vector<Point> read_strokes(const std::string& file)
 {
@@ -237,7 +227,7 @@ int main(int argc, char** argv)
                         {"fixed_20deg_0.5", 20., 0.5}, {"none", 0., 0.}};
   std::printf("# model, points, rho, rule, angle_threshold, contrast_threshold, lines, features, kept, kept_features, "
               "precision, recall, length_precision, length_recall\n");
-  for (const std::string& name : split(models)) {
+  for (const std::string& name : bench::split_list(models)) {
     const Model m = load(name, data, labels);
     // the points by index, so that the curvature map (the MLS normals) has a key
     std::vector<RV::Feature_point<K> > features;
