@@ -60,9 +60,7 @@ struct Line_significance_thresholds
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
-/// the thresholds of the significance rule for `lines`: `angle` and `contrast` as given, or, when
-/// negative (automatic_threshold), half the length-weighted 90th percentile of the lines' values
-/// (over the lines that have one: side normals, a contrast above 0)
+/// throws std::invalid_argument unless each threshold is automatic_threshold or in its range
 inline void check_significance_thresholds(double angle, double contrast, const char* caller)
 {
   if (!(angle >= 0. || angle == automatic_threshold) || !(angle <= 180.))
@@ -71,6 +69,9 @@ inline void check_significance_thresholds(double angle, double contrast, const c
     throw std::invalid_argument(std::string(caller) + ": `minimum_line_contrast` must be in [0, 1] or automatic_threshold");
 }
 
+/// the thresholds of the significance rule for `lines`: `angle` and `contrast` as given, or, when
+/// automatic_threshold, half the length-weighted 90th percentile of the lines' values (over the lines
+/// that have one: side normals, a contrast above 0)
 template <typename LineRange>
 Line_significance_thresholds significance_thresholds(const LineRange& lines, double angle, double contrast,
                                                      const char* caller)
@@ -115,7 +116,7 @@ double crease_angle(const Feature_line<GeomTraits>& line)
    model's most pronounced lines, the 90th percentile of the lines' values weighted by their length.
    Relative thresholds keep the lines of a model whose only features are gentle (the sine surface of
    the paper's Fig. 5: crease angles about 30 degrees and contrast 0.3 on both of its lines) and drop
-   the crests of a model that also has pronounced features (CGAL's kitten: 19 of its 60 lines kept,
+   the crests of a model that also has pronounced features (CGAL's kitten scan: 17 of its 60 lines kept,
    the rims of its ears and base, its tail, the valley of its neck). The measured precision and recall
    against lines labelled by hand are in the benchmarks' README, section "Line significance".
 
