@@ -36,6 +36,9 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/IO/read_points.h>
 #include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/property_map.h>
+#include <boost/iterator/counting_iterator.hpp>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Point_set_3.h>
 #include <CGAL/detect_ridge_valley_points.h>
@@ -51,7 +54,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
-#include <map>
 #include <iterator>
 #include <sstream>
 #include <string>
@@ -67,6 +69,9 @@ typedef std::pair<Point, Vector> PN;
 typedef CGAL::Search_traits_3<K> Search_traits;
 typedef CGAL::Orthogonal_k_neighbor_search<Search_traits> Neighbor_search;
 typedef Neighbor_search::Tree Tree;
+// the same over point indices, for neighbours of the cloud's own points (coincident points kept apart)
+typedef CGAL::Search_traits_adapter<std::size_t, CGAL::Pointer_property_map<Point>::type, Search_traits> Index_traits;
+typedef CGAL::Orthogonal_k_neighbor_search<Index_traits> Index_search;
 typedef CGAL::Point_set_3<Point, Vector> Point_set;
 
 struct Model
@@ -169,16 +174,18 @@ void enhancement_row(const std::string& name, const char* rule, const std::vecto
   std::vector<Point> nodes;
   for (const auto& l : lines)
     for (const auto& nd : l.nodes) nodes.push_back(nd.position);
-  const Tree cloud_tree(before.begin(), before.end());
+  const CGAL::Pointer_property_map<Point>::type positions = CGAL::make_property_map(before);
+  const Index_search::Tree cloud_tree(boost::counting_iterator<std::size_t>(0),
+                                      boost::counting_iterator<std::size_t>(before.size()), Index_search::Splitter(),
+                                      Index_traits(positions));
+  const Index_search::Distance distance(positions);
   std::vector<std::vector<std::size_t> > nearest(before.size());
   std::vector<double> to_line(before.size(), std::numeric_limits<double>::infinity());
-  std::map<Point, std::size_t> index;
-  for (std::size_t i = 0; i < before.size(); ++i) index.emplace(before[i], i);
   const Tree node_tree(nodes.begin(), nodes.end());
   for (std::size_t i = 0; i < before.size(); ++i) {
-    Neighbor_search search(cloud_tree, before[i], 9);
+    Index_search search(cloud_tree, before[i], 9, 0, true, distance);
     for (const auto& hit : search)
-      if (hit.first != before[i]) nearest[i].push_back(index[hit.first]);
+      if (hit.first != i) nearest[i].push_back(hit.first);
     if (!nodes.empty()) to_line[i] = std::sqrt(Neighbor_search(node_tree, before[i], 1).begin()->second);
   }
   const double band = 9. * rho;
