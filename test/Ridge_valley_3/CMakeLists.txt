@@ -10,17 +10,18 @@ foreach(t ${RV3_TESTS})
 endforeach()
 
 # The enhancement tests also run on fandisk of CGAL's data set, sampled and blurred by
-# rv3_samples/blurred_mesh_sample.h, and the detection's on elephant with and without holes;
+# rv3_samples/blurred_mesh_sample.h, the detection's on elephant with and without holes, the
+# curvature's normal orientation on part;
 # scripts/fetch_cgal_data.sh (run by install_dependencies.sh) puts the meshes there. Without them the
 # tests fail and say so.
 set(RIDGE_VALLEY_3_CGAL_DATA_DIR "${PROJECT_SOURCE_DIR}/data/cgal" CACHE PATH
     "Directory of the meshes of CGAL's data set used by the tests (fandisk.off, elephant*.off; see scripts/fetch_cgal_data.sh)")
 # The line tests and the density step of the detection's sample a rounded box at random with
 # rv3_samples/random_rounded_box.h.
-foreach(t test_enhance_features test_extract_ridge_valley_lines test_detect_ridge_valley_points)
+foreach(t test_enhance_features test_extract_ridge_valley_lines test_detect_ridge_valley_points test_estimate_mls_curvature)
   target_link_libraries(${t} PRIVATE rv3_samples)
 endforeach()
-foreach(t test_enhance_features test_detect_ridge_valley_points)
+foreach(t test_enhance_features test_detect_ridge_valley_points test_estimate_mls_curvature)
   target_compile_definitions(${t} PRIVATE RV3_CGAL_DATA_DIR="${RIDGE_VALLEY_3_CGAL_DATA_DIR}")
 endforeach()
 # The detection's case on blurred fandisk is the detection benchmark's (mesh_cases.h), scored as there

@@ -1,15 +1,19 @@
 // Tests of CGAL::estimate_mls_curvature() against analytic surfaces (sphere, cylinder, plane,
 // saddle, torus), invariants (normal flip, rigid motion, scaling, point order), input types,
-// concurrency, kernels, noise, callbacks and bad input.
+// concurrency, kernels, noise, callbacks and bad input, and the orientation of estimated normals on
+// CGAL's part.off.
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
 #include <CGAL/IO/read_points.h>
+#include <CGAL/compute_average_spacing.h>
 #include <CGAL/estimate_mls_curvature.h>
 
 #include "test_utils.h"
+
+#include <rv3_samples/blurred_surface.h>
 
 #include <map>
 #include <stdexcept>
@@ -39,7 +43,7 @@ struct Discard
 };
 
 // Curvature results in double, in sample order.
-struct Result { double mean, gaussian, k_max, k_min; double dmax[3], dmin[3]; RV::Fit_status status; };
+struct Result { double mean, gaussian, k_max, k_min; double dmax[3], dmin[3]; RV::Fit_status status; double normal[3]; };
 
 template <typename Kernel, typename Concurrency = CGAL::Sequential_tag, typename ExtraNP = RV_np::Default_named_parameters>
 std::vector<Result> run(const std::vector<test::Sample>& samples, bool with_normals,
@@ -64,7 +68,8 @@ std::vector<Result> run(const std::vector<test::Sample>& samples, bool with_norm
                 CGAL::to_double(c.k_max), CGAL::to_double(c.k_min),
                 {CGAL::to_double(c.max_direction.x()), CGAL::to_double(c.max_direction.y()), CGAL::to_double(c.max_direction.z())},
                 {CGAL::to_double(c.min_direction.x()), CGAL::to_double(c.min_direction.y()), CGAL::to_double(c.min_direction.z())},
-                status[i]};
+                status[i],
+                {CGAL::to_double(c.normal.x()), CGAL::to_double(c.normal.y()), CGAL::to_double(c.normal.z())}};
     out.push_back(r);
   }
   return out;
@@ -475,6 +480,42 @@ bool test_estimated_normals_on_separate_parts()
   return true;
 }
 
+// Estimated normals on a noisy CAD part: CGAL's part.off (a block with a pocket, holes and sharp
+// edges), 20000 points at random by area, Gaussian noise of 0.2 rho (four noise seeds), no normals
+// given. Truth: the outward normal of the face each point was drawn on. Across a sharp edge the
+// faces' normals meet at 90 degrees or more, so one pair of noisy neighbours cannot tell the sign;
+// smooth regions oriented against each other by all the edges along their border get the pocket
+// and its walls right. Measured: 1 to 4 points inward per seed (eight seeds); a spanning tree over
+// the points (as CGAL::mst_orient_normals) turned the whole pocket inward, about 4900 points, at two
+// of the eight. Bound: at most 1 % inward (a point at an edge, whose estimated normal is the bisector
+// of two faces, may lean past 90 degrees from its own face).
+bool test_estimated_normals_on_noisy_cad_part()
+{
+  const rv3_samples::Reference_mesh mesh(std::string(RV3_CGAL_DATA_DIR) + "/part.off");
+  const std::vector<rv3_samples::Surface_point> on_mesh = rv3_samples::area_uniform_sample(mesh, 20000, 1);
+  std::vector<test::Sample> clean;
+  std::vector<Sc::Point_3> positions;
+  for (const rv3_samples::Surface_point& q : on_mesh) {
+    const rv3_samples::Vec3 n = mesh.face_normal(q.face);
+    clean.push_back(test::make_sample(q.p[0], q.p[1], q.p[2], n[0], n[1], n[2], 0., 0.));
+    positions.push_back(Sc::Point_3(q.p[0], q.p[1], q.p[2]));
+  }
+  const double rho = CGAL::compute_average_spacing<CGAL::Sequential_tag>(positions, 6);
+  for (unsigned int seed = 1; seed <= 4; ++seed) {
+    std::vector<test::Sample> s = clean;
+    CGAL::Random rnd(seed);
+    test::add_noise(s, 0.2 * rho, rnd);
+    const std::vector<Result> r = run<Sc, CGAL::Parallel_if_available_tag>(s, false);
+    std::size_t inward = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      inward += r[i].normal[0] * s[i].n[0] + r[i].normal[1] * s[i].n[1] + r[i].normal[2] * s[i].n[2] < 0.;
+    std::cout << "  part.off, 0.2 rho noise (seed " << seed << "), estimated normals: " << inward << " of " << s.size()
+              << " inward" << std::endl;
+    CHECK(double(inward) <= 0.01 * double(s.size()));
+  }
+  return true;
+}
+
 // The curvature map is written only when the computation completes.
 bool test_callback()
 {
@@ -649,6 +690,7 @@ int main()
   ok = test::report("estimated normals and noise", test_estimated_normals_and_noise()) && ok;
   ok = test::report("estimated normals match exact ones", test_estimated_normals_match_exact()) && ok;
   ok = test::report("estimated normals on separate parts", test_estimated_normals_on_separate_parts()) && ok;
+  ok = test::report("estimated normals on a noisy CAD part", test_estimated_normals_on_noisy_cad_part()) && ok;
   ok = test::report("unoriented normals", test_unoriented_normals()) && ok;
   ok = test::report("callback", test_callback()) && ok;
   ok = test::report("bad input", test_bad_input()) && ok;

@@ -309,10 +309,9 @@ void measure_anisotropy(Point_cloud& cloud)
 /*
   Normals for a cloud that has none: a degree-3 jet (CGAL::Monge_via_jet_fitting) fitted within
   `normal_radius` or the cloud's surround_radius, whichever is larger (at least 18 points, more
-  until they span a surface), then oriented by propagation along a minimum spanning tree
-  of the 18-nearest-neighbour graph weighted by 1 - |n_i . n_j| (Hoppe et al., as
-  CGAL::mst_orient_normals), seeded at the highest point with its normal turned to +z, per
-  connected component.
+  until they span a surface), then oriented over the 18-nearest-neighbour graph: within smooth
+  regions by propagation, regions against each other by the vote of all the edges between them,
+  each connected part from its highest point with its normal turned to +z (Orient_normals.h).
 */
 template <typename ConcurrencyTag>
 void estimate_normals(Point_cloud& cloud, double normal_radius, const std::vector<unsigned char>& levels = {},
@@ -357,7 +356,7 @@ void estimate_normals(Point_cloud& cloud, double normal_radius, const std::vecto
     if (l > 0. && std::isfinite(l)) { cloud.normals[i] = nrm / l; cloud.normal_unknown[i] = 0; }
     return true;
   });
-  orient_normals_by_mst(cloud, 18);
+  orient_normals_by_regions(cloud, 18);
   cloud.normals_estimated = true;
 }
 
