@@ -56,3 +56,19 @@ target_compile_options(bench_line_significance PRIVATE -Wall -Wextra $<$<CONFIG:
 add_executable(bench_prepared_cloud bench_prepared_cloud.cpp)
 target_link_libraries(bench_prepared_cloud PRIVATE ridge_valley_3_programs rv3_samples)
 target_compile_options(bench_prepared_cloud PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)
+
+# The paper's experiments (Paper/make_paper_figures.sh): analytic surfaces, measures against their truth and
+# pictures of point subsets, drawn with the program's renderer (needs libpng, as the program does)
+find_package(PNG QUIET)
+if(PNG_FOUND)
+  add_executable(paper_figure_data Paper/paper_figure_data.cpp)
+  target_link_libraries(paper_figure_data PRIVATE ridge_valley_3_programs PNG::PNG)
+  target_include_directories(paper_figure_data PRIVATE ${PROJECT_SOURCE_DIR}/tools/Ridge_valley_3/include)
+  target_compile_options(paper_figure_data PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)
+else()
+  message(STATUS "NOTICE: paper_figure_data requires libpng and will not be compiled.")
+endif()
+# Fig. 10: the library's pipeline with noisy node normals, with and without rotation optimisation
+add_executable(paper_node_normals Paper/paper_node_normals.cpp)
+target_link_libraries(paper_node_normals PRIVATE ridge_valley_3_programs)
+target_compile_options(paper_node_normals PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)
