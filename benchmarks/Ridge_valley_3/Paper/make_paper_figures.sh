@@ -74,13 +74,15 @@ b="$work/fig5_band.txt"
   echo "| selection | points | within ρ of a true line | farther | RMS distance to the line (ρ) | line length covered |"
   echo "| --- | ---: | ---: | ---: | ---: | ---: |"
   for lvl in low mid; do
-    name="|H| ≥ $(printf %.3f "$(kv "$b" threshold_$lvl)") (the $([ $lvl = low ] && echo "weakest" || echo "median") |H| on the lines)"
+    name="mean curvature magnitude ≥ $(printf %.3f "$(kv "$b" threshold_$lvl)") (the $([ $lvl = low ] && echo "weakest (5th percentile)" || echo "median") on the lines)"
     echo "| $name | $(kv "$b" above_$lvl) | $(kv "$b" near_$lvl) | $(( $(kv "$b" above_$lvl) - $(kv "$b" near_$lvl) )) (up to $(kv "$b" band_halfwidth_${lvl}_rho) ρ) | – | $(kv "$b" coverage_$lvl) |"
   done
   for c in paper default; do
     s="$work/fig5_$c.txt"
     echo "| EPD points, \`--criterion $c\` | $(kv "$s" features) | $(kv "$s" on_line) | $(( $(kv "$s" off_line) + $(kv "$s" wrong_type) )) | $(kv "$s" rms_offset_rho) | $(kv "$s" coverage) |"
   done
+  echo
+  echo "Lines from the \`--criterion paper\` points: the significance rule keeps $(jq .lines.significance.kept "$work/fig5/sine_surface_summary.json") of $(jq .lines.significance.dropped "$work/fig5/sine_surface_summary.json" | awk -v k="$(jq .lines.significance.kept "$work/fig5/sine_surface_summary.json")" '{ print $1 + k }')."
 } > "$out/fig5.md"
 
 # ------------------------------------------------------------------------------------------------
