@@ -11,7 +11,8 @@
 # do), paper_figure_data (analytic surfaces, measures against their truth, pictures of point subsets),
 # paper_node_normals (Fig. 10: the library's lines with noisy node normals) and bench_enhancement_quality
 # (Fig. 11/13/14: the package against CGAL's bilateral_smooth_point_set and edge_aware_upsample_point_set).
-# Needs cmake, a C++17 compiler, CGAL 5.5, Eigen, libpng, jq; no Python. About 10 minutes on 2 cores.
+# Needs cmake, a C++17 compiler, CGAL 5.5, Eigen, libpng, jq; no Python. On 2 cores: about 6 minutes to compile
+# the four programs (-j1), then about 3 minutes to run.
 set -euo pipefail
 top="$(cd "$(dirname "$0")/../../.." && pwd)"
 build="${BUILD_DIR:-$top/build}"

@@ -8,8 +8,8 @@
 // (rv3_tool/png_renderer.h), so that every picture of the manual shares one look.
 //
 //   paper_figure_data surface ridges|sqrt|crest|strip OUT.xyz [--spacing S] [--normal-noise DEG] [--seed N]
-//       a jittered grid with the analytic normals (x y z nx ny nz); ridges: z = A sin(B x), ridges 8
-//       spacings apart; sqrt: z = sin(sqrt(x)); crest: an asymmetric crest (Fig. 9); strip: a wavy ridge z = A exp(-(y - c sin x)^2 / 2w^2)
+//       a jittered grid with the analytic normals (x y z nx ny nz); ridges: z = A sin(B x) of period
+//       --period spacings (default 8), amplitude --amplitude spacings (default 1.5); sqrt: z = sin(sqrt(x)); crest: an asymmetric crest (Fig. 9); strip: a wavy ridge z = A exp(-(y - c sin x)^2 / 2w^2)
 //       (Fig. 10), its normals turned by a random angle up to DEG degrees
 //   paper_figure_data band POINTS.ply --lines X:T,... --spacing RHO [--png OUT --view AZ,EL --size WxH]
 //       the threshold truncation of Fig. 5(b): |H| above the weakest curvature found on the true lines
@@ -236,7 +236,7 @@ void draw(const Cloud& c, const std::vector<rv3_tool::Rgb>& colors, const Args& 
   // --fill 0: no hole filling, for the pictures of the holes that sliding opens
   r.set_hole_filling(a.number("fill", 1.) != 0.);
   r.draw_points(pos, nor, col, 0.75 * rho);
-  // the marks float a little toward the viewer so that they show on the surface they lie on
+  // the marks are drawn after the cloud and a little larger, so that they cover the points they lie on
   if (!mpos.empty()) {
     r.draw_points(mpos, mnor, mcol, 0.9 * rho);
   }
@@ -321,8 +321,8 @@ int surface(const Args& a)
   Asymmetric_crest crest;
   const Height_field* f = nullptr;
   if (kind == "ridges") {
-    // period 8 spacings: a ridge and the next valley 4 spacings apart, closer than the 2r = 6 rho
-    // diameter of the default neighbourhood, so that an unscreened fit sees both
+    // period 8 spacings by default: a ridge and the next valley 4 spacings (about 3 rho) apart, so
+    // that a neighbourhood of radius 3 to 6 rho holds both and an unscreened fit mixes them
     if (s <= 0.) s = 0.02;
     ridges.b = 2. * pi / (a.number("period", 8.) * s);
     ridges.a = a.number("amplitude", 1.5) * s;
