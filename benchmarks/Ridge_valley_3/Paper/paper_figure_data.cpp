@@ -8,9 +8,10 @@
 // (rv3_tool/png_renderer.h), so that every picture of the manual shares one look.
 //
 //   paper_figure_data surface ridges|sqrt|crest|strip OUT.xyz [--spacing S] [--normal-noise DEG] [--seed N]
-//       a jittered grid with the analytic normals (x y z nx ny nz); ridges: z = A sin(B x) of period
-//       --period spacings (default 8), amplitude --amplitude spacings (default 1.5); sqrt: z = sin(sqrt(x)); crest: an asymmetric crest (Fig. 9); strip: a wavy ridge z = A exp(-(y - c sin x)^2 / 2w^2)
-//       (Fig. 10), its normals turned by a random angle up to DEG degrees
+//       a jittered grid with the analytic normals (x y z nx ny nz), normals turned by a random angle up to
+//       DEG degrees; ridges: z = A sin(B x) of period --period spacings (default 8) and amplitude
+//       --amplitude spacings (default 1.5) (Fig. 8); sqrt: z = --height * sin(sqrt(x)); crest: an
+//       asymmetric crest (Fig. 9); strip: a wavy ridge z = A exp(-(y - c sin x)^2 / 2w^2) (Fig. 10)
 //   paper_figure_data band POINTS.ply --lines X:T,... --spacing RHO [--png OUT --view AZ,EL --size WxH]
 //       the threshold truncation of Fig. 5(b): |H| above the weakest curvature found on the true lines
 //   paper_figure_data score FEATURES.ply --lines X:T,... --spacing RHO [--y-range Y0,Y1]
