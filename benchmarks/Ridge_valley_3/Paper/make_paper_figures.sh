@@ -224,14 +224,17 @@ for mode in sharp conformal; do
   "$tool" all "$arma" -o "$work/fig12" --name arma_$mode --mode $mode --adaptive $R --view=90,0 --image-size 400x400
   s="$work/fig12/arma_${mode}_summary.json"
   r12="$(rho_of "$s")"
-  echo "| $mode | $(jq .lines.lines "$s") | $(jq .lines.nodes "$s") | $(ratio "$(jq .enhancement.mean_amplitude "$s")" "$r12") | $(jq .enhancement.enhanced_points "$s") | $(jq .enhancement.maintained_points "$s") |" >> "$work/fig12_rows.txt"
+  "$data" slide "$work/fig12/arma_${mode}_augmented.ply" "$work/fig12/arma_${mode}_enhanced.ply" --spacing "$r12" \
+    --near-x 0 > "$work/fig12/move_$mode.txt"
+  m="$work/fig12/move_$mode.txt"
+  echo "| $mode | $(jq .lines.lines "$s") | $(jq .lines.nodes "$s") | $(ratio "$(jq .enhancement.mean_amplitude "$s")" "$r12") | $(jq .enhancement.enhanced_points "$s") | $(jq .enhancement.maintained_points "$s") | $(kv "$m" moved) | $(kv "$m" rms_move_rho) | $(kv "$m" max_move_rho) |" >> "$work/fig12_rows.txt"
 done
 "$data" join "$work/fig12/arma_sharp_before_after.png" "$work/fig12/arma_conformal_before_after.png" "$fig/paper_fig12.png"
 {
   echo "Fig. 12, CGAL's armadillo.off (its $(jq .input.points "$work/fig12/arma_sharp_summary.json") vertices as the cloud, ρ = $(printf %.4g "$r12")), \`--adaptive\` (amplitude and regions per node from its affiliated points). $stamp"
   echo
-  echo "| mode | lines | nodes | mean amplitude (ρ) | points enhanced | points maintained |"
-  echo "| --- | ---: | ---: | ---: | ---: | ---: |"
+  echo "| mode | lines | nodes | mean amplitude (ρ) | points enhanced | points maintained | points moved | RMS move (ρ) | largest move (ρ) |"
+  echo "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
   cat "$work/fig12_rows.txt"
 } > "$out/fig12.md"
 

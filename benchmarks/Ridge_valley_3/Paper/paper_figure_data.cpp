@@ -19,7 +19,8 @@
 //   paper_figure_data overlay CLOUD.ply MARKS.ply OUT.png [--view AZ,EL --size WxH --box X0,X1,Y0,Y1 --fill 0|1]
 //       the cloud in grey with the marks (feature points, or nodes) in red (ridge) and blue (valley)
 //   paper_figure_data slide BEFORE.ply AFTER.ply --spacing RHO --near-x X [--width W] [--png OUT ...]
-//       lateral sliding and the largest hole near the line x = X (Fig. 9), AFTER point i being BEFORE's i
+//       the moves (3D, lateral in xy, along z), and the largest hole near the line x = X (Fig. 9), AFTER
+//       point i being BEFORE's i
 //   paper_figure_data fold BEFORE.ply AFTER.ply --spacing RHO
 //       the largest normal jump between neighbours over the moved points (Fig. 10)
 //   paper_figure_data deviation REF.ply CLOUD.ply OUT.png --spacing RHO [--range R]
@@ -512,7 +513,7 @@ int slide(const Args& a)
   const Cloud b = read_ply(a.at(0)), c = read_ply(a.at(1));
   if (b.size() != c.size()) throw std::runtime_error("the clouds differ in size");
   const double rho = a.number("spacing", 1.), X = a.number("near-x", 0.), w = a.number("width", 3.) * rho;
-  double lateral = 0., lateral_sq = 0., vertical = 0.;
+  double lateral = 0., lateral_sq = 0., vertical = 0., move = 0., move_sq = 0.;
   std::size_t moved = 0;
   for (std::size_t i = 0; i < b.size(); ++i) {
     const double dx = c.rows[i][0] - b.rows[i][0], dy = c.rows[i][1] - b.rows[i][1], dz = c.rows[i][2] - b.rows[i][2];
@@ -522,7 +523,10 @@ int slide(const Args& a)
     lateral = std::max(lateral, l);
     lateral_sq += l * l;
     vertical = std::max(vertical, std::abs(dz));
+    move = std::max(move, std::sqrt(l * l + dz * dz));
+    move_sq += l * l + dz * dz;
   }
+  std::printf("rms_move_rho %.3f\nmax_move_rho %.3f\n", moved ? std::sqrt(move_sq / double(moved)) / rho : 0., move / rho);
   std::printf("moved %zu\nmax_lateral_rho %.3f\nrms_lateral_rho %.3f\nmax_vertical_rho %.3f\nhole_before_rho %.3f\nhole_after_rho %.3f\n",
               moved, lateral / rho, moved ? std::sqrt(lateral_sq / double(moved)) / rho : 0., vertical / rho,
               largest_hole(b, X, w, rho), largest_hole(c, X, w, rho));
