@@ -64,8 +64,9 @@ Mls_curvature<GeomTraits> to_user_curvature(const Point_curvature& pc)
    Normals: if a normal map is given, its normals are used; they should be consistently oriented,
    and each neighbour's normal is flipped to agree with the query point's, so an unoriented input
    still gives correct curvature magnitudes with signs relative to each point's own normal. Without
-   a normal map, normals are estimated by jet fitting within `normal_radius` and oriented by a
-   minimum spanning tree (the +z side of the highest point is "outside").
+   a normal map, normals are estimated by jet fitting within `normal_radius` and oriented region by
+   region: smooth regions by propagation, then against each other by the vote of all the edges
+   between them (the +z side of the highest point is "outside").
 
    \tparam ConcurrencyTag enables sequential versus parallel algorithm. Possible values are
            `Sequential_tag`, `Parallel_tag`, and `Parallel_if_available_tag`.

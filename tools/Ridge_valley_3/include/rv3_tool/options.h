@@ -98,7 +98,7 @@ inline const char* usage_text()
     "  all         every step and every output (enhance and segment)\n"
     "  sample      sample the surface of an OFF triangle mesh into a point cloud with normals\n"
     "INPUT         PLY, XYZ, OFF (vertices) or PWN point file, with or without normals\n"
-    "              (absent normals are estimated by jet fitting and oriented by a spanning tree)\n"
+    "              (absent normals are estimated by jet fitting and oriented region by region)\n"
     "\n"
     "Output\n"
     "  -o, --output-dir DIR     directory of the outputs (default out; created)\n"
