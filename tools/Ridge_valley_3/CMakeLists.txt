@@ -24,4 +24,11 @@ if(BUILD_TESTING)
   target_compile_features(test_png_renderer PRIVATE cxx_std_17)
   target_compile_options(test_png_renderer PRIVATE -Wall -Wextra -pedantic)
   add_test(NAME test_png_renderer COMMAND test_png_renderer WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  # the binary PLY reader and writer against CGAL's, and the files they leave to CGAL
+  add_executable(test_binary_ply test/test_binary_ply.cpp)
+  target_link_libraries(test_binary_ply PRIVATE ridge_valley_3_programs)  # CGAL, with the sanitizer flags
+  target_include_directories(test_binary_ply PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_compile_features(test_binary_ply PRIVATE cxx_std_17)
+  target_compile_options(test_binary_ply PRIVATE -Wall -Wextra -pedantic)
+  add_test(NAME test_binary_ply COMMAND test_binary_ply)
 endif()

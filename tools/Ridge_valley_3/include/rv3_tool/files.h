@@ -5,6 +5,7 @@
 #ifndef RV3_TOOL_FILES_H
 #define RV3_TOOL_FILES_H
 
+#include <rv3_tool/binary_ply.h>
 #include <rv3_tool/ply_header_check.h>
 
 #include <CGAL/Point_set_3.h>
@@ -78,7 +79,8 @@ void read_point_cloud(const std::string& file, PointSet& points)
     std::ostringstream captured;
     std::streambuf* previous = std::cerr.rdbuf(captured.rdbuf());
     try {
-      ok = CGAL::IO::read_point_set(file, points);
+      // binary PLY of scalar vertex properties in large blocks; every other file through CGAL
+      ok = (ext == ".ply" && read_binary_ply(file, points)) || CGAL::IO::read_point_set(file, points);
     } catch (const std::exception& e) {
       captured << e.what();
       ok = false;
@@ -156,8 +158,11 @@ inline void write_text_atomically(const std::string& file, const std::string& in
 template <typename PointSet>
 void write_point_cloud(const std::string& file, const std::string& input, PointSet& points, bool ascii)
 {
+  const bool binary_ply = !ascii && lower_extension(file) == ".ply";
   write_atomically(file, input, [&](const std::string& tmp) {
-    return CGAL::IO::write_point_set(tmp, points, CGAL::parameters::use_binary_mode(!ascii).stream_precision(10));
+    // the binary PLY in large blocks, the same bytes as CGAL's writer; ascii and other formats through CGAL
+    return (binary_ply && write_binary_ply(tmp, points)) ||
+           CGAL::IO::write_point_set(tmp, points, CGAL::parameters::use_binary_mode(!ascii).stream_precision(10));
   });
 }
 

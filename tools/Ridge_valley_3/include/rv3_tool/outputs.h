@@ -66,7 +66,7 @@ inline void add_colors(Point_set& s, const std::vector<Rgb>& colors)
 /// sources of feature points, else 0), colours by mean curvature.
 inline void write_annotated_cloud(const std::string& file, const Options& o, const Results& r)
 {
-  Point_set s = r.input;
+  Point_set s = ply_copy(r.input);
   auto mean = new_property<float>(s, "mean_curvature");
   auto gauss = new_property<float>(s, "gaussian_curvature");
   auto kmax = new_property<float>(s, "k_max");
@@ -127,7 +127,7 @@ inline std::vector<Rgb> patch_colors(const Results& r)
 /// the input with its patch (`patch`, from 0) and a colour per patch
 inline void write_segments(const std::string& file, const Options& o, const Results& r)
 {
-  Point_set s = r.input;
+  Point_set s = ply_copy(r.input);
   auto patch = new_property<int>(s, "patch");
   std::size_t k = 0;
   for (Point_set::Index i : s) patch[i] = static_cast<int>(r.patch[k++]);
@@ -222,11 +222,10 @@ inline void write_lines_ply(const std::string& file, const Options& o, const Res
 }
 
 /// P' with feature_type (0 input, +1 ridge node, -1 valley node); the Boolean is_feature is
-/// implied by it (PLY has no Boolean type)
-inline void write_flagged_cloud(const std::string& file, const Options& o, Point_set s)
+/// implied by it (PLY has no Boolean type: ply_copy() leaves it out)
+inline void write_flagged_cloud(const std::string& file, const Options& o, const Point_set& cloud)
 {
-  auto flag = s.property_map<bool>("is_feature");  // CGAL 5.5: (map, found)
-  if (flag.second) s.remove_property_map(flag.first);
+  Point_set s = ply_copy(cloud);
   write_point_cloud(file, o.input, s, o.ascii);
 }
 
