@@ -91,6 +91,29 @@ void advise_huge_pages(const Map& map, std::size_t capacity)
   advise_huge_pages(static_cast<const void*>(map.data()), capacity * sizeof(typename Map::value_type));
 }
 
+/// the property `name` advised if it has the C++ type T; `false` if it has another type
+template <typename T, typename PointSet>
+bool advise_property(const PointSet& points, const std::string& name)
+{
+  const auto found = points.template property_map<T>(name);
+  if (found.second) advise_huge_pages(found.first, points.base().capacity());
+  return found.second;
+}
+
+/// every property of `points`, reserved and not yet filled, of Point_set_3's own types and those a PLY holds
+template <typename PointSet>
+void advise_huge_pages(const PointSet& points)
+{
+  for (const std::string& name : points.base().properties())
+    advise_property<typename PointSet::Index>(points, name) || advise_property<typename PointSet::Point_3>(points, name) ||
+      advise_property<typename PointSet::Vector_3>(points, name) || advise_property<std::int8_t>(points, name) ||
+      advise_property<std::uint8_t>(points, name) || advise_property<std::int16_t>(points, name) ||
+      advise_property<std::uint16_t>(points, name) || advise_property<std::int32_t>(points, name) ||
+      advise_property<std::uint32_t>(points, name) || advise_property<std::int64_t>(points, name) ||
+      advise_property<std::uint64_t>(points, name) || advise_property<float>(points, name) ||
+      advise_property<double>(points, name);
+}
+
 struct Property
 {
   std::string name;
@@ -204,7 +227,6 @@ template <typename T, typename PointSet>
 Column_reader property_reader(PointSet& points, const Property& p, std::size_t record)
 {
   typename PointSet::template Property_map<T> map = points.template add_property_map<T>(p.name, T()).first;
-  advise_huge_pages(map, points.base().capacity());
   const std::size_t offset = p.offset;
   return [map, offset, record](const char* records, std::size_t first, std::size_t count) {
     for (std::size_t k = 0; k < count; ++k)
@@ -280,7 +302,6 @@ template <typename Point, typename Vector>
 bool read_binary_ply(const std::string& file, CGAL::Point_set_3<Point, Vector>& points)
 {
   namespace B = binary_ply;
-  typedef CGAL::Point_set_3<Point, Vector> Point_set;
   if (!std::is_same<typename CGAL::Kernel_traits<Point>::Kernel::FT, double>::value || !B::little_endian_host())
     return false;
   if (!points.empty() || points.number_of_removed_points() != 0 || points.base().properties().size() != 2) return false;
@@ -308,8 +329,6 @@ bool read_binary_ply(const std::string& file, CGAL::Point_set_3<Point, Vector>& 
                              (sized ? std::to_string(total) : std::string("too many")) + " announced");
   const B::Element& v = *vertices;
   points.reserve(v.count);  // the properties added below get this capacity too
-  B::advise_huge_pages(points.template property_map<typename Point_set::Index>("index").first, v.count);
-  B::advise_huge_pages(points.point_map(), v.count);
   std::vector<B::Column_reader> columns;
   for (const B::Property& p : v.properties)  // in the header's order, as CGAL adds them
     if (!B::is_coordinate(p.name)) columns.push_back(B::property_reader(points, p, v.record));
@@ -317,10 +336,10 @@ bool read_binary_ply(const std::string& file, CGAL::Point_set_3<Point, Vector>& 
   columns.push_back(B::triple_reader(points.point_map(), xyz, v.record));
   if (normals) {  // CGAL adds the normal map after the other properties
     points.add_normal_map();
-    B::advise_huge_pages(points.normal_map(), v.count);
     const B::Property* n[3] = {B::find(v, "nx"), B::find(v, "ny"), B::find(v, "nz")};
     columns.push_back(B::triple_reader(points.normal_map(), n, v.record));
   }
+  B::advise_huge_pages(points);
   points.resize(v.count);
   B::read_records(in, h.body + static_cast<std::streamoff>(before), v.count, v.record, columns);
   return true;
@@ -433,15 +452,14 @@ bool write_binary_ply(const std::string& file, const CGAL::Point_set_3<Point, Ve
 
 namespace binary_ply {
 
-/// adds to `to` the property `name` of `from` if it has the C++ type T (its storage advised to huge
-/// pages) and the copy of its values to `fills`; `false` if it has another type
+/// adds to `to` the property `name` of `from` if it has the C++ type T, and the copy of its values
+/// to `fills`; `false` if it has another type
 template <typename T, typename PointSet>
 bool copy_column(const PointSet& from, PointSet& to, const std::string& name, std::vector<std::function<void()> >& fills)
 {
   const auto source = from.template property_map<T>(name);
   if (!source.second) return false;
   auto target = to.template add_property_map<T>(name, T()).first;
-  advise_huge_pages(target, to.base().capacity());
   fills.push_back([&from, source, target]() mutable {
     std::size_t k = 0;
     for (typename PointSet::Index i : from) target[typename PointSet::Index(k++)] = source.first[i];
@@ -465,23 +483,22 @@ void copy_ply_property(const PointSet& from, PointSet& to, const std::string& na
 /// The points of `from` (removed ones apart) with the properties a PLY file holds, those CGAL's
 /// writer writes, in their order: the copy an output adds its columns to, which is written as `from`
 /// would be. Other properties (the program's curvature records, about 110 bytes a point; Booleans)
-/// are left out: copying them is most of the time of writing a cloud.
-template <typename Point, typename Vector>
-CGAL::Point_set_3<Point, Vector> ply_copy(const CGAL::Point_set_3<Point, Vector>& from)
+/// are left out: copying them is most of the time of writing a cloud. `add_columns` adds the
+/// output's own properties (after those, in its order) before the storage is filled, so that they
+/// get huge pages too.
+template <typename Point, typename Vector, typename AddColumns>
+CGAL::Point_set_3<Point, Vector> ply_copy(const CGAL::Point_set_3<Point, Vector>& from, const AddColumns& add_columns)
 {
   namespace B = binary_ply;
   typedef CGAL::Point_set_3<Point, Vector> Point_set;
   const std::size_t n = from.number_of_points();
   Point_set to;
   to.reserve(n);  // the properties added below get this capacity too
-  B::advise_huge_pages(to.template property_map<typename Point_set::Index>("index").first, n);
-  B::advise_huge_pages(to.point_map(), n);
   std::vector<std::function<void()> > fills;
   for (const std::string& name : from.base().properties()) {
     if (name == "index" || name == "point") continue;  // every point set has them first
     if (name == "normal" && from.has_normal_map()) {
       to.add_normal_map();
-      B::advise_huge_pages(to.normal_map(), n);
       fills.push_back([&]() {
         std::size_t k = 0;
         for (typename Point_set::Index i : from) to.normal(typename Point_set::Index(k++)) = from.normal(i);
@@ -490,11 +507,19 @@ CGAL::Point_set_3<Point, Vector> ply_copy(const CGAL::Point_set_3<Point, Vector>
       B::copy_ply_property(from, to, name, fills);
     }
   }
+  add_columns(to);
+  B::advise_huge_pages(to);
   to.resize(n);
   std::size_t k = 0;
   for (typename Point_set::Index i : from) to.point(typename Point_set::Index(k++)) = from.point(i);
   for (const std::function<void()>& fill : fills) fill();
   return to;
+}
+
+template <typename Point, typename Vector>
+CGAL::Point_set_3<Point, Vector> ply_copy(const CGAL::Point_set_3<Point, Vector>& from)
+{
+  return ply_copy(from, [](CGAL::Point_set_3<Point, Vector>&) {});
 }
 
 } // namespace rv3_tool

@@ -25,9 +25,11 @@ inline Rgb feature_color(RV::Feature_type t) { return t == RV::Feature_type::RID
 inline std::vector<Rgb> mean_curvature_colors(const Results& r)
 {
   std::vector<double> h;
+  h.reserve(r.curvature.size());  // part of the output's writing time: no regrowth
   for (const auto& c : r.curvature) h.push_back(CGAL::to_double(c.mean_curvature));
   const double range = robust_abs_range(h);
   std::vector<Rgb> colors;
+  colors.reserve(h.size());
   for (const double v : h) colors.push_back(diverging_color(v, range));
   return colors;
 }
@@ -45,6 +47,12 @@ template <typename T>
 typename Point_set::template Property_map<T> new_property(Point_set& s, const std::string& name)
 {
   return s.add_property_map<T>(name, T()).first;
+}
+
+/// red, green, blue: of the copy that ply_copy() makes, or added by add_colors()
+inline void add_color_properties(Point_set& s)
+{
+  for (const char* c : {"red", "green", "blue"}) new_property<unsigned char>(s, c);
 }
 
 inline void add_colors(Point_set& s, const std::vector<Rgb>& colors)
@@ -66,7 +74,16 @@ inline void add_colors(Point_set& s, const std::vector<Rgb>& colors)
 /// sources of feature points, else 0), colours by mean curvature.
 inline void write_annotated_cloud(const std::string& file, const Options& o, const Results& r)
 {
-  Point_set s = ply_copy(r.input);
+  const bool detected = !r.epd.empty();
+  Point_set s = ply_copy(r.input, [detected](Point_set& t) {  // the properties below, in their order
+    for (const char* name : {"mean_curvature", "gaussian_curvature", "k_max", "k_min"}) new_property<float>(t, name);
+    new_property<unsigned char>(t, "outlier");
+    if (detected) {
+      new_property<float>(t, "epd");
+      new_property<int>(t, "feature_type");
+    }
+    add_color_properties(t);
+  });
   auto mean = new_property<float>(s, "mean_curvature");
   auto gauss = new_property<float>(s, "gaussian_curvature");
   auto kmax = new_property<float>(s, "k_max");
@@ -81,7 +98,7 @@ inline void write_annotated_cloud(const std::string& file, const Options& o, con
     kmin[i] = static_cast<float>(CGAL::to_double(c.k_min));
     outlier[i] = r.status[k - 1] == RV::Fit_status::STRAY_POINT ? 1 : 0;
   }
-  if (!r.epd.empty()) {
+  if (detected) {
     auto epd = new_property<float>(s, "epd");
     auto type = new_property<int>(s, "feature_type");
     k = 0;
@@ -127,7 +144,10 @@ inline std::vector<Rgb> patch_colors(const Results& r)
 /// the input with its patch (`patch`, from 0) and a colour per patch
 inline void write_segments(const std::string& file, const Options& o, const Results& r)
 {
-  Point_set s = ply_copy(r.input);
+  Point_set s = ply_copy(r.input, [](Point_set& t) {  // the properties below, in their order
+    new_property<int>(t, "patch");
+    add_color_properties(t);
+  });
   auto patch = new_property<int>(s, "patch");
   std::size_t k = 0;
   for (Point_set::Index i : s) patch[i] = static_cast<int>(r.patch[k++]);
