@@ -134,6 +134,7 @@ static void random_property(Point_set& s, const std::string& name, Random& rando
   for (Point_set::Index i : s) {
     T value;
     std::uint64_t bits = random();
+    if constexpr (std::is_same<T, bool>::value) bits &= 1;  // a bool holds 0 or 1 only
     std::memcpy(&value, &bits, sizeof(T));
     if (finite && std::is_floating_point<T>::value && !std::isfinite(static_cast<double>(value)))
       value = static_cast<T>(bits % 1000) / static_cast<T>(7);

@@ -88,6 +88,7 @@ inline void advise_huge_pages(const void* data, std::size_t bytes)
 template <typename Map>
 void advise_huge_pages(const Map& map, std::size_t capacity)
 {
+  if (capacity == 0) return;  // data() is &v[0]: a null reference without storage
   advise_huge_pages(static_cast<const void*>(map.data()), capacity * sizeof(typename Map::value_type));
 }
 
