@@ -199,8 +199,9 @@ done
 
 # ------------------------------------------------------------------------------------------------
 # Fig. 11/13/14: fandisk, clean and noisy, CAD and sharp recovery against CGAL's edge-aware methods
-"$bench" --inputs fandisk --noise clean,0.1,0.3 --methods input,sharpen,cad,bilateral,upsample --threads "${JOBS:-1}" \
-  > "$work/fig11_bench.txt"
+mkdir -p "$work/fig11_clouds"
+RV3_BENCH_DUMP="$work/fig11_clouds" "$bench" --inputs fandisk --noise clean,0.1,0.3 \
+  --methods input,sharpen,cad,bilateral,upsample --threads "${JOBS:-1}" > "$work/fig11_bench.txt"
 fandisk="$top/data/cgal/fandisk.off"
 "$tool" sample "$fandisk" -o "$work/fig11" --points 80000 --blur 3 --quiet
 "$tool" sample "$fandisk" -o "$work/fig11" --name fandisk_noisy --points 80000 --blur 3 --noise 0.3 --quiet
@@ -208,12 +209,27 @@ fandisk="$top/data/cgal/fandisk.off"
 "$tool" all "$work/fig11/fandisk_noisy_noisy.ply" -o "$work/fig11" --name noisy_cad --mode cad $R --image-size 400x400
 cp "$work/fig11/clean_cad_before_after.png" "$fig/paper_fig11_clean_cad.png"
 cp "$work/fig11/noisy_cad_before_after.png" "$fig/paper_fig13_noisy_cad.png"
+# the benchmark's own outputs side by side (input, bilateral x3, edge-aware upsampling, CAD), clean and 0.3 rho
+printf 'ply\nformat ascii 1.0\nelement vertex 0\nproperty double x\nproperty double y\nproperty double z\nend_header\n' \
+  > "$work/fig11_clouds/no_marks.ply"
+rho11=$(jq .sample.spacing "$work/fig11/fandisk_summary.json")
+for noise in clean 0.3rho; do
+  panels=()
+  for m in input bilateral_x3 edge_aware_upsample cad; do
+    "$data" overlay "$work/fig11_clouds/fandisk_${noise}_$m.ply" "$work/fig11_clouds/no_marks.ply" \
+      "$P/fig11_${noise}_$m.png" --view 30,35 --size 400x400 --spacing "$rho11"
+    panels+=("$P/fig11_${noise}_$m.png")
+  done
+  "$data" join "${panels[@]}" "$P/fig11_${noise}_methods.png"
+done
+cp "$P/fig11_clean_methods.png" "$fig/paper_fig11_methods.png"
+cp "$P/fig11_0.3rho_methods.png" "$fig/paper_fig13_methods.png"
 {
   echo "Fig. 11/13/14, CGAL's fandisk sampled (80000 points, blue noise) and blurred over 3ρ as \`ridge_valley_3 sample --points 80000 --blur 3\` does (\`rv3_samples::sample_blurred_mesh()\`), clean and with Gaussian noise of 0.1ρ and 0.3ρ per coordinate (normals re-estimated); the package's defaults (automatic amplitude) against CGAL's \`bilateral_smooth_point_set\` (k = 18, sharpness 25°, 1/3/5 iterations) and \`edge_aware_upsample_point_set\` (sharpness 25°, 2 × points). Distances to the mesh in ρ; band: output points within 3ρ of a sharp edge of the mesh (dihedral angle > 30°); coverage: fraction of the sharp-edge length with an output point within 0.5ρ. $stamp (\`bench_enhancement_quality --inputs fandisk --noise clean,0.1,0.3 --methods input,sharpen,cad,bilateral,upsample\`)"
   echo
   grep '^|' "$work/fig11_bench.txt"
   echo
-  echo "Pictures: \`ridge_valley_3 all ... --mode cad\` on the clean cloud ($(jq .lines.lines "$work/fig11/clean_cad_summary.json") lines) and on the cloud with noise of 0.3ρ (\`sample --noise 0.3\`: normals dropped and re-estimated; $(jq .lines.lines "$work/fig11/noisy_cad_summary.json") lines)."
+  echo "Pictures: \`ridge_valley_3 all ... --mode cad\` on the clean cloud ($(jq .lines.lines "$work/fig11/clean_cad_summary.json") lines) and on the cloud with noise of 0.3ρ (\`sample --noise 0.3\`: normals dropped and re-estimated; $(jq .lines.lines "$work/fig11/noisy_cad_summary.json") lines); the benchmark's outputs (input, bilateral ×3, EAR, CAD) side by side, clean and 0.3ρ: paper_fig11_methods.png, paper_fig13_methods.png."
 } > "$out/fig11.md"
 
 # ------------------------------------------------------------------------------------------------

@@ -42,7 +42,8 @@
 //        rms_outside_band_rho, normal_band_deg, edge_coverage, seconds, enhance_seconds   (then a Markdown table)
 // RV3_BENCH_DUMP=DIR writes DIR/<method>.csv for each mode of the package, a line per output point: input
 // position, output position, distance to the true surface and of the input position to the true sharp
-// edges (both in rho), 1 for an inserted node; and DIR/lines.csv (line, node position, 1 for a ridge).
+// edges (both in rho), 1 for an inserted node; and DIR/lines.csv (line, node position, 1 for a ridge); and
+// every method's output cloud as DIR/INPUT_NOISE_METHOD.ply (the pictures of Paper/make_paper_figures.sh).
 // Method "augmented": the input plus the line nodes (augment_point_set), not enhanced: a control for what
 // the inserted nodes alone contribute to the measures of the three modes.
 
@@ -422,9 +423,26 @@ struct Row
 
 std::vector<Row> rows;
 
+// with RV3_BENCH_DUMP=DIR, every scored output as DIR/INPUT_NOISE_METHOD.ply (ASCII, x y z nx ny nz), for the
+// pictures of make_paper_figures.sh
+void dump_output(const Input& in, const std::string& method, const std::vector<PN>& out)
+{
+  const char* dir = std::getenv("RV3_BENCH_DUMP");
+  if (!dir) return;
+  std::ofstream f(std::string(dir) + "/" + in.name + "_" + in.noise_name + "_" + method + ".ply");
+  f << "ply\nformat ascii 1.0\nelement vertex " << out.size()
+    << "\nproperty double x\nproperty double y\nproperty double z\nproperty double nx\nproperty double ny\nproperty double nz\n"
+       "end_header\n";
+  f.precision(9);
+  for (const PN& p : out)
+    f << p.first.x() << ' ' << p.first.y() << ' ' << p.first.z() << ' ' << p.second.x() << ' ' << p.second.y() << ' '
+      << p.second.z() << '\n';
+}
+
 void report(const Input& in, const std::string& method, const std::vector<PN>& out, double seconds, double enhance_seconds = -1.,
             const std::string& note = std::string())
 {
+  dump_output(in, method, out);
   Row r;
   r.input = in.name;
   r.noise = in.noise_name;
