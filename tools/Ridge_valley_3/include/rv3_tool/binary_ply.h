@@ -92,6 +92,15 @@ void advise_huge_pages(const Map& map, std::size_t capacity)
   advise_huge_pages(static_cast<const void*>(map.data()), capacity * sizeof(typename Map::value_type));
 }
 
+/// calls `f(T())` for each scalar type a PLY property of a Point_set_3 may have, in the order CGAL's
+/// writer tries them, until `f` returns true; `false` if it never does
+template <typename F>
+bool first_scalar_type(F&& f)
+{
+  return f(std::int8_t()) || f(std::uint8_t()) || f(std::int16_t()) || f(std::uint16_t()) || f(std::int32_t()) ||
+         f(std::uint32_t()) || f(std::int64_t()) || f(std::uint64_t()) || f(float()) || f(double());
+}
+
 /// the property `name` advised if it has the C++ type T; `false` if it has another type
 template <typename T, typename PointSet>
 bool advise_property(const PointSet& points, const std::string& name)
@@ -107,12 +116,8 @@ void advise_huge_pages(const PointSet& points)
 {
   for (const std::string& name : points.base().properties())
     advise_property<typename PointSet::Index>(points, name) || advise_property<typename PointSet::Point_3>(points, name) ||
-      advise_property<typename PointSet::Vector_3>(points, name) || advise_property<std::int8_t>(points, name) ||
-      advise_property<std::uint8_t>(points, name) || advise_property<std::int16_t>(points, name) ||
-      advise_property<std::uint16_t>(points, name) || advise_property<std::int32_t>(points, name) ||
-      advise_property<std::uint32_t>(points, name) || advise_property<std::int64_t>(points, name) ||
-      advise_property<std::uint64_t>(points, name) || advise_property<float>(points, name) ||
-      advise_property<double>(points, name);
+      advise_property<typename PointSet::Vector_3>(points, name) ||
+      first_scalar_type([&](auto value) { return advise_property<decltype(value)>(points, name); });
 }
 
 struct Property
@@ -393,22 +398,32 @@ void add_triple(Map map, const std::string& prefix, std::string& header, std::ve
   record += 3 * sizeof(double);
 }
 
+/// the PLY name of a scalar type
+template <typename T> const char* ply_type_name();
+template <> inline const char* ply_type_name<std::int8_t>() { return "char"; }
+template <> inline const char* ply_type_name<std::uint8_t>() { return "uchar"; }
+template <> inline const char* ply_type_name<std::int16_t>() { return "short"; }
+template <> inline const char* ply_type_name<std::uint16_t>() { return "ushort"; }
+template <> inline const char* ply_type_name<std::int32_t>() { return "int"; }
+template <> inline const char* ply_type_name<std::uint32_t>() { return "uint"; }
+template <> inline const char* ply_type_name<float>() { return "float"; }
+template <> inline const char* ply_type_name<double>() { return "double"; }
+
+/// the type CGAL's writer writes a property of type T as: 64-bit integers as 32-bit ones
+template <typename T>
+using Written_as = typename std::conditional<std::is_same<T, std::int64_t>::value, std::int32_t,
+                   typename std::conditional<std::is_same<T, std::uint64_t>::value, std::uint32_t, T>::type>::type;
+
 /// one property of another name than point and normal, with the types CGAL's writer knows, in its
 /// order; a property of another type is left out, as CGAL does (our curvature records, Booleans)
 template <typename PointSet>
 void add_property(const PointSet& points, const std::string& name, std::string& header,
                   std::vector<Column_writer<PointSet> >& columns, std::size_t& record)
 {
-  add_column<std::int8_t, std::int8_t>(points, name, "char", header, columns, record) ||
-    add_column<std::uint8_t, std::uint8_t>(points, name, "uchar", header, columns, record) ||
-    add_column<std::int16_t, std::int16_t>(points, name, "short", header, columns, record) ||
-    add_column<std::uint16_t, std::uint16_t>(points, name, "ushort", header, columns, record) ||
-    add_column<std::int32_t, std::int32_t>(points, name, "int", header, columns, record) ||
-    add_column<std::uint32_t, std::uint32_t>(points, name, "uint", header, columns, record) ||
-    add_column<std::int64_t, std::int32_t>(points, name, "int", header, columns, record) ||
-    add_column<std::uint64_t, std::uint32_t>(points, name, "uint", header, columns, record) ||
-    add_column<float, float>(points, name, "float", header, columns, record) ||
-    add_column<double, double>(points, name, "double", header, columns, record);
+  first_scalar_type([&](auto value) {
+    typedef Written_as<decltype(value)> Written;
+    return add_column<decltype(value), Written>(points, name, ply_type_name<Written>(), header, columns, record);
+  });
 }
 
 } // namespace binary_ply
@@ -472,11 +487,7 @@ bool copy_column(const PointSet& from, PointSet& to, const std::string& name, st
 template <typename PointSet>
 void copy_ply_property(const PointSet& from, PointSet& to, const std::string& name, std::vector<std::function<void()> >& fills)
 {
-  copy_column<std::int8_t>(from, to, name, fills) || copy_column<std::uint8_t>(from, to, name, fills) ||
-    copy_column<std::int16_t>(from, to, name, fills) || copy_column<std::uint16_t>(from, to, name, fills) ||
-    copy_column<std::int32_t>(from, to, name, fills) || copy_column<std::uint32_t>(from, to, name, fills) ||
-    copy_column<std::int64_t>(from, to, name, fills) || copy_column<std::uint64_t>(from, to, name, fills) ||
-    copy_column<float>(from, to, name, fills) || copy_column<double>(from, to, name, fills);
+  first_scalar_type([&](auto value) { return copy_column<decltype(value)>(from, to, name, fills); });
 }
 
 } // namespace binary_ply

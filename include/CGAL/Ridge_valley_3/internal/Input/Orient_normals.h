@@ -45,6 +45,13 @@ namespace internal {
 constexpr double region_normal_agreement = 0.98;  // cos of about 11.5 degrees
 constexpr double region_offset_along_normal = 0.5;
 
+/// whether point `i` has an estimated normal (the estimation marks the points it could not fit)
+template <typename Cloud>
+bool has_normal(const Cloud& cloud, std::size_t i)
+{
+  return cloud.normal_unknown.empty() || !cloud.normal_unknown[i];
+}
+
 template <typename Cloud>
 std::vector<std::pair<std::size_t, std::size_t> > neighbour_edges(const Cloud& cloud, std::size_t k)
 {
@@ -62,19 +69,18 @@ std::vector<std::pair<std::size_t, std::size_t> > neighbour_edges(const Cloud& c
   return edges;
 }
 
-// stage 1: region of every point (regions numbered in the order of their highest point), normals
-// made consistent within each; returns the number of regions and each region's highest point
+// stage 1: region of every point (regions numbered in the order of their highest point, `region_seed`),
+// normals made consistent within each
 template <typename Cloud>
-std::size_t grow_normal_regions(Cloud& cloud, const std::vector<std::pair<std::size_t, std::size_t> >& edges,
+void grow_normal_regions(Cloud& cloud, const std::vector<std::pair<std::size_t, std::size_t> >& edges,
                                 const std::vector<std::size_t>& by_height, std::vector<std::size_t>& region,
                                 std::vector<std::size_t>& region_seed)
 {
   const std::size_t n = cloud.size();
-  auto known = [&](std::size_t i) { return cloud.normal_unknown.empty() || !cloud.normal_unknown[i]; };
   std::vector<std::vector<std::size_t> > smooth(n);
   for (const auto& e : edges) {
     const std::size_t i = e.first, j = e.second;
-    if (!known(i) || !known(j)) continue;
+    if (!has_normal(cloud, i) || !has_normal(cloud, j)) continue;
     if (std::abs(cloud.normals[i] * cloud.normals[j]) < region_normal_agreement) continue;
     const auto offset = cloud.points[j] - cloud.points[i];
     const double limit = region_offset_along_normal * std::sqrt(offset.squared_length());
@@ -103,7 +109,6 @@ std::size_t grow_normal_regions(Cloud& cloud, const std::vector<std::pair<std::s
       }
     }
   }
-  return region_seed.size();
 }
 
 // stage 2: whether each region is to be flipped
@@ -112,37 +117,39 @@ std::vector<char> orient_normal_regions(const Cloud& cloud, const std::vector<st
                                         const std::vector<std::size_t>& region, const std::vector<std::size_t>& region_seed)
 {
   const std::size_t regions = region_seed.size();
-  auto known = [&](std::size_t i) { return cloud.normal_unknown.empty() || !cloud.normal_unknown[i]; };
   std::unordered_map<std::uint64_t, double> votes;  // key: lower region * regions + higher region
   for (const auto& e : edges) {
     const std::size_t a = region[e.first], b = region[e.second];
-    if (a == b || !known(e.first) || !known(e.second)) continue;
-    const std::uint64_t key = std::uint64_t((std::min)(a, b)) * regions + (std::max)(a, b);
-    votes[key] += cloud.normals[e.first] * cloud.normals[e.second];
+    if (a == b || !has_normal(cloud, e.first) || !has_normal(cloud, e.second)) continue;
+    votes[std::uint64_t((std::min)(a, b)) * regions + (std::max)(a, b)] += cloud.normals[e.first] * cloud.normals[e.second];
   }
-  std::vector<std::vector<std::pair<std::size_t, double> > > touching(regions);
+  struct Link  // the vote between two regions, the strongest agreement or disagreement first
+  {
+    double vote;
+    std::size_t from, to;
+    bool operator<(const Link& other) const { return std::abs(vote) < std::abs(other.vote); }
+  };
+  std::vector<std::vector<Link> > touching(regions);
   for (const auto& v : votes) {
     const std::size_t a = std::size_t(v.first / regions), b = std::size_t(v.first % regions);
-    touching[a].push_back(std::make_pair(b, v.second));
-    touching[b].push_back(std::make_pair(a, v.second));
+    touching[a].push_back(Link{v.second, a, b});
+    touching[b].push_back(Link{v.second, b, a});
   }
   std::vector<char> flip(regions, 0), done(regions, 0);
-  typedef std::pair<double, std::pair<std::size_t, std::size_t> > Link;  // |vote|, (from, to)
-  std::priority_queue<Link> heap;  // largest agreement first
+  std::priority_queue<Link> heap;
   for (std::size_t r = 0; r < regions; ++r) {  // in the order of their highest points
     if (done[r]) continue;
     done[r] = 1;
     flip[r] = cloud.normals[region_seed[r]].z() < 0.;
-    for (const auto& t : touching[r]) heap.push(Link(std::abs(t.second), std::make_pair(r, t.first)));
+    for (const Link& l : touching[r]) heap.push(l);
     while (!heap.empty()) {
-      const std::size_t from = heap.top().second.first, to = heap.top().second.second;
+      const Link l = heap.top();
       heap.pop();
-      if (done[to]) continue;
-      done[to] = 1;
-      const std::uint64_t key = std::uint64_t((std::min)(from, to)) * regions + (std::max)(from, to);
-      flip[to] = char(flip[from] ^ (votes.find(key)->second < 0.));
-      for (const auto& t : touching[to])
-        if (!done[t.first]) heap.push(Link(std::abs(t.second), std::make_pair(to, t.first)));
+      if (done[l.to]) continue;
+      done[l.to] = 1;
+      flip[l.to] = char(flip[l.from] ^ (l.vote < 0.));
+      for (const Link& next : touching[l.to])
+        if (!done[next.to]) heap.push(next);
     }
   }
   return flip;
