@@ -1823,12 +1823,20 @@ bool test_bad_input_table()
   the blur are not scored around. Bound: F1 >= 0.95 for the feature points and for the polylines, with
   the given and with estimated normals (the target of the issue on accuracy on real scans). Measured at
   commit e227f80: points 0.980 / 0.980, lines 0.969 / 0.964 (exact / estimated normals).
+
+  (8) The same samples left on the sharp mesh, with its face normals (what `ridge_valley_3 sample`
+  writes) or none: the truth is the sharp edges themselves. Face normals jump across an edge, which
+  every tangent-frame fit of the package misreads unless they are replaced near the jumps
+  (smooth_normal_jumps() in Point_cloud.h). Bound: F1 >= 0.65 for the points and 0.7 for the polylines
+  with either normals, 0.05 below what was measured when it was set: points 0.701 / 0.731, lines
+  0.756 / 0.794 (face / estimated normals); the face normals taken as they are give 0.07 / 0.07.
 */
-bool test_blurred_cad_mesh()
+bool test_cad_mesh(double blur, double min_point_f1, double min_line_f1)
 {
-  quality::Case c = quality::mesh_case(RV3_CGAL_DATA_DIR, "fandisk", 20000, 2., 1);
+  const std::string name = blur > 0. ? "blurred fandisk" : "sharp fandisk";
+  quality::Case c = quality::mesh_case(RV3_CGAL_DATA_DIR, "fandisk", 20000, blur, 1);
   if (c.samples.empty()) {
-    std::cout << "  blurred fandisk: no samples (run scripts/fetch_cgal_data.sh)\n";
+    std::cout << "  " << name << ": no samples (run scripts/fetch_cgal_data.sh)\n";
     return false;
   }
   quality::prepare_truth(c);
@@ -1857,13 +1865,13 @@ bool test_blurred_cad_mesh()
     }
     const quality::Score points = quality::score(c, det, true);
     const quality::Line_score ls = quality::score_lines(c, polylines);
-    std::cout << "  blurred fandisk, " << (given_normals ? "given" : "estimated") << " normals: " << found.size()
+    std::cout << "  " << name << ", " << (given_normals ? "given" : "estimated") << " normals: " << found.size()
               << " feature points, P / R / F1 " << points.precision << " / " << points.recall << " / " << points.f1
               << "; " << lines.size() << " polylines (" << ls.fragments << " fragments), F1 " << ls.s.f1 << "\n";
-    CHECK(points.f1 >= 0.95);
-    CHECK(ls.s.f1 >= 0.95);
+    CHECK(points.f1 >= min_point_f1);
+    CHECK(ls.s.f1 >= min_line_f1);
   }
-  return test::report("blurred fandisk, random samples", true);
+  return test::report(name + ", random samples", true);
 }
 
 int main()
@@ -1882,7 +1890,8 @@ int main()
   for (unsigned int seed : {1u, 2u}) ok = test_noisy_density_step(seed) && ok;
   for (double offset : {0.2, 0.5}) ok = test_overlapping_scans(offset) && ok;
   ok = test_mesh_holes() && ok;
-  ok = test_blurred_cad_mesh() && ok;
+  ok = test_cad_mesh(2., 0.95, 0.95) && ok;
+  ok = test_cad_mesh(0., 0.65, 0.7) && ok;
   ok = test_constant_curvature() && ok;
   ok = test_random_sphere() && ok;
   ok = test_noise() && ok;

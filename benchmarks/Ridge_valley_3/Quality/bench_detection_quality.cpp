@@ -429,7 +429,7 @@ quality::Row run_epd(const quality::Case& c, const quality::Cloud& cl, bool with
     if (quality::in_band(c, p)) continue;
     ++interior;
     const double h = CGAL::to_double(curv[*it].mean_curvature), h0 = cl.samples[i].H;
-    if (std::isnan(h0) && c.blur == 0.) continue;  // an outlier (cloud_defects.h)
+    if (std::isnan(h0) && !c.from_mesh) continue;  // an outlier (cloud_defects.h)
     err2 += (h - h0) * (h - h0);
     abs_err.push_back(std::abs(h - h0));
     flipped += h * h0 < 0. && std::abs(h0) > 1e-9;
@@ -444,7 +444,7 @@ quality::Row run_epd(const quality::Case& c, const quality::Cloud& cl, bool with
   }
   std::string per_line = " Recall per true line:";
   const std::vector<double> rl = quality::recall_per_line(c, det);
-  if (c.blur == 0.)
+  if (!c.from_mesh)
     for (std::size_t k = 0; k < rl.size(); ++k)
       per_line += std::string(" ") + (c.lines[k].type == quality::RIDGE ? "R" : "V") + " " + std::to_string(rl[k]).substr(0, 4);
   else
@@ -527,7 +527,7 @@ int main(int argc, char** argv)
     std::ostringstream note;
     note << "# case " << c.name << ": N = " << c.samples.size() << ", rho = " << c.rho << ", " << c.lines.size()
          << " true lines (";
-    if (c.blur == 0.)
+    if (!c.from_mesh)
       for (const quality::Line& l : c.lines) note << (l.type == quality::RIDGE ? "R" : "V");
     else
       note << "one per sharp edge of the mesh";
@@ -538,7 +538,7 @@ int main(int argc, char** argv)
       note << ", lines at x =";
       for (const quality::Line& l : c.lines) note << " " << l.pts[0][0];
     }
-    if (c.blur > 0.)
+    if (c.from_mesh)
       note << ", " << c.ignore.size() << " weak creases (4-30 degrees) ignored within " << c.ignore_radius / c.rho << " rho, "
            << c.corners.size() << " corners not scored within " << c.corner_radius / c.rho << " rho";
     else if (!c.corners.empty())

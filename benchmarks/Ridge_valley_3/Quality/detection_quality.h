@@ -54,7 +54,8 @@ struct Case
   double x0 = 0., x1 = 0., y0 = 0., y1 = 0.;
   double rho = 0.;                // average spacing of the clean samples (mean distance to the 6 nearest)
   double band = 0.;
-  double blur = 0.;               // a mesh case: the blur, in rho (0: an analytic surface)
+  bool from_mesh = false;         // a mesh case (mesh_cases.h) rather than an analytic surface
+  double blur = 0.;               // a mesh case: the blur, in rho (0: the sharp mesh, its face normals)
   // a mesh case: the weaker creases of the mesh (dihedral angle between 4 and 30 degrees, mostly the
   // facets of its tessellated curved faces, which the blur keeps as shallow crests): a detection within
   // `ignore_radius` of one and farther than rho from every true line is neither right nor wrong; also

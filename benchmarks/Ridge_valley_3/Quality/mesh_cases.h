@@ -13,6 +13,8 @@
 
 #include <rv3_samples/blurred_surface.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <string>
@@ -20,10 +22,33 @@
 
 namespace quality {
 
+// the sharp edges of `mesh` themselves, sampled every `step`: the truth of the unblurred mesh
+inline std::vector<rv3_samples::Crest_line> sharp_edge_lines(const rv3_samples::Reference_mesh& mesh, double step)
+{
+  std::vector<rv3_samples::Crest_line> out;
+  for (const rv3_samples::Sharp_edge& e : mesh.sharp_edges()) {
+    rv3_samples::Crest_line line;
+    line.ridge = e.convex;
+    line.chain = e.chain;
+    double len2 = 0.;
+    for (int k = 0; k < 3; ++k) len2 += (e.pb[k] - e.pa[k]) * (e.pb[k] - e.pa[k]);
+    const int m = (std::max)(1, int(std::ceil(std::sqrt(len2) / step)));
+    for (int i = 0; i <= m; ++i) {
+      const double t = double(i) / m;
+      rv3_samples::Vec3 x;
+      for (int k = 0; k < 3; ++k) x[k] = (1. - t) * e.pa[k] + t * e.pb[k];
+      line.points.push_back(x);
+    }
+    out.push_back(line);
+  }
+  return out;
+}
+
 // A CAD mesh of CGAL's data set (DATA_DIR/NAME.off), sampled with N area-uniform random
 // points and blurred by a Gaussian of `blur` rho over its surface (rv3_samples/blurred_surface.h): the
 // samples carry the exact normals of the blurred surface; the true lines are the images of the
-// mesh's sharp edges (dihedral angle above 30 degrees), ridges where convex.
+// mesh's sharp edges (dihedral angle above 30 degrees), ridges where convex. `blur` 0: the samples stay on
+// the mesh with its face normals, and the truth is the sharp edges themselves.
 // scan_gap > 0: a scan-line cloud of about N points instead, planes scan_gap rho_even apart
 // (rv3_samples::scan_line_blurred_sample(); rho_even = sqrt(area / N), the scores' tolerance)
 inline Case mesh_case(const std::string& data_dir, const std::string& name, std::size_t N, double blur, unsigned int seed,
@@ -33,7 +58,6 @@ inline Case mesh_case(const std::string& data_dir, const std::string& name, std:
   const rv3_samples::Random_blurred_sample sample = scan_gap > 0.
     ? rv3_samples::scan_line_blurred_sample(mesh, N, scan_gap, blur, seed) : rv3_samples::random_blurred_sample(mesh, N, blur, seed);
   const double rho = sample.spacing;
-  const rv3_samples::Gaussian_blur& gb = *sample.blur;
   Case c;
   c.name = name + "_blur" + std::to_string(blur).substr(0, 3);
   // rho: the blurred samples' mean distance to their 6 nearest; a scan-line cloud's is rho_even
@@ -50,7 +74,8 @@ inline Case mesh_case(const std::string& data_dir, const std::string& name, std:
     std::printf("# %zu of %zu samples did not reach the blurred surface (left out)\n", sample.left_out,
                 sample.left_out + sample.points.size());
   std::vector<rv3_samples::Vec3> no_crest;
-  const std::vector<rv3_samples::Crest_line> crests = rv3_samples::blurred_crest_lines(mesh, gb, rho, &no_crest);
+  const std::vector<rv3_samples::Crest_line> crests =
+    blur > 0. ? rv3_samples::blurred_crest_lines(mesh, *sample.blur, rho, &no_crest) : sharp_edge_lines(mesh, rho);
   if (!no_crest.empty())
     std::printf("# %zu samples of the sharp edges have no crest on the blurred surface (not scored around)\n", no_crest.size());
   for (const rv3_samples::Vec3& q : no_crest) c.ignore.push_back(Line{{P3{q[0], q[1], q[2]}}});
@@ -72,6 +97,7 @@ inline Case mesh_case(const std::string& data_dir, const std::string& name, std:
   for (const rv3_samples::Vec3& q : mesh.corners()) c.corners.push_back(P3{q[0], q[1], q[2]});
   c.corner_radius = (2. * blur + 1.) * rho;
   c.open = false;
+  c.from_mesh = true;
   c.blur = blur;
   return c;
 }

@@ -121,11 +121,13 @@ inline void subsample_on_grid(const Point_cloud& finer, const std::vector<std::s
   level.cloud.points.clear();
   level.cloud.normals.clear();
   level.cloud.normal_unknown.clear();
+  level.cloud.jet_normals.clear();
   for (std::size_t i : kept) {
     level.source.push_back(finer_source ? (*finer_source)[i] : i);
     level.cloud.points.push_back(finer.points[i]);
     level.cloud.normals.push_back(finer.normals[i]);
     if (!finer.normal_unknown.empty()) level.cloud.normal_unknown.push_back(finer.normal_unknown[i]);
+    if (!finer.jet_normals.empty()) level.cloud.jet_normals.push_back(finer.jet_normals[i]);
   }
   level.cloud.offset = finer.offset;
   level.cloud.normals_estimated = finer.normals_estimated;

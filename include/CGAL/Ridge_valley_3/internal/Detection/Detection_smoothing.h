@@ -176,8 +176,9 @@ double estimate_noise(const Point_cloud& cloud, const Smoothing_settings& s)
 
 /*
   One smoothing pass: every point moves along its normal onto the Gaussian-weighted height quadric
-  of its neighbours within `radius`; estimated normals are replaced by the quadric's normal (on
-  the side of the old one). Rebuilds the kd-tree (the spacing rho is kept).
+  of its neighbours within `radius`; estimated normals (and the jet normals that replaced given
+  ones at their jumps, Point_cloud::jet_normals) are replaced by the quadric's normal (on the side of
+  the old one). Rebuilds the kd-tree (the spacing rho is kept).
 */
 template <typename ConcurrencyTag>
 void smooth_positions(Point_cloud& cloud, const Smoothing_settings& s, const std::vector<unsigned char>& levels)
@@ -198,7 +199,7 @@ void smooth_positions(Point_cloud& cloud, const Smoothing_settings& s, const std
     if (!fit_height_quadric(cloud.points, p, nz, idx, rho, s.width * radius / (s.radius * rho), a, nullptr)) return true;
     if (!(std::abs(a(5)) < s.radius)) return true;  // a wild fit: keep the point
     points[i] = p + (a(5) * rho) * nz;
-    if (cloud.normals_estimated) {
+    if (cloud.normals_estimated || (!cloud.jet_normals.empty() && cloud.jet_normals[i])) {
       Dvector ex, ey;
       frame_of(nz, ex, ey);
       Dvector m = nz - a(3) * ex - a(4) * ey;

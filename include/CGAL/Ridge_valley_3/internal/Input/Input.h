@@ -281,7 +281,8 @@ void stray_points_and_spacing(const PointRange& points, const NamedParameters& n
   With `max_density_level` > 0 (the detection) the points' density levels are measured
   (internal/Input/Density_levels.h); where some point is above level 0, rho is the level-0 points' spacing
   (unless given) and an estimated normal takes the default radius times its region's spacing over rho.
-  Normals absent from the input are estimated and oriented. Throws std::invalid_argument on
+  Normals absent from the input are estimated and oriented; given normals that jump (the face normals
+  of a mesh's samples) are replaced by jet normals near the jumps (smooth_normal_jumps()). Throws std::invalid_argument on
   an empty range, non-finite coordinates, bad normals or negative/non-finite lengths.
 */
 template <typename ConcurrencyTag, typename PointRange, typename NamedParameters>
@@ -339,6 +340,7 @@ void prepare_input(const PointRange& points, const NamedParameters& np, const ch
   if (!in.density.level.empty() && user_normal_radius == 0.)
     for (double sp : in.density.spacing) radius_of_level.push_back(sp > 0. ? in.normal_radius * sp / in.cloud.spacing : 0.);
   if (!has_normals) estimate_or_reuse_normals<ConcurrencyTag>(in, in.normal_radius, radius_of_level, shared);
+  else smooth_normal_jumps<ConcurrencyTag>(in.cloud, in.normal_radius, in.density.level, radius_of_level);
 }
 
 } // namespace internal

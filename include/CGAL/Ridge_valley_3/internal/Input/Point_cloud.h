@@ -47,6 +47,8 @@ struct Point_cloud
   // estimated normals only: 1 where no surface spans the point's neighbourhood (collinear or
   // coincident neighbours), whose normal is then a placeholder and no fit may use it as its own
   std::vector<char> normal_unknown;
+  // given normals: 1 where smooth_normal_jumps() replaced the normal by a jet's (empty: none replaced)
+  std::vector<char> jet_normals;
   std::shared_ptr<Neighbor_query> query;
 
   std::size_t size() const { return points.size(); }
@@ -306,10 +308,56 @@ void measure_anisotropy(Point_cloud& cloud)
     cloud.surround_radius = surround_over_coverage * median;
 }
 
+/// the radius of the normal fit of point `i`: `normal_radius`, or in a sparser region (Density_levels.h)
+/// the radius of a cloud sampled as its region; at least the cloud's surround_radius
+inline double normal_fit_radius(const Point_cloud& cloud, std::size_t i, double normal_radius,
+                                const std::vector<unsigned char>& levels, const std::vector<double>& radius_of_level)
+{
+  const double radius = levels.empty() || radius_of_level.empty() || !(radius_of_level[levels[i]] > 0.)
+                        ? normal_radius : radius_of_level[levels[i]];
+  return (std::max)(radius, cloud.surround_radius);
+}
+
+/// the unit normal of a degree-3 jet (CGAL::Monge_via_jet_fitting) fitted to the neighbours of point `i`
+/// within `radius` (at least 18 of them, more until they span a surface), unoriented; false where no
+/// surface spans them
+inline bool jet_normal(const Point_cloud& cloud, std::size_t i, double radius, Dvector& normal)
+{
+  typedef CGAL::Monge_via_jet_fitting<Dk, Dk, CGAL::Eigen_svd> Monge;
+  thread_local std::vector<std::size_t> idx;  // reused: no allocation per point
+  thread_local std::vector<Dpoint> local;
+  cloud.query->neighborhood(cloud.points[i], radius, 18, idx);
+  // Monge_via_jet_fitting expresses the jet at the first point of its range: the query first, and
+  // the neighbours relative to it (the jet's moments of raw coordinates lose the digits of a
+  // neighbourhood far from the origin: a stray point 10^6 diagonals away moves the bounding box's
+  // centre, the origin, millions of units from the cloud)
+  auto gather = [&]() {
+    local.assign(1, CGAL::ORIGIN);
+    for (std::size_t j : idx)
+      if (j != i) local.push_back(CGAL::ORIGIN + (cloud.points[j] - cloud.points[i]));
+  };
+  gather();
+  // along one scan line the neighbours lie on a curve, whose jet is no surface's: the nearest
+  // points, doubled, until they reach across (min_surface_spread)
+  double spread = surface_spread(local);
+  for (std::size_t k = 2 * (std::max)(idx.size(), std::size_t(18)); spread < min_surface_spread && k <= max_normal_neighbors;
+       k *= 2) {
+    cloud.query->k_nearest(cloud.points[i], k, idx);
+    gather();
+    spread = surface_spread(local);
+  }
+  if (!(spread > min_jet_spread)) return false;  // Eigen's SVD breaks on such input
+  Monge monge;
+  const Dvector nrm = monge(local.begin(), local.end(), 3, 2).normal_direction();
+  const double l = std::sqrt(nrm.squared_length());
+  if (!(l > 0.) || !std::isfinite(l)) return false;
+  normal = nrm / l;
+  return true;
+}
+
 /*
-  Normals for a cloud that has none: a degree-3 jet (CGAL::Monge_via_jet_fitting) fitted within
-  `normal_radius` or the cloud's surround_radius, whichever is larger (at least 18 points, more
-  until they span a surface), then oriented over the 18-nearest-neighbour graph: within smooth
+  Normals for a cloud that has none: jet_normal() within `normal_radius` or the cloud's
+  surround_radius, whichever is larger, then oriented over the 18-nearest-neighbour graph: within smooth
   regions by propagation, regions against each other by the vote of all the edges between them,
   each connected part from its highest point with its normal turned to +z (Orient_normals.h).
 */
@@ -317,47 +365,80 @@ template <typename ConcurrencyTag>
 void estimate_normals(Point_cloud& cloud, double normal_radius, const std::vector<unsigned char>& levels = {},
                       const std::vector<double>& radius_of_level = {})
 {
-  normal_radius = (std::max)(normal_radius, cloud.surround_radius);
-  typedef CGAL::Monge_via_jet_fitting<Dk, Dk, CGAL::Eigen_svd> Monge;
   const std::size_t n = cloud.size();
   cloud.normals.assign(n, Dvector(0., 0., 1.));
   cloud.normal_unknown.assign(n, 1);
   if (n < 6) { cloud.normals_estimated = true; return; }
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
-    thread_local std::vector<std::size_t> idx;  // reused: no allocation per point
-    thread_local std::vector<Dpoint> local;
-    // a point of a sparser region (Density_levels.h): the radius of a cloud sampled as its region
-    const double radius = levels.empty() || radius_of_level.empty() || !(radius_of_level[levels[i]] > 0.)
-                          ? normal_radius : (std::max)(radius_of_level[levels[i]], cloud.surround_radius);
-    cloud.query->neighborhood(cloud.points[i], radius, 18, idx);
-    // Monge_via_jet_fitting expresses the jet at the first point of its range: the query first, and
-    // the neighbours relative to it (the jet's moments of raw coordinates lose the digits of a
-    // neighbourhood far from the origin: a stray point 10^6 diagonals away moves the bounding box's
-    // centre, the origin, millions of units from the cloud)
-    auto gather = [&]() {
-      local.assign(1, CGAL::ORIGIN);
-      for (std::size_t j : idx)
-        if (j != i) local.push_back(CGAL::ORIGIN + (cloud.points[j] - cloud.points[i]));
-    };
-    gather();
-    // along one scan line the neighbours lie on a curve, whose jet is no surface's: the nearest
-    // points, doubled, until they reach across (min_surface_spread)
-    double spread = surface_spread(local);
-    for (std::size_t k = 2 * (std::max)(idx.size(), std::size_t(18)); spread < min_surface_spread && k <= max_normal_neighbors;
-         k *= 2) {
-      cloud.query->k_nearest(cloud.points[i], k, idx);
-      gather();
-      spread = surface_spread(local);
+    Dvector normal;
+    if (jet_normal(cloud, i, normal_fit_radius(cloud, i, normal_radius, levels, radius_of_level), normal)) {
+      cloud.normals[i] = normal;
+      cloud.normal_unknown[i] = 0;
     }
-    if (!(spread > min_jet_spread)) return true;  // keep the default: Eigen's SVD breaks on such input
-    Monge monge;
-    const Dvector nrm = monge(local.begin(), local.end(), 3, 2).normal_direction();
-    const double l = std::sqrt(nrm.squared_length());
-    if (l > 0. && std::isfinite(l)) { cloud.normals[i] = nrm / l; cloud.normal_unknown[i] = 0; }
     return true;
   });
   orient_normals_by_regions(cloud, 18);
   cloud.normals_estimated = true;
+}
+
+/*
+  Given normals that jump: the face normals of a mesh's samples turn by the dihedral angle between two
+  points on either side of a sharp edge, however close. Every fit of the package works in the tangent
+  frame of a point's normal, in which the other face is a wall (a neighbour whose normal leans more
+  than 78 degrees gives no slope) or a step of the slopes: with the face normals of CGAL's fandisk
+  (20000 random samples) the curvature is zero along its sharp edges and the detection finds 4 % of
+  them. Near such jumps the normals are replaced by jet normals, oriented as the given ones, which
+  turn across the edge over the width of the jet (the sharp edge as the fits see it at this density);
+  elsewhere the given normals stay. A jump: two points whose normals differ by an angle of at least
+  normal_jump_angle (and by less than 180 degrees minus it: not the two sides of a thin part) and
+  that lie closer than that angle over normal_jump_rate; on a smooth surface that needs a curvature
+  radius below 0.86 rho (two points of a circle 150 degrees apart), a feature that the sampling does
+  not resolve: a blurred 90-degree edge of sigma = rho turns by about 44 degrees per rho, and with 60
+  degrees per rho the exact normals of a fillet of radius rho (test_extract_ridge_valley_lines) count
+  as jumps between points 90 degrees apart on it. Replaced: the points whose normal fit reaches such a
+  pair, so that the jet normals meet the given ones where the fits stop seeing the other face;
+  cloud.jet_normals flags them.
+*/
+constexpr double normal_jump_angle = 30.;  // degrees
+constexpr double normal_jump_rate = 90.;   // degrees per rho
+
+template <typename ConcurrencyTag>
+void smooth_normal_jumps(Point_cloud& cloud, double normal_radius, const std::vector<unsigned char>& levels = {},
+                                const std::vector<double>& radius_of_level = {})
+{
+  const std::size_t n = cloud.size();
+  cloud.jet_normals.clear();
+  if (n < 6 || cloud.normals.size() != n) return;
+  const double degree = CGAL_PI / 180., jump_cosine = std::cos(normal_jump_angle * degree);
+  const double reach = (180. - normal_jump_angle) / normal_jump_rate * cloud.spacing;
+  std::vector<char> at_jump(n, 0);
+  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
+    thread_local std::vector<std::size_t> near;
+    cloud.query->in_radius(cloud.points[i], reach, near);
+    for (std::size_t j : near) {
+      const double c = cloud.normals[i] * cloud.normals[j];
+      if (!(c < jump_cosine && c > -jump_cosine)) continue;
+      const double distance = std::sqrt(CGAL::squared_distance(cloud.points[i], cloud.points[j]));
+      if (distance * normal_jump_rate < std::acos(c) / degree * cloud.spacing) { at_jump[i] = 1; break; }
+    }
+    return true;
+  });
+  if (std::find(at_jump.begin(), at_jump.end(), char(1)) == at_jump.end()) return;
+  std::vector<Dvector> smoothed(cloud.normals);
+  std::vector<char> replaced(n, 0);
+  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
+    thread_local std::vector<std::size_t> near;
+    const double radius = normal_fit_radius(cloud, i, normal_radius, levels, radius_of_level);
+    cloud.query->in_radius(cloud.points[i], radius, near);
+    if (std::none_of(near.begin(), near.end(), [&](std::size_t j) { return at_jump[j] != 0; })) return true;
+    Dvector normal;
+    if (!jet_normal(cloud, i, radius, normal)) return true;
+    smoothed[i] = normal * cloud.normals[i] < 0. ? -normal : normal;
+    replaced[i] = 1;
+    return true;
+  });
+  cloud.normals.swap(smoothed);
+  if (std::find(replaced.begin(), replaced.end(), char(1)) != replaced.end()) cloud.jet_normals.swap(replaced);
 }
 
 } // namespace internal
