@@ -395,8 +395,8 @@ void estimate_normals(Point_cloud& cloud, double normal_radius, const std::vecto
   radius below 0.86 rho (two points of a circle 150 degrees apart), a feature that the sampling does
   not resolve: a blurred 90-degree edge of sigma = rho turns by about 44 degrees per rho, and with 60
   degrees per rho the exact normals of a fillet of radius rho (test_extract_ridge_valley_lines) count
-  as jumps between points 90 degrees apart on it. Replaced: the points whose normal fit reaches such a
-  pair, so that the jet normals meet the given ones where the fits stop seeing the other face;
+  as jumps between points 90 degrees apart on it. Replaced: the points within the normal-fit radius of
+  such a pair's points (the radius of the pair's point), so that the jet normals meet the given ones where the fits stop seeing the other face;
   cloud.jet_normals flags them.
 */
 constexpr double normal_jump_angle = 30.;  // degrees
@@ -404,7 +404,7 @@ constexpr double normal_jump_rate = 90.;   // degrees per rho
 
 template <typename ConcurrencyTag>
 void smooth_normal_jumps(Point_cloud& cloud, double normal_radius, const std::vector<unsigned char>& levels = {},
-                                const std::vector<double>& radius_of_level = {})
+                         const std::vector<double>& radius_of_level = {})
 {
   const std::size_t n = cloud.size();
   cloud.jet_normals.clear();
@@ -423,16 +423,21 @@ void smooth_normal_jumps(Point_cloud& cloud, double normal_radius, const std::ve
     }
     return true;
   });
-  if (std::find(at_jump.begin(), at_jump.end(), char(1)) == at_jump.end()) return;
+  // the points whose normal fit reaches a jump: the balls of the jump points, which are few
+  std::vector<char> near_jump(n, 0);
+  std::vector<std::size_t> near;
+  for (std::size_t j = 0; j < n; ++j) {
+    if (!at_jump[j]) continue;
+    cloud.query->in_radius(cloud.points[j], normal_fit_radius(cloud, j, normal_radius, levels, radius_of_level), near);
+    for (std::size_t i : near) near_jump[i] = 1;
+  }
+  if (std::find(near_jump.begin(), near_jump.end(), char(1)) == near_jump.end()) return;
   std::vector<Dvector> smoothed(cloud.normals);
   std::vector<char> replaced(n, 0);
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
-    thread_local std::vector<std::size_t> near;
-    const double radius = normal_fit_radius(cloud, i, normal_radius, levels, radius_of_level);
-    cloud.query->in_radius(cloud.points[i], radius, near);
-    if (std::none_of(near.begin(), near.end(), [&](std::size_t j) { return at_jump[j] != 0; })) return true;
     Dvector normal;
-    if (!jet_normal(cloud, i, radius, normal)) return true;
+    if (!near_jump[i] || !jet_normal(cloud, i, normal_fit_radius(cloud, i, normal_radius, levels, radius_of_level), normal))
+      return true;
     smoothed[i] = normal * cloud.normals[i] < 0. ? -normal : normal;
     replaced[i] = 1;
     return true;
