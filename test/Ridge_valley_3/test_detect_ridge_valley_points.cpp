@@ -1827,9 +1827,11 @@ bool test_bad_input_table()
   (8) The same samples left on the sharp mesh, with its face normals (what `ridge_valley_3 sample`
   writes) or none: the truth is the sharp edges themselves. Face normals jump across an edge, which
   every tangent-frame fit of the package misreads unless they are replaced near the jumps
-  (smooth_normal_jumps() in Point_cloud.h). Bound: F1 >= 0.65 for the points and 0.7 for the polylines
-  with either normals, 0.05 below what was measured when it was set: points 0.701 / 0.731, lines
-  0.756 / 0.794 (face / estimated normals); the face normals taken as they are give 0.07 / 0.07.
+  (smooth_normal_jumps() in Point_cloud.h), and the EPD test's border and bending rules misread the
+  fold unless they look at it twice (Epd_crease.h). Bound: F1 >= 0.78 for the points and 0.85 for the
+  polylines with either normals, 0.05 below what was measured when it was set: points 0.833 / 0.864,
+  lines 0.900 / 0.925 (face / estimated normals); with the plain rules 0.701 / 0.731 and 0.756 / 0.794,
+  with the face normals taken as they are 0.07 / 0.07.
 */
 bool test_cad_mesh(double blur, double min_point_f1, double min_line_f1)
 {
@@ -1891,7 +1893,7 @@ int main()
   for (double offset : {0.2, 0.5}) ok = test_overlapping_scans(offset) && ok;
   ok = test_mesh_holes() && ok;
   ok = test_cad_mesh(2., 0.95, 0.95) && ok;
-  ok = test_cad_mesh(0., 0.65, 0.7) && ok;
+  ok = test_cad_mesh(0., 0.78, 0.85) && ok;
   ok = test_constant_curvature() && ok;
   ok = test_random_sphere() && ok;
   ok = test_noise() && ok;

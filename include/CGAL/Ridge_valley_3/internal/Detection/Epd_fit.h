@@ -6,6 +6,7 @@
 
 #include <CGAL/Ridge_valley_3/internal/Curvature/Height_quadric.h>
 #include <CGAL/Ridge_valley_3/internal/Curvature/Mls_curvature.h>
+#include <CGAL/Ridge_valley_3/internal/Detection/Epd_crease.h>
 #include <CGAL/Ridge_valley_3/internal/Detection/Neighbor_screening.h>
 #include <CGAL/Ridge_valley_3/internal/Input/Point_cloud.h>
 
@@ -103,9 +104,11 @@ inline Dvector to_dvector(const double* v) { return Dvector(v[0], v[1], v[2]); }
   between neighbours around p: the neighbours closer to p than d fill it (a point 0.3 r from a border
   showed gaps of 0.8 rad); nor the offset of the neighbourhood's centroid: on random samples its
   fluctuation alone (about r / (2 sqrt(m)) per axis) exceeded a tenth of r at half the points.
+  `unfold`: each offset stretched to its length in space, for a neighbourhood that folds over a sharp
+  edge, whose other face the tangent plane of a point beside it sees foreshortened (Epd_crease.h).
 */
 inline double smallest_reach(const Point_cloud& cloud, const Dpoint& p, const Dvector& ex, const Dvector& ey,
-                             const std::vector<std::size_t>& neighbors, double radius)
+                             const std::vector<std::size_t>& neighbors, double radius, bool unfold)
 {
   constexpr int directions = 16;
   double reach[directions], cosine[directions], sine[directions];
@@ -117,7 +120,14 @@ inline double smallest_reach(const Point_cloud& cloud, const Dpoint& p, const Dv
   }
   for (std::size_t j : neighbors) {
     const Dvector d = cloud.points[j] - p;
-    const double x = d * ex, y = d * ey;
+    double x = d * ex, y = d * ey;
+    // unfolded, a fold reaches as far as a plane; in a plane nothing changes
+    const double planar = std::sqrt(x * x + y * y);
+    if (unfold && planar > 0.) {
+      const double stretch = std::sqrt(d.squared_length()) / planar;
+      x *= stretch;
+      y *= stretch;
+    }
     for (int k = 0; k < directions; ++k) reach[k] = (std::max)(reach[k], x * cosine[k] + y * sine[k]);
   }
   return *std::min_element(reach, reach + directions) / radius;
@@ -198,7 +208,8 @@ inline Epd_point epd_at(const Point_cloud& cloud, const std::vector<Point_curvat
 
   const double span = cloud.query->neighborhood(p, s.radius, s.min_points, buf.neighbors);
   // a one-sided neighbourhood (open border of the cloud) biases the curvature and the fits
-  out.reach = smallest_reach(cloud, p, ex, ey, buf.neighbors, span);
+  const bool unfold = !(s.noise > 0.) && folded_neighborhood(cloud, buf.neighbors, ez, unfold_cosine);
+  out.reach = smallest_reach(cloud, p, ex, ey, buf.neighbors, span, unfold);
   if (!(out.reach >= s.min_reach)) { out.status = Epd_point::BORDER; return out; }
   if (s.screening) {
     screen_neighbors(cloud, i, signed_curvature, s.link_length, buf.neighbors, buf.screening);
@@ -256,6 +267,15 @@ inline Epd_point epd_at(const Point_cloud& cloud, const std::vector<Point_curvat
   out.contrast = std::abs(b0) * scale * scale / std::abs(fm);
   if (s.require_peak && !(b0 * fm < 0.)) { out.status = Epd_point::NO_PEAK; return out; }  // a minimum of |c|
 
+  // at a sharp crease, the bending against the residuals of a fit that follows it (Epd_crease.h)
+  if (!(out.bending_t >= s.min_bending_t) && s.min_bending_t > 0. &&
+      folded_neighborhood(cloud, buf.neighbors, ez, crease_cosine)) {
+    const double variance = crease_residual_variance(cloud, buf.design, buf.rhs.col(1), buf.neighbors, ez, xm);
+    if (variance >= 0. && variance <= max_crease_residual_share * residual.col(1).squaredNorm() / dof) {
+      const double se = std::sqrt(variance * v00);
+      out.bending_t = (std::max)(out.bending_t, se > 0. ? std::abs(a(0)) / se : (a(0) != 0. ? inf : 0.));
+    }
+  }
   // b0 ~ 0: the profile is too flat at the scale r, or its bending is lost in the noise
   out.status = Epd_point::NOT_SIGNIFICANT;
   if (!(out.contrast >= s.min_contrast) || !(out.curvature_t >= s.min_curvature_t) ||
