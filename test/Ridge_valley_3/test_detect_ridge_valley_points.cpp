@@ -1832,16 +1832,29 @@ bool test_bad_input_table()
   polylines with either normals, 0.05 below what was measured when it was set: points 0.833 / 0.864,
   lines 0.900 / 0.925 (face / estimated normals); with the plain rules 0.701 / 0.731 and 0.756 / 0.794,
   with the face normals taken as they are 0.07 / 0.07.
+
+  (9) CGAL's joint blurred by sigma = rho, its samples moved along the exact normals by a Gaussian
+  noise of 0.2 rho (the benchmark's mesh:joint --blur 1 --noise 0.2): crests of radius about rho along
+  the rims of its bores, which the finest scale widened for the noise (7 rho) smears, and which the
+  strong peaks of the narrow scale keep (strong_narrow_peaks() in Detection_smoothing.h). Bound: F1 >=
+  0.88 for the points and the polylines with either normals, 0.05 below what was measured when it was
+  set: points 0.951 / 0.933, lines 0.947 / 0.929 (exact / estimated normals); without the narrow
+  peaks 0.660 / 0.685 and 0.658 / 0.670.
 */
-bool test_cad_mesh(double blur, double min_point_f1, double min_line_f1)
+bool test_cad_mesh(const std::string& mesh, double blur, double noise, double min_point_f1, double min_line_f1)
 {
-  const std::string name = blur > 0. ? "blurred fandisk" : "sharp fandisk";
-  quality::Case c = quality::mesh_case(RV3_CGAL_DATA_DIR, "fandisk", 20000, blur, 1);
+  const std::string name = std::string(blur > 0. ? "blurred " : "sharp ") + mesh + (noise > 0. ? ", noisy" : "");
+  quality::Case c = quality::mesh_case(RV3_CGAL_DATA_DIR, mesh, 20000, blur, 1);
   if (c.samples.empty()) {
     std::cout << "  " << name << ": no samples (run scripts/fetch_cgal_data.sh)\n";
     return false;
   }
   quality::prepare_truth(c);
+  CGAL::Random rnd(18);
+  for (bench::Sample& x : c.samples) {  // along the exact normal, which stays the given one
+    const double e = noise > 0. ? noise * c.rho * gaussian(rnd) : 0.;
+    for (int k = 0; k < 3; ++k) x.p[k] += e * x.n[k];
+  }
   for (bool given_normals : {true, false}) {
     CGAL::Point_set_3<Epick::Point_3> ps;
     if (given_normals) ps.add_normal_map();
@@ -1892,8 +1905,9 @@ int main()
   for (unsigned int seed : {1u, 2u}) ok = test_noisy_density_step(seed) && ok;
   for (double offset : {0.2, 0.5}) ok = test_overlapping_scans(offset) && ok;
   ok = test_mesh_holes() && ok;
-  ok = test_cad_mesh(2., 0.95, 0.95) && ok;
-  ok = test_cad_mesh(0., 0.78, 0.85) && ok;
+  ok = test_cad_mesh("fandisk", 2., 0., 0.95, 0.95) && ok;
+  ok = test_cad_mesh("fandisk", 0., 0., 0.78, 0.85) && ok;
+  ok = test_cad_mesh("joint", 1., 0.2, 0.88, 0.88) && ok;
   ok = test_constant_curvature() && ok;
   ok = test_random_sphere() && ok;
   ok = test_noise() && ok;

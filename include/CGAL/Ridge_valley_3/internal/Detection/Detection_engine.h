@@ -107,6 +107,15 @@ inline Epd_settings finest_scale_settings(const Point_cloud& cloud, const Detect
   return settings;
 }
 
+/// the EPD settings of the narrow scale of a widened noisy cloud: those of the finest, within the
+/// clean radius
+inline Epd_settings narrow_settings(const Epd_settings& finest, const Noise_model& model)
+{
+  Epd_settings narrow = finest;
+  narrow.radius = model.narrow_mls.radius;
+  return narrow;
+}
+
 /// every scale's results, the subsamples of the coarser ones and the merged feature points
 struct Detection_outcome
 {
@@ -114,6 +123,7 @@ struct Detection_outcome
   std::vector<Scale_result> scales;         // scales[0]: the finest
   std::vector<std::unique_ptr<Scale_level> > levels;  // levels[k - 1]: the subsample of scale k
   std::vector<Scaled_feature> features;
+  std::vector<Scaled_feature> strong_narrow;  // of a widened noisy cloud: strong_narrow_peaks()
 };
 
 /*
@@ -209,8 +219,8 @@ void merge_feature_points(const Prepared_input& in, const Noise_model& model, co
   centre_on_plateaus<ConcurrencyTag>(cloud, out.curvatures, settings.radius / settings.spacing, out.features);
   if (!model.noisy) return;
   if (model.epd_radius != model.narrow_mls.radius) {  // widened: the clean scale locates what the widened one found
-    Epd_settings narrow = settings;
-    narrow.radius = model.narrow_mls.radius;
+    const Epd_settings narrow = narrow_settings(settings, model);
+    add_unmatched_features(out.strong_narrow, settings.spacing, out.features);
     refine_noisy_positions<ConcurrencyTag>(cloud, model.narrow_mls, narrow, settings.threshold, 5. * settings.spacing,
                                            out.features);
     if (!density_level.empty())
@@ -239,7 +249,17 @@ bool detect_features(Prepared_input& in, const Detection_parameters& p, Progress
   // progress: the finest scale, then each coarser one (about as much work as the finest curvature
   // step: 4^-k points with 4^k neighbours each)
   const double coarse_share = scales > 1 ? 0.3 : 0.;
-  if (!detect_finest_scale<ConcurrencyTag>(in, settings, 1. - coarse_share, progress, out)) return false;
+  // a widened noisy cloud: the narrow scale too, as much work as the finest
+  const bool narrow = model.epd_radius != model.narrow_mls.radius;
+  const double finest_share = (1. - coarse_share) * (narrow ? 0.5 : 1.);
+  if (!detect_finest_scale<ConcurrencyTag>(in, settings, finest_share, progress, out)) return false;
+  if (narrow) {
+    progress.start_stage(2 * in.cloud.size(), finest_share, finest_share);  // curvature, then EPD
+    if (!strong_narrow_peaks<ConcurrencyTag>(in.cloud, model.narrow_mls, narrow_settings(settings, model),
+                                             in.density.level, settings.threshold,
+                                             model.smoothing.min_narrow_strength, progress, out.strong_narrow))
+      return false;
+  }
   if (!Scale_loop<ConcurrencyTag>(in, model, settings, scales, coarse_share).run(out, progress)) return false;
   merge_feature_points<ConcurrencyTag>(in, model, settings, out);
   return true;

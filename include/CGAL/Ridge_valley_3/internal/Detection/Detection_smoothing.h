@@ -6,6 +6,7 @@
 
 #include <CGAL/Ridge_valley_3/internal/Detection/Detection_scales.h>
 #include <CGAL/Ridge_valley_3/internal/Curvature/Height_quadric.h>
+#include <CGAL/Ridge_valley_3/internal/Curvature/Mls_curvature.h>
 #include <CGAL/Ridge_valley_3/internal/Curvature/Mls_surface.h>
 #include <CGAL/Ridge_valley_3/internal/Input/Point_cloud.h>
 
@@ -41,7 +42,9 @@ namespace internal {
        falls to 0.73 (0.83 without noise handling); from 0.15 rho: 0.84-0.86 and -55 %;
     3. asks the bending a0 of the EPD height fit to be significant against the estimated noise of
        the raw positions (Epd_settings::min_noise_bending_t): after smoothing the residuals are
-       correlated and no longer tell noise bumps from features.
+       correlated and no longer tell noise bumps from features;
+    4. keeps beside the widened finest scale the strong peaks of the narrow one, the features that the
+       widening smears (strong_narrow_peaks()).
   Why (quality benchmark, benchmarks README "Detection quality", 0.2 rho of noise): without these
   steps and the settling below, F1 is 0.02-0.68 on the sine, two ridges, curved ridge and box; with
   them 0.93-1.00; clean clouds are not affected (no noise is estimated).
@@ -54,6 +57,7 @@ struct Smoothing_settings
   unsigned int passes = 3;      // smoothing passes when the cloud is noisy
   double min_noise = 0.05;      // estimated noise (in rho) above which the cloud is noisy
   double full_noise = 0.15;     // estimated noise (in rho) from which the finest scale is widest
+  double min_narrow_strength = 0.1;  // |H| rho of a strong peak of the narrow scale (strong_narrow_peaks())
 };
 
 /// growth of the finest scale with the estimated `noise` (in rho): 0 up to `min_noise`, 1 from `full_noise`
@@ -320,6 +324,68 @@ void refine_noisy_positions(const Point_cloud& cloud, const Mls_settings& narrow
       ++count;
     }
     features[f].epd.position = positions[f] + (sum / double(count)) * across[f];
+  }
+}
+
+/*
+  The strong peaks of the narrow scale of a noisy cloud (MLS h = rho within 3 rho, EPD fits within 3
+  rho, every acceptance rule of the noisy finest scale): its PEAKs within `threshold` of their
+  extremum whose mean curvature there is at least `min_strength` / rho, in the order of the points.
+  The widened finest scale smears a feature narrower than its radius (7 rho at 0.2 rho of noise) and
+  one that lies closer than that to another: on CGAL's joint blurred by sigma = rho (area-uniform
+  random samples, 0.2 rho of noise), 39 % of the points within rho / 2 of its circular crests were
+  BORDER at 7 rho (the fit reaches down the bore) and the extremum of the others lay 1.3 rho away
+  (median), so that 0.54 of the crests were found. Such features are strong at the narrow scale:
+  |H| = 1 / (2 R) for a crest of radius R, so |H| rho >= 0.1 takes the crests of radius up to 5 rho,
+  those that the widened fits smear. The noise makes weaker narrow peaks: on the quality benchmark's
+  noisy sine (0.2 rho, estimated normals) 216 of them reached 0.05 / rho and none 0.1 / rho.
+  Runs over the points in blocks, each collecting its own, so that the order does not depend on the
+  threads; false when the callback interrupted it.
+*/
+template <typename ConcurrencyTag>
+bool strong_narrow_peaks(const Point_cloud& cloud, const Mls_settings& narrow_mls, const Epd_settings& narrow,
+                         const std::vector<unsigned char>& levels, double threshold, double min_strength,
+                         Progress& progress, std::vector<Scaled_feature>& out)
+{
+  out.clear();
+  std::vector<Point_curvature> curvatures;
+  if (!compute_mls_curvatures<ConcurrencyTag>(cloud, narrow_mls, curvatures, progress)) return false;
+  constexpr std::size_t block = 1024;
+  const std::size_t n = cloud.size(), blocks = (n + block - 1) / block;
+  std::vector<std::vector<Scaled_feature> > found(blocks);
+  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, blocks), [&](std::size_t b) -> bool {
+    thread_local Epd_buffers buffers;
+    for (std::size_t i = b * block; i < (std::min)(n, (b + 1) * block); ++i) {
+      if (undersampled(levels, i, 0)) continue;
+      const Epd_point e = epd_at(cloud, curvatures, i, narrow, buffers);
+      if (e.status == Epd_point::PEAK && e.epd < threshold && e.strength * narrow.spacing >= min_strength)
+        found[b].push_back(Scaled_feature{e, i, narrow.spacing, false});
+      if (!progress.step()) return false;
+    }
+    return true;
+  });
+  if (progress.interrupted()) return false;
+  for (const std::vector<Scaled_feature>& f : found) out.insert(out.end(), f.begin(), f.end());
+  return true;
+}
+
+/// appends to `features` each of `strong` with no feature point of its type within `spacing`
+inline void add_unmatched_features(const std::vector<Scaled_feature>& strong, double spacing,
+                                   std::vector<Scaled_feature>& features)
+{
+  std::vector<Dpoint> positions;
+  for (const Scaled_feature& f : features) positions.push_back(f.epd.position);
+  const std::size_t had = features.size();
+  std::unique_ptr<Neighbor_query> query(positions.empty() ? nullptr : new Neighbor_query(positions));
+  std::vector<std::size_t> near;
+  for (const Scaled_feature& s : strong) {
+    bool matched = false;
+    if (query) {
+      query->in_radius(s.epd.position, spacing, near);
+      for (std::size_t j : near)
+        if (j < had && features[j].epd.type == s.epd.type) { matched = true; break; }
+    }
+    if (!matched) features.push_back(s);
   }
 }
 
