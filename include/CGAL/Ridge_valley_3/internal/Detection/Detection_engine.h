@@ -249,12 +249,13 @@ bool detect_features(Prepared_input& in, const Detection_parameters& p, Progress
   // progress: the finest scale, then each coarser one (about as much work as the finest curvature
   // step: 4^-k points with 4^k neighbours each)
   const double coarse_share = scales > 1 ? 0.3 : 0.;
-  // a widened noisy cloud: the narrow scale too, as much work as the finest
+  // a widened noisy cloud: the narrow scale too, a fifth of the work of the widened finest (its
+  // neighbourhoods within 3 rho against 7 rho: 7-18 % more time in all, Detection_smoothing.h)
   const bool narrow = model.epd_radius != model.narrow_mls.radius;
-  const double finest_share = (1. - coarse_share) * (narrow ? 0.5 : 1.);
+  const double finest_share = (1. - coarse_share) * (narrow ? 0.8 : 1.);
   if (!detect_finest_scale<ConcurrencyTag>(in, settings, finest_share, progress, out)) return false;
   if (narrow) {
-    progress.start_stage(2 * in.cloud.size(), finest_share, finest_share);  // curvature, then EPD
+    progress.start_stage(2 * in.cloud.size(), finest_share, 0.25 * finest_share);  // curvature, then EPD
     if (!strong_narrow_peaks<ConcurrencyTag>(in.cloud, model.narrow_mls, narrow_settings(settings, model),
                                              in.density.level, settings.threshold,
                                              model.smoothing.min_narrow_strength, progress, out.strong_narrow))

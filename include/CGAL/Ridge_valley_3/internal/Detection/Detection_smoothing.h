@@ -338,7 +338,8 @@ void refine_noisy_positions(const Point_cloud& cloud, const Mls_settings& narrow
   (median), so that 0.54 of the crests were found. Such features are strong at the narrow scale:
   |H| = 1 / (2 R) for a crest of radius R, so |H| rho >= 0.1 takes the crests of radius up to 5 rho,
   those that the widened fits smear. The noise makes weaker narrow peaks: on the quality benchmark's
-  noisy sine (0.2 rho, estimated normals) 216 of them reached 0.05 / rho and none 0.1 / rho.
+  noisy sine (0.2 rho, estimated normals) 216 of them reached 0.05 / rho and none 0.1 / rho. The
+  pass costs 7-18 % of the detection time of a noisy cloud (benchmarks README, blurred CAD meshes).
   Runs over the points in blocks, each collecting its own, so that the order does not depend on the
   threads; false when the callback interrupted it.
 */
