@@ -92,16 +92,25 @@ double crease_residual_variance(const Point_cloud& cloud, const Design& quadric,
   if (n <= 7) return -1.;
   Eigen::Matrix<double, Eigen::Dynamic, 7> design(n, 7);
   design.leftCols(6) = quadric;
+  // the quadric's block of the normal equations is the same for every x_c: only the crease column changes
+  Eigen::Matrix<double, 7, 7> normal;
+  normal.topLeftCorner<6, 6>() = quadric.transpose() * quadric;
+  Eigen::Matrix<double, 7, 1> right;
+  right.head<6>() = quadric.transpose() * heights;
   double best = -1.;
   for (double offset : {0., -0.25, 0.25, -0.5, 0.5}) {
     const double xc = xm + offset;
     for (Eigen::Index k = 0; k < n; ++k) design(k, 6) = std::abs(quadric(k, 3) - xc);
-    const Eigen::LLT<Eigen::Matrix<double, 7, 7> > llt(design.transpose() * design);
+    normal.topRightCorner<6, 1>() = quadric.transpose() * design.col(6);
+    normal.bottomLeftCorner<1, 6>() = normal.topRightCorner<6, 1>().transpose();
+    normal(6, 6) = design.col(6).squaredNorm();
+    right(6) = design.col(6).dot(heights);
+    const Eigen::LLT<Eigen::Matrix<double, 7, 7> > llt(normal);
     if (llt.info() != Eigen::Success) continue;
     // a degenerate system (the crease term a combination of the others): a vanishing pivot
     const Eigen::Matrix<double, 7, 1> pivots = Eigen::Matrix<double, 7, 7>(llt.matrixL()).diagonal().cwiseAbs2();
     if (!(pivots.minCoeff() > 1e-12 * pivots.maxCoeff())) continue;
-    const Eigen::Matrix<double, 7, 1> c = llt.solve(design.transpose() * heights);
+    const Eigen::Matrix<double, 7, 1> c = llt.solve(right);
     if (!c.allFinite() || !(std::abs(c(6)) >= min_crease_slope)) continue;
     if (!normals_fold_at(cloud, quadric, neighbors, ez, xc, c(6))) continue;
     const double variance = (design * c - heights).squaredNorm() / double(n - 7);

@@ -250,8 +250,10 @@ inline Epd_point epd_at(const Point_cloud& cloud, const std::vector<Point_curvat
   const double se_b0 = std::sqrt(residual.col(0).squaredNorm() / dof * v00);
   const double se_a0 = std::sqrt(residual.col(1).squaredNorm() / dof * v00);
   const double inf = std::numeric_limits<double>::infinity();
-  out.curvature_t = se_b0 > 0. ? std::abs(b(0)) / se_b0 : (b(0) != 0. ? inf : 0.);
-  out.bending_t = se_a0 > 0. ? std::abs(a(0)) / se_a0 : (a(0) != 0. ? inf : 0.);
+  // |value| in standard errors (infinite for an exact nonzero fit)
+  auto in_errors = [inf](double value, double se) { return se > 0. ? std::abs(value) / se : (value != 0. ? inf : 0.); };
+  out.curvature_t = in_errors(b(0), se_b0);
+  out.bending_t = in_errors(a(0), se_a0);
   // after the smoothing of a noisy cloud the residuals are correlated and understate the noise:
   // the bending must also stand out against the estimated noise of the raw positions
   const double se_noise = s.noise * inv_rho * std::sqrt(v00);
@@ -273,7 +275,7 @@ inline Epd_point epd_at(const Point_cloud& cloud, const std::vector<Point_curvat
     const double variance = crease_residual_variance(cloud, buf.design, buf.rhs.col(1), buf.neighbors, ez, xm);
     if (variance >= 0. && variance <= max_crease_residual_share * residual.col(1).squaredNorm() / dof) {
       const double se = std::sqrt(variance * v00);
-      out.bending_t = (std::max)(out.bending_t, se > 0. ? std::abs(a(0)) / se : (a(0) != 0. ? inf : 0.));
+      out.bending_t = (std::max)(out.bending_t, in_errors(a(0), se));
     }
   }
   // b0 ~ 0: the profile is too flat at the scale r, or its bending is lost in the noise
