@@ -66,7 +66,8 @@ Mls_curvature<GeomTraits> to_user_curvature(const Point_curvature& pc)
    still gives correct curvature magnitudes with signs relative to each point's own normal. Without
    a normal map, normals are estimated by jet fitting within `normal_radius` and oriented region by
    region: smooth regions by propagation, then against each other by the vote of all the edges
-   between them (the +z side of the highest point is "outside").
+   between them, and each part outward where it reaches out farthest from the cloud (User Manual,
+   \ref RV3_curvature_normals).
 
    \tparam ConcurrencyTag enables sequential versus parallel algorithm. Possible values are
            `Sequential_tag`, `Parallel_tag`, and `Parallel_if_available_tag`.

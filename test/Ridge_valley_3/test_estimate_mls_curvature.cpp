@@ -516,6 +516,62 @@ bool test_estimated_normals_on_noisy_cad_part()
   return true;
 }
 
+// Estimated normals on thin-walled parts: CGAL's part.off blurred by a Gaussian of 3 rho with 0.1 rho
+// of noise along the normals, and rotor.off (a hub with thin blades) blurred by 2 rho with 0.2 rho of
+// noise; 20000 points at random by area (rv3_samples::random_blurred_sample), no normals given. Truth:
+// the outward normals of the blurred surface. Where a wall is not much thicker than the fit's reach,
+// the jet spans both of its sides and its normal lies near the surface's tangent plane: a chain of
+// such points turns the orientation inside a smooth region (part: 8266 and 18833 of 19968 inward with
+// the two noise draws below when the orientation spread depth-first through them), and a blade reached
+// through a few such points comes out inside out (rotor: 10384 of 13859 inward). The orientation
+// spreads through the points whose neighbours lie near their tangent plane first, and a piece reached
+// only through a weak link is turned outward by its own farthest points (Orient_normals.h). Measured:
+// part 241 and 194 inward, rotor 8. Bound: at most 2 % inward (part's rims thinner than the fit's
+// reach hold 628 normals more than 25 degrees off, which may come out either way).
+void add_noise_along_normals(std::vector<test::Sample>& s, double sigma, unsigned int seed)
+{
+  CGAL::Random rnd(seed);
+  for (test::Sample& x : s) {
+    const double u1 = rnd.get_double(1e-12, 1.), u2 = rnd.get_double(0., 1.);
+    const double e = sigma * std::sqrt(-2. * std::log(u1)) * std::cos(2. * CGAL_PI * u2);
+    for (int c = 0; c < 3; ++c) x.p[c] += e * x.n[c];
+  }
+}
+
+bool test_estimated_normals_on_thin_walls()
+{
+  struct Case { const char* mesh; double blur, noise; unsigned int noise_seed; };
+  const Case cases[] = {{"part", 3., 0.1, 18}, {"part", 3., 0.1, 5}, {"rotor", 2., 0.2, 18}};
+  std::string last_mesh;
+  double last_blur = 0.;
+  std::vector<test::Sample> clean;
+  double rho = 0.;
+  for (const Case& c : cases) {
+    if (c.mesh != last_mesh || c.blur != last_blur) {
+      const rv3_samples::Reference_mesh mesh(std::string(RV3_CGAL_DATA_DIR) + "/" + c.mesh + ".off");
+      const rv3_samples::Random_blurred_sample sample = rv3_samples::random_blurred_sample(mesh, 20000, c.blur, 1);
+      clean.clear();
+      for (std::size_t i = 0; i < sample.points.size(); ++i) {
+        const rv3_samples::Vec3 &p = sample.points[i], &n = sample.normals[i];
+        clean.push_back(test::make_sample(p[0], p[1], p[2], n[0], n[1], n[2], 0., 0.));
+      }
+      rho = rv3_samples::mean_spacing(sample.points);
+      last_mesh = c.mesh;
+      last_blur = c.blur;
+    }
+    std::vector<test::Sample> s = clean;
+    add_noise_along_normals(s, c.noise * rho, c.noise_seed);
+    const std::vector<Result> r = run<Sc, CGAL::Parallel_if_available_tag>(s, false);
+    std::size_t inward = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      inward += r[i].normal[0] * s[i].n[0] + r[i].normal[1] * s[i].n[1] + r[i].normal[2] * s[i].n[2] < 0.;
+    std::cout << "  " << c.mesh << " blurred by " << c.blur << " rho, " << c.noise << " rho noise (seed " << c.noise_seed
+              << "), estimated normals: " << inward << " of " << s.size() << " inward" << std::endl;
+    CHECK(double(inward) <= 0.02 * double(s.size()));
+  }
+  return true;
+}
+
 // The curvature map is written only when the computation completes.
 bool test_callback()
 {
@@ -691,6 +747,7 @@ int main()
   ok = test::report("estimated normals match exact ones", test_estimated_normals_match_exact()) && ok;
   ok = test::report("estimated normals on separate parts", test_estimated_normals_on_separate_parts()) && ok;
   ok = test::report("estimated normals on a noisy CAD part", test_estimated_normals_on_noisy_cad_part()) && ok;
+  ok = test::report("estimated normals on thin walls", test_estimated_normals_on_thin_walls()) && ok;
   ok = test::report("unoriented normals", test_unoriented_normals()) && ok;
   ok = test::report("callback", test_callback()) && ok;
   ok = test::report("bad input", test_bad_input()) && ok;

@@ -13,7 +13,7 @@
 // Markdown summary (best threshold per baseline).
 //
 //   bench_detection_quality [--surfaces sine,two_ridges,curved_ridge,box] [--noise clean,0.2] [--methods epd,jet,vcm,ridges[,epd_r6,epd_r9]]
-//                           [--seed S] [--threads T] [--epd-custom r,h,nr] [--sine-step S]
+//                           [--seed S] [--threads T] [--epd-custom r,h,nr] [--sine-step S] [--normals both|estimated|exact]
 // (more surfaces: random_box:N, the rounded box at N area-uniform random points; scan_box:N[:G], the
 // same box as about N points on scan lines G rho_even apart, default 3; mesh:NAME, a CGAL mesh
 // (--mesh-points, --blur); scan_mesh:NAME[:G], the same mesh as a scan-line cloud; NAME+DEFECT, a case
@@ -480,6 +480,7 @@ int main(int argc, char** argv)
   double sine_step = 0.04;          // --sine-step: the sine surface's grid step (0.04: 23k points)
   std::size_t mesh_points = 20000;  // --mesh-points: samples of a mesh case (mesh:NAME)
   double blur = 2.;                 // --blur: the Gaussian blur of a mesh case, in rho
+  std::string normals = "both";     // --normals: the default EPD runs with estimated, exact or both normals
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string o = argv[i], v = argv[i + 1];
     if (o == "--surfaces") surfaces = bench::split_list(v);
@@ -490,6 +491,7 @@ int main(int argc, char** argv)
     else if (o == "--sine-step") sine_step = std::atof(v.c_str());
     else if (o == "--mesh-points") mesh_points = std::size_t(std::atol(v.c_str()));
     else if (o == "--blur") blur = std::atof(v.c_str());
+    else if (o == "--normals") normals = v;
     else if (o == "--epd-custom") {
       const std::vector<std::string> f = bench::split_list(v);
       for (std::size_t k = 0; k < 3 && k < f.size(); ++k) custom[k] = std::atof(f[k].c_str());
@@ -548,8 +550,8 @@ int main(int argc, char** argv)
       const double sigma = nz == "clean" ? 0. : std::atof(nz.c_str());
       const quality::Cloud cl = make_cloud(c, sigma, seed + 17, nz);
       if (has(methods, "epd")) {
-        all.push_back(run_epd(c, cl, false));
-        all.push_back(run_epd(c, cl, true));
+        if (normals != "exact") all.push_back(run_epd(c, cl, false));
+        if (normals != "estimated") all.push_back(run_epd(c, cl, true));
       }
       if (has(methods, "epd_paper")) {  // Detection_criterion::PAPER, its own defaults
         all.push_back(run_epd(c, cl, false, 0., 0., 6., true));

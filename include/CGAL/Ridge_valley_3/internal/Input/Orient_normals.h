@@ -19,17 +19,26 @@ namespace Ridge_valley_3 {
 namespace internal {
 
 /*
-  Consistent orientation of unoriented normals, in two stages over the k-nearest-neighbour graph.
+  Consistent orientation of unoriented normals, in three stages over the k-nearest-neighbour graph.
 
   1. Regions: neighbours whose normals agree within about 11 degrees (|n_i . n_j| >= 0.98) and whose
      offset lies near both tangent planes (its component along either normal at most half its
      length: not across a thin wall) are joined, each newly reached normal flipped to agree with the
-     one that reached it. A region is a smooth piece of surface: a face of a CAD part, a patch of a
-     freeform one.
-  2. Regions against each other: every graph edge between two regions votes n_i . n_j; the regions are
-     oriented along a maximum spanning tree of the summed votes, each flipped when its sum with the
-     region that reaches it is negative. Each connected part starts from its highest point, whose
-     normal is turned to +z (as CGAL::mst_orient_normals does for the whole cloud).
+     one that reached it, the most trusted points first (grow_normal_regions()). A region is a smooth
+     piece of surface: a face of a CAD part, a patch of a freeform one.
+  2. Regions against each other: every graph edge between two regions votes mirrored_agreement(); the
+     regions are oriented along a maximum spanning tree of the summed votes, each flipped when its sum
+     with the region that reaches it is negative. Each connected part starts from its highest point,
+     whose normal is turned to +z (as CGAL::mst_orient_normals does for the whole cloud).
+  3. Parts turned outward by their farthest points (orient_parts_outward()).
+
+  Measured with 20000 random points of CGAL's meshes blurred by 1-3 rho, clean and with 0.1 and 0.2 rho
+  of noise (three noise draws, 105 clouds; test_estimate_mls_curvature, "estimated normals on thin
+  walls"): part blurred by 3 rho with 0.1 rho of noise, 241 and 194 of 19968 inward (two draws);
+  rotor blurred by 2 rho with 0.2 rho, 8 of 13859. Voting n_i . n_j in stage 2, spreading depth-first
+  in stage 1 and without stage 3, the same clouds give 8266, 18833 and 10384. Still wrong: rotor
+  blurred by 1 rho, 5000-6000 of 19840 inward; 4306 of its normals are more than 25 degrees off, as
+  its blades are barely thicker than the jet's reach.
 
   Why not a minimum spanning tree over the points with cost 1 - |n_i . n_j| (Hoppe et al.,
   CGAL::mst_orient_normals): across a sharp edge the normals of the two faces meet at up to 90
@@ -44,6 +53,7 @@ namespace internal {
 */
 constexpr double region_normal_agreement = 0.98;  // cos of about 11.5 degrees
 constexpr double region_offset_along_normal = 0.5;
+constexpr double min_part_link = 3.;  // a link between regions weaker than the votes of 3 edges in full agreement
 
 /// whether point `i` has an estimated normal (the estimation marks the points it could not fit)
 template <typename Cloud>
@@ -69,59 +79,101 @@ std::vector<std::pair<std::size_t, std::size_t> > neighbour_edges(const Cloud& c
   return edges;
 }
 
+// whether the offset between points i and j lies near the tangent plane of i (within
+// region_offset_along_normal of its length)
+template <typename Cloud>
+bool offset_near_tangent_plane(const Cloud& cloud, std::size_t i, std::size_t j)
+{
+  const auto offset = cloud.points[j] - cloud.points[i];
+  return std::abs(offset * cloud.normals[i]) <= region_offset_along_normal * std::sqrt(offset.squared_length());
+}
+
+// the share of each point's graph neighbours that lie near its tangent plane: near 1 where the normal
+// is that of the surface; about 1/3 where it lies in the surface (a fit that spanned both sides of a
+// thin wall), whose neighbours then lie in all directions around it
+template <typename Cloud>
+std::vector<double> tangent_share(const Cloud& cloud, const std::vector<std::pair<std::size_t, std::size_t> >& edges)
+{
+  std::vector<double> near(cloud.size(), 0.), all(cloud.size(), 0.);
+  for (const auto& e : edges) {
+    all[e.first] += 1.;
+    all[e.second] += 1.;
+    near[e.first] += offset_near_tangent_plane(cloud, e.first, e.second) ? 1. : 0.;
+    near[e.second] += offset_near_tangent_plane(cloud, e.second, e.first) ? 1. : 0.;
+  }
+  for (std::size_t i = 0; i < near.size(); ++i) near[i] = all[i] > 0. ? near[i] / all[i] : 0.;
+  return near;
+}
+
 // stage 1: region of every point (regions numbered in the order of their highest point, `region_seed`),
-// normals made consistent within each
+// normals made consistent within each. The orientation spreads through the most trusted points first
+// (a maximum spanning tree on the lower tangent_share() of an edge's two ends), so that a few points
+// with a wrong normal are reached last, from the good side, and pass on nothing
 template <typename Cloud>
 void grow_normal_regions(Cloud& cloud, const std::vector<std::pair<std::size_t, std::size_t> >& edges,
-                                const std::vector<std::size_t>& by_height, std::vector<std::size_t>& region,
-                                std::vector<std::size_t>& region_seed)
+                         const std::vector<std::size_t>& by_height, std::vector<std::size_t>& region,
+                         std::vector<std::size_t>& region_seed)
 {
   const std::size_t n = cloud.size();
+  const std::vector<double> trust = tangent_share(cloud, edges);
   std::vector<std::vector<std::size_t> > smooth(n);
   for (const auto& e : edges) {
     const std::size_t i = e.first, j = e.second;
     if (!has_normal(cloud, i) || !has_normal(cloud, j)) continue;
     if (std::abs(cloud.normals[i] * cloud.normals[j]) < region_normal_agreement) continue;
-    const auto offset = cloud.points[j] - cloud.points[i];
-    const double limit = region_offset_along_normal * std::sqrt(offset.squared_length());
-    if (std::abs(offset * cloud.normals[i]) > limit || std::abs(offset * cloud.normals[j]) > limit) continue;
+    if (!offset_near_tangent_plane(cloud, i, j) || !offset_near_tangent_plane(cloud, j, i)) continue;
     smooth[i].push_back(j);
     smooth[j].push_back(i);
   }
   const std::size_t none = std::size_t(-1);
   region.assign(n, none);
   region_seed.clear();
-  std::vector<std::size_t> stack;
+  typedef std::pair<double, std::pair<std::size_t, std::size_t> > Step;  // trust, (from, to)
+  std::priority_queue<Step> front;
   for (std::size_t seed : by_height) {
     if (region[seed] != none) continue;
     const std::size_t r = region_seed.size();
     region_seed.push_back(seed);
     region[seed] = r;
-    stack.assign(1, seed);
-    while (!stack.empty()) {
-      const std::size_t i = stack.back();
-      stack.pop_back();
-      for (std::size_t j : smooth[i]) {
-        if (region[j] != none) continue;
-        region[j] = r;
-        if (cloud.normals[i] * cloud.normals[j] < 0.) cloud.normals[j] = -cloud.normals[j];
-        stack.push_back(j);
-      }
+    for (std::size_t j : smooth[seed]) front.push(Step((std::min)(trust[seed], trust[j]), std::make_pair(seed, j)));
+    while (!front.empty()) {
+      const std::size_t i = front.top().second.first, j = front.top().second.second;
+      front.pop();
+      if (region[j] != none) continue;
+      region[j] = r;
+      if (cloud.normals[i] * cloud.normals[j] < 0.) cloud.normals[j] = -cloud.normals[j];
+      for (std::size_t k : smooth[j])
+        if (region[k] == none) front.push(Step((std::min)(trust[j], trust[k]), std::make_pair(j, k)));
     }
   }
+}
+
+// n_i . (n_j mirrored in the plane that bisects p_i p_j): 1 for two points of a sphere or a cylinder
+// oriented alike, whatever their distance; across a thin wall or a crease it keeps the sign that the
+// surface between them gives, where n_i . n_j turns it
+template <typename Cloud>
+double mirrored_agreement(const Cloud& cloud, std::size_t i, std::size_t j)
+{
+  const auto d = cloud.points[j] - cloud.points[i];
+  const double l2 = d.squared_length();
+  const double dot = cloud.normals[i] * cloud.normals[j];
+  if (!(l2 > 0.)) return dot;
+  return dot - 2. * (cloud.normals[i] * d) * (cloud.normals[j] * d) / l2;
 }
 
 // stage 2: whether each region is to be flipped
 template <typename Cloud>
 std::vector<char> orient_normal_regions(const Cloud& cloud, const std::vector<std::pair<std::size_t, std::size_t> >& edges,
-                                        const std::vector<std::size_t>& region, const std::vector<std::size_t>& region_seed)
+                                        const std::vector<std::size_t>& region, const std::vector<std::size_t>& region_seed,
+                                        std::vector<std::size_t>& part_of_region, std::vector<std::size_t>& parent_part,
+                                        std::vector<std::size_t>& order)
 {
   const std::size_t regions = region_seed.size();
   std::unordered_map<std::uint64_t, double> votes;  // key: lower region * regions + higher region
   for (const auto& e : edges) {
     const std::size_t a = region[e.first], b = region[e.second];
     if (a == b || !has_normal(cloud, e.first) || !has_normal(cloud, e.second)) continue;
-    votes[std::uint64_t((std::min)(a, b)) * regions + (std::max)(a, b)] += cloud.normals[e.first] * cloud.normals[e.second];
+    votes[std::uint64_t((std::min)(a, b)) * regions + (std::max)(a, b)] += mirrored_agreement(cloud, e.first, e.second);
   }
   struct Link  // the vote between two regions, the strongest agreement or disagreement first
   {
@@ -136,10 +188,15 @@ std::vector<char> orient_normal_regions(const Cloud& cloud, const std::vector<st
     touching[b].push_back(Link{v.second, b, a});
   }
   std::vector<char> flip(regions, 0), done(regions, 0);
+  part_of_region.assign(regions, 0);
+  parent_part.assign(regions, std::size_t(-1));
+  order.clear();
   std::priority_queue<Link> heap;
   for (std::size_t r = 0; r < regions; ++r) {  // in the order of their highest points
     if (done[r]) continue;
     done[r] = 1;
+    part_of_region[r] = r;
+    order.push_back(r);
     flip[r] = cloud.normals[region_seed[r]].z() < 0.;
     for (const Link& l : touching[r]) heap.push(l);
     while (!heap.empty()) {
@@ -147,12 +204,56 @@ std::vector<char> orient_normal_regions(const Cloud& cloud, const std::vector<st
       heap.pop();
       if (done[l.to]) continue;
       done[l.to] = 1;
+      // a region reached through a weak link starts a part of its own, turned by its own farthest
+      // points if it has any (orient_parts_outward), else by the link
+      part_of_region[l.to] = std::abs(l.vote) < min_part_link ? l.to : part_of_region[l.from];
+      parent_part[l.to] = part_of_region[l.from];
+      order.push_back(l.to);
       flip[l.to] = char(flip[l.from] ^ (l.vote < 0.));
       for (const Link& next : touching[l.to])
         if (!done[next.to]) heap.push(next);
     }
   }
   return flip;
+}
+
+// stage 3: each part turned outward by the points where it reaches out farthest from the whole
+// cloud, in 26 directions u (the faces, edges and corners of a cube): at such a point the outward
+// normal has n . u > 0, whatever the part's shape. A part is a connected piece of the cloud, or a
+// piece that stage 2 reached through a weak link (a few edges, through points whose normals are
+// unsure: the rim of a blade that the sampling barely resolves). A part that reaches no such point
+// follows the part it was reached from, or keeps the orientation of its highest point.
+template <typename Cloud>
+void orient_parts_outward(const Cloud& cloud, const std::vector<std::size_t>& region,
+                          const std::vector<std::size_t>& part_of_region, const std::vector<std::size_t>& parent_part,
+                          const std::vector<std::size_t>& order, std::vector<char>& flip)
+{
+  const std::size_t n = cloud.size(), none = std::size_t(-1);
+  std::unordered_map<std::size_t, double> outward;  // part -> sum of n . u at its farthest points
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        if (dx == 0 && dy == 0 && dz == 0) continue;
+        const Dvector u = Dvector(dx, dy, dz) / std::sqrt(double(dx * dx + dy * dy + dz * dz));
+        std::size_t far = none;
+        double reach = 0.;
+        for (std::size_t i = 0; i < n; ++i) {
+          if (!has_normal(cloud, i)) continue;
+          const double d = (cloud.points[i] - CGAL::ORIGIN) * u;
+          if (far == none || d > reach) { far = i; reach = d; }
+        }
+        if (far == none) return;
+        const double side = cloud.normals[far] * u;
+        outward[part_of_region[region[far]]] += flip[region[far]] ? -side : side;
+      }
+  std::vector<char> turn(flip.size(), 0);  // per part (indexed by its first region)
+  for (std::size_t r : order) {
+    if (part_of_region[r] != r) continue;
+    const auto it = outward.find(r);
+    turn[r] = it != outward.end() ? char(it->second < 0.) : parent_part[r] != none ? turn[parent_part[r]] : char(0);
+  }
+  for (std::size_t r = 0; r < flip.size(); ++r)
+    if (turn[part_of_region[r]]) flip[r] = char(!flip[r]);
 }
 
 template <typename Cloud>
@@ -167,7 +268,9 @@ void orient_normals_by_regions(Cloud& cloud, std::size_t k)
   const std::vector<std::pair<std::size_t, std::size_t> > edges = neighbour_edges(cloud, k);
   std::vector<std::size_t> region, region_seed;
   grow_normal_regions(cloud, edges, by_height, region, region_seed);
-  const std::vector<char> flip = orient_normal_regions(cloud, edges, region, region_seed);
+  std::vector<std::size_t> part_of_region, parent_part, order;
+  std::vector<char> flip = orient_normal_regions(cloud, edges, region, region_seed, part_of_region, parent_part, order);
+  orient_parts_outward(cloud, region, part_of_region, parent_part, order, flip);
   for (std::size_t i = 0; i < n; ++i)
     if (flip[region[i]]) cloud.normals[i] = -cloud.normals[i];
 }

@@ -359,7 +359,7 @@ inline bool jet_normal(const Point_cloud& cloud, std::size_t i, double radius, D
   Normals for a cloud that has none: jet_normal() within `normal_radius` or the cloud's
   surround_radius, whichever is larger, then oriented over the 18-nearest-neighbour graph: within smooth
   regions by propagation, regions against each other by the vote of all the edges between them,
-  each connected part from its highest point with its normal turned to +z (Orient_normals.h).
+  each part outward at the points where it reaches out farthest (Orient_normals.h).
 */
 template <typename ConcurrencyTag>
 void estimate_normals(Point_cloud& cloud, double normal_radius, const std::vector<unsigned char>& levels = {},
