@@ -37,7 +37,7 @@ namespace internal {
   walls"): part blurred by 3 rho with 0.1 rho of noise, 241 and 194 of 19968 inward (two draws);
   rotor blurred by 2 rho with 0.2 rho, 8 of 13859. Voting n_i . n_j in stage 2, spreading depth-first
   in stage 1 and without stage 3, the same clouds give 8266, 18833 and 10384. Still wrong: rotor
-  blurred by 1 rho, 5000-6000 of 19840 inward; 4306 of its normals are more than 25 degrees off, as
+  blurred by 1 rho, 5000-13800 of 19840 inward; 4306 of its normals are more than 25 degrees off, as
   its blades are barely thicker than the jet's reach.
 
   Why not a minimum spanning tree over the points with cost 1 - |n_i . n_j| (Hoppe et al.,
@@ -222,14 +222,16 @@ std::vector<char> orient_normal_regions(const Cloud& cloud, const std::vector<st
 // normal has n . u > 0, whatever the part's shape. A part is a connected piece of the cloud, or a
 // piece that stage 2 reached through a weak link (a few edges, through points whose normals are
 // unsure: the rim of a blade that the sampling barely resolves). A part that reaches no such point
-// follows the part it was reached from, or keeps the orientation of its highest point.
+// follows the part it was reached from, or keeps the orientation of its highest point. Not on a sheet
+// (a height field, an open scan), whose farthest points above and below face the same way.
 template <typename Cloud>
 void orient_parts_outward(const Cloud& cloud, const std::vector<std::size_t>& region,
                           const std::vector<std::size_t>& part_of_region, const std::vector<std::size_t>& parent_part,
                           const std::vector<std::size_t>& order, std::vector<char>& flip)
 {
   const std::size_t n = cloud.size(), none = std::size_t(-1);
-  std::unordered_map<std::size_t, double> outward;  // part -> sum of n . u at its farthest points
+  std::vector<std::size_t> far_piece;  // per direction: the part of its farthest point
+  std::vector<double> far_side;        // per direction: n . u there
   for (int dx = -1; dx <= 1; ++dx)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dz = -1; dz <= 1; ++dz) {
@@ -244,8 +246,20 @@ void orient_parts_outward(const Cloud& cloud, const std::vector<std::size_t>& re
         }
         if (far == none) return;
         const double side = cloud.normals[far] * u;
-        outward[part_of_region[region[far]]] += flip[region[far]] ? -side : side;
+        far_piece.push_back(part_of_region[region[far]]);
+        far_side.push_back(flip[region[far]] ? -side : side);
       }
+  // only on a closed surface do the farthest points of opposite directions u and -u of one part both
+  // face outward; a sheet (a height field) faces one way at both: its +z side is kept
+  int closed = 0, open = 0;
+  for (std::size_t d = 0; d < 13; ++d) {  // direction 25 - d is the opposite of d
+    const std::size_t e = 25 - d;
+    if (far_piece[d] != far_piece[e] || (std::min)(std::abs(far_side[d]), std::abs(far_side[e])) < 0.5) continue;
+    (far_side[d] * far_side[e] > 0. ? closed : open) += 1;
+  }
+  if (closed <= open) return;
+  std::unordered_map<std::size_t, double> outward;  // part -> sum of n . u at its farthest points
+  for (std::size_t d = 0; d < far_piece.size(); ++d) outward[far_piece[d]] += far_side[d];
   std::vector<char> turn(flip.size(), 0);  // per part (indexed by its first region)
   for (std::size_t r : order) {
     if (part_of_region[r] != r) continue;
