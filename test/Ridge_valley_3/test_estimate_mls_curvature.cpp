@@ -526,8 +526,8 @@ bool test_estimated_normals_on_noisy_cad_part()
 // through a few such points comes out inside out (rotor: 10384 of 13859 inward). The orientation
 // spreads through the points whose neighbours lie near their tangent plane first, and a piece reached
 // only through a weak link is turned outward by its own farthest points (Orient_normals.h). Measured:
-// part 241 and 194 inward, rotor 8. Bound: at most 2 % inward (part's rims thinner than the fit's
-// reach hold 628 normals more than 25 degrees off, which may come out either way).
+// part 251 and 205 of 19972 inward, rotor 8 of 13862. Bound: at most 2 % inward (part's rims thinner
+// than the fit's reach hold 628 normals more than 25 degrees off, which may come out either way).
 void add_noise_along_normals(std::vector<test::Sample>& s, double sigma, unsigned int seed)
 {
   CGAL::Random rnd(seed);
