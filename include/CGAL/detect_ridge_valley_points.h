@@ -270,7 +270,7 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
     return output;
   const RVI::Point_cloud& cloud = in.cloud;
   const std::vector<RVI::Point_curvature>& curvatures = out.curvatures;
-  const std::vector<RVI::Epd_point>& finest = out.scales[0].results;
+  const RVI::Epd_results& finest = out.scales[0].results;
 
   // sequential emission in index order: identical output for every concurrency tag
   const FT no_epd = RVI::no_epd_value<FT>();

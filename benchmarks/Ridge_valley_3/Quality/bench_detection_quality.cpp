@@ -379,15 +379,19 @@ quality::Row run_epd(const quality::Case& c, const quality::Cloud& cl, bool with
       pl.push_back(q);
     }
     const quality::Line_score ls = quality::score_lines(c, pl);
-    if (const char* dir = std::getenv("RV3_DUMP_DIR")) {  // the polylines (kind 5 ridge, 6 valley, then the line index)
+    // the polylines (kind 5 ridge, 6 valley, then the line index, then -1), the truth samples (kind 3
+    // ridge, 4 valley, then the line index, then its chain of sharp edges between corners), the weak
+    // creases (kind 7, then the segment index, then -1)
+    if (const char* dir = std::getenv("RV3_DUMP_DIR")) {
       std::ofstream out(std::string(dir) + "/" + c.name + "_" + cl.noise + "_" + method + "_lines.csv");
       out.precision(10);
       for (std::size_t k = 0; k < pl.size(); ++k)
-        for (const P3& q : pl[k].pts) out << q[0] << ',' << q[1] << ',' << q[2] << ',' << (pl[k].type == quality::RIDGE ? 5 : 6) << ',' << k << '\n';
-      for (const quality::Detection& t : c.truth)  // the truth samples (kind 3 ridge, 4 valley, then the line index)
-        out << t.p[0] << ',' << t.p[1] << ',' << t.p[2] << ',' << (t.type == quality::RIDGE ? 3 : 4) << ',' << t.line << '\n';
-      for (std::size_t k = 0; k < c.ignore.size(); ++k)  // the weak creases (kind 7, then the segment index)
-        for (const P3& q : c.ignore[k].pts) out << q[0] << ',' << q[1] << ',' << q[2] << ",7," << k << '\n';
+        for (const P3& q : pl[k].pts) out << q[0] << ',' << q[1] << ',' << q[2] << ',' << (pl[k].type == quality::RIDGE ? 5 : 6) << ',' << k << ",-1\n";
+      for (const quality::Detection& t : c.truth)
+        out << t.p[0] << ',' << t.p[1] << ',' << t.p[2] << ',' << (t.type == quality::RIDGE ? 3 : 4) << ',' << t.line << ','
+            << c.lines[std::size_t(t.line)].chain << '\n';
+      for (std::size_t k = 0; k < c.ignore.size(); ++k)
+        for (const P3& q : c.ignore[k].pts) out << q[0] << ',' << q[1] << ',' << q[2] << ",7," << k << ",-1\n";
     }
     // feature points on a face: farther than 3 blur widths + 3 rho from every true line and weak crease;
     // along a border: within 2 rho of a hole's rim or of an open case's border, farther than rho from the lines

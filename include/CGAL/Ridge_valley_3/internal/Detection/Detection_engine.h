@@ -10,6 +10,7 @@
 #include <CGAL/Ridge_valley_3/internal/Detection/Detection_scales.h>
 #include <CGAL/Ridge_valley_3/internal/Detection/Detection_smoothing.h>
 #include <CGAL/Ridge_valley_3/internal/Detection/Epd_fit.h>
+#include <CGAL/Ridge_valley_3/internal/Detection/Epd_results.h>
 #include <CGAL/Ridge_valley_3/internal/Detection/Plateau_centres.h>
 #include <CGAL/Ridge_valley_3/internal/Progress.h>
 
@@ -192,19 +193,13 @@ bool detect_finest_scale(const Prepared_input& in, const Epd_settings& settings,
   progress.start_stage(n, 0., 0.3 * share);
   if (!compute_mls_curvatures<ConcurrencyTag>(cloud, in.mls, out.curvatures, progress)) return false;
   progress.start_stage(n, 0.3 * share, 0.7 * share);
-  std::vector<Epd_point> result(n);
   const std::vector<unsigned char>& density_level = in.density.level;
-  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
-    thread_local Epd_buffers buffers;
-    if (undersampled(density_level, i, 0)) result[i].status = Epd_point::UNDERSAMPLED;
-    else result[i] = epd_at(cloud, out.curvatures, i, settings, buffers);
-    return progress.step();
-  });
-  if (progress.interrupted()) return false;
   out.scales.resize(1);
-  out.scales[0].results = std::move(result);
   out.scales[0].settings = settings;
-  return true;
+  return out.scales[0].results.fill<ConcurrencyTag>(n, [&](std::size_t i) {
+    thread_local Epd_buffers buffers;
+    return undersampled(density_level, i, 0) ? undersampled_epd_point() : epd_at(cloud, out.curvatures, i, settings, buffers);
+  }, progress);
 }
 
 /// the feature points of the scales merged; on a noisy cloud located at the clean scale and settled

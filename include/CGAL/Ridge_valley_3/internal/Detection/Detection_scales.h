@@ -5,6 +5,7 @@
 #define CGAL_RIDGE_VALLEY_3_INTERNAL_DETECTION_SCALES_H
 
 #include <CGAL/Ridge_valley_3/internal/Detection/Epd_fit.h>
+#include <CGAL/Ridge_valley_3/internal/Detection/Epd_results.h>
 #include <CGAL/Ridge_valley_3/internal/Curvature/Mls_curvature.h>
 #include <CGAL/Ridge_valley_3/internal/Input/Point_cloud.h>
 #include <CGAL/Ridge_valley_3/internal/Progress.h>
@@ -191,7 +192,7 @@ template <typename ConcurrencyTag>
 bool detect_at_scale(const Point_cloud& support, const std::vector<std::size_t>* support_source,
                      const Scale_level& level, const std::vector<Scale_settings>& by_level,
                      const std::vector<unsigned char>& levels, unsigned int scale,
-                     std::vector<Epd_point>& results, Progress& progress)
+                     Epd_results& results, Progress& progress)
 {
   const std::size_t n = level.cloud.size();
   auto lengths_of = [&](std::size_t i) -> const Scale_settings& {
@@ -209,20 +210,17 @@ bool detect_at_scale(const Point_cloud& support, const std::vector<std::size_t>*
     return progress.step();
   });
   if (progress.interrupted()) return false;
-  results.assign(n, Epd_point());
-  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
+  return results.fill<ConcurrencyTag>(n, [&](std::size_t i) {
     thread_local Epd_buffers buffers;
-    if (undersampled(levels, level.source[i], scale)) results[i].status = Epd_point::UNDERSAMPLED;
-    else results[i] = epd_at(level.cloud, curvatures, i, lengths_of(i).epd, buffers);
-    return progress.step();
-  });
-  return !progress.interrupted();
+    return undersampled(levels, level.source[i], scale) ? undersampled_epd_point()
+                                                        : epd_at(level.cloud, curvatures, i, lengths_of(i).epd, buffers);
+  }, progress);
 }
 
 /// The EPD results of one scale.
 struct Scale_result
 {
-  std::vector<Epd_point> results;
+  Epd_results results;
   std::vector<std::size_t> source;  // full-cloud index of each result (empty: the identity)
   Epd_settings settings;            // lengths of the scale
   std::size_t source_of(std::size_t i) const { return source.empty() ? i : source[i]; }
