@@ -35,8 +35,8 @@ namespace internal {
   Measured with 20000 random points of CGAL's meshes blurred by 1-3 rho, clean and with 0.1 and 0.2 rho
   of noise (three noise draws, 105 clouds; test_estimate_mls_curvature, "estimated normals on thin
   walls"): part blurred by 3 rho with 0.1 rho of noise, 241 and 194 of 19968 inward (two draws);
-  rotor blurred by 2 rho with 0.2 rho, 8 of 13859. Voting n_i . n_j in stage 2, spreading depth-first
-  in stage 1 and without stage 3, the same clouds give 8266, 18833 and 10384. Still wrong: rotor
+  rotor blurred by 2 rho with 0.2 rho, 8 of 13859. Why not votes n_i . n_j, depth-first spreading and
+  no stage 3: on the same clouds they leave 8266, 18833 and 10384 inward. Still wrong: rotor
   blurred by 1 rho, 5000-13800 of 19840 inward; 4306 of its normals are more than 25 degrees off, as
   its blades are barely thicker than the jet's reach.
 
