@@ -905,11 +905,20 @@ bool test_density_step(unsigned int seed)
 // noise of 0.2 rho per coordinate, the half x < pi (its ridge) thinned 4x, normals estimated. The
 // sparse half scored against the thinned cloud alone (the same noisy samples), the dense half (the
 // valley) against the full cloud, each at its own spacing: coverage and precision within 0.03, the
-// issue's bound. A sparse region of a few thousand points must meet the coarser scales that a cloud of
-// its density alone meets (affordable_scales(), lengths_by_level()): where it met none above its
-// finest, the noise bumps that their persistence test removes stayed (sparse-half precision 0.82 /
-// 0.78 at seeds 1 / 2 against 0.93 / 0.96 alone).
-bool test_noisy_density_step(unsigned int seed)
+// issue's bound, as means over 8 draws of the noise and of the thinning (seeds 1-8). Each half has
+// about 100 scored feature points: one draw's precision varies by about 0.02 (binomial standard
+// error), the difference of two draws by 0.03, the mean of 8 differences by 0.01. A sparse region of
+// a few thousand points must meet the coarser scales that a cloud of its density alone meets
+// (affordable_scales(), lengths_by_level()): at its finest scale alone, the noise bumps that their
+// persistence test removes stay (sparse-half precision 0.82 / 0.78 at seeds 1 / 2 against 0.93 /
+// 0.96 alone).
+struct Density_step_scores
+{
+  double sparse_cov = 0., sparse_prec = 0., thinned_cov = 0., thinned_prec = 0.;
+  double dense_cov = 0., dense_prec = 0., full_cov = 0., full_prec = 0.;
+};
+
+Density_step_scores noisy_density_step_scores(unsigned int seed)
 {
   const std::vector<Sample> clean = sine_surface(0.04, 0.1, seed);
   const double rho = spacing_of(clean);
@@ -934,16 +943,41 @@ bool test_noisy_density_step(unsigned int seed)
   };
   const std::vector<Fp> fs = run<Sc>(stepped, false).features, ft = run<Sc>(thinned, false).features,
                         ff = run<Sc>(full, false).features;
-  double cs, ps, ct, pt, cd, pd, cf, pf;
-  score(fs, true, cs, ps);
-  score(ft, true, ct, pt);
-  score(fs, false, cd, pd);
-  score(ff, false, cf, pf);
-  std::cout << "  noisy sine, density step 4x (" << stepped.size() << " points, seed " << seed
-            << "), normals estimated: sparse half coverage " << cs << " precision " << ps << " (thinned cloud alone " << ct
-            << ", " << pt << "), dense half " << cd << ", " << pd << " (full cloud " << cf << ", " << pf << ")" << std::endl;
-  CHECK(cs >= ct - 0.03 && ps >= pt - 0.03);
-  CHECK(cd >= cf - 0.03 && pd >= pf - 0.03);
+  Density_step_scores s;
+  score(fs, true, s.sparse_cov, s.sparse_prec);
+  score(ft, true, s.thinned_cov, s.thinned_prec);
+  score(fs, false, s.dense_cov, s.dense_prec);
+  score(ff, false, s.full_cov, s.full_prec);
+  return s;
+}
+
+void print_density_step(const std::string& what, const Density_step_scores& s)
+{
+  std::cout << "  noisy sine, density step 4x, normals estimated, " << what << ": sparse half coverage " << s.sparse_cov
+            << " precision " << s.sparse_prec << " (thinned cloud alone " << s.thinned_cov << ", " << s.thinned_prec
+            << "), dense half " << s.dense_cov << ", " << s.dense_prec << " (full cloud " << s.full_cov << ", "
+            << s.full_prec << ")" << std::endl;
+}
+
+bool test_noisy_density_step()
+{
+  const unsigned int draws = 8;
+  Density_step_scores mean;
+  for (unsigned int seed = 1; seed <= draws; ++seed) {
+    const Density_step_scores s = noisy_density_step_scores(seed);
+    print_density_step("seed " + std::to_string(seed), s);
+    mean.sparse_cov += s.sparse_cov / draws;
+    mean.sparse_prec += s.sparse_prec / draws;
+    mean.thinned_cov += s.thinned_cov / draws;
+    mean.thinned_prec += s.thinned_prec / draws;
+    mean.dense_cov += s.dense_cov / draws;
+    mean.dense_prec += s.dense_prec / draws;
+    mean.full_cov += s.full_cov / draws;
+    mean.full_prec += s.full_prec / draws;
+  }
+  print_density_step("mean of " + std::to_string(draws) + " draws", mean);
+  CHECK(mean.sparse_cov >= mean.thinned_cov - 0.03 && mean.sparse_prec >= mean.thinned_prec - 0.03);
+  CHECK(mean.dense_cov >= mean.full_cov - 0.03 && mean.dense_prec >= mean.full_prec - 0.03);
   return true;
 }
 
@@ -1902,7 +1936,7 @@ int main()
   ok = test_uniform_outliers() && ok;
   ok = test_holes() && ok;
   for (unsigned int seed : {1u, 2u}) ok = test_density_step(seed) && ok;
-  for (unsigned int seed : {1u, 2u}) ok = test_noisy_density_step(seed) && ok;
+  ok = test_noisy_density_step() && ok;
   for (double offset : {0.2, 0.5}) ok = test_overlapping_scans(offset) && ok;
   ok = test_mesh_holes() && ok;
   ok = test_cad_mesh("fandisk", 2., 0., 0.95, 0.95) && ok;

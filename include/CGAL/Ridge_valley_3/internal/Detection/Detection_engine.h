@@ -68,7 +68,8 @@ struct Noise_model
   template <typename ConcurrencyTag>
   void resolve(Prepared_input& in)
   {
-    noise = smooth_if_noisy<ConcurrencyTag>(in.cloud, smoothing, in.density.level, raw);
+    noise = smooth_if_noisy<ConcurrencyTag>(in.cloud, smoothing, in.normal_radius, in.normal_radius_of_level,
+                                             in.density.level, raw);
     noisy = noise > smoothing.min_noise;
     keep_as_is(in);
     widened = noisy && in.user_radius == 0. && in.user_width == 0.;

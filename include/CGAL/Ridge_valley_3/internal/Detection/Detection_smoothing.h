@@ -58,6 +58,7 @@ struct Smoothing_settings
   double min_noise = 0.05;      // estimated noise (in rho) above which the cloud is noisy
   double full_noise = 0.15;     // estimated noise (in rho) from which the finest scale is widest
   double min_narrow_strength = 0.1;  // |H| rho of a strong peak of the narrow scale (strong_narrow_peaks())
+  double refit_over_median_turn = 2.;  // refit_estimated_normals(): the jet replaces the quadric beyond this
 };
 
 /// growth of the finest scale with the estimated `noise` (in rho): 0 up to `min_noise`, 1 from `full_noise`
@@ -182,7 +183,7 @@ double estimate_noise(const Point_cloud& cloud, const Smoothing_settings& s)
   One smoothing pass: every point moves along its normal onto the Gaussian-weighted height quadric
   of its neighbours within `radius`; estimated normals (and the jet normals that replaced given
   ones at their jumps, Point_cloud::jet_normals) are replaced by the quadric's normal (on the side of
-  the old one). Rebuilds the kd-tree (the spacing rho is kept).
+  the old one), the frame of the next pass. Rebuilds the kd-tree (the spacing rho is kept).
 */
 template <typename ConcurrencyTag>
 void smooth_positions(Point_cloud& cloud, const Smoothing_settings& s, const std::vector<unsigned char>& levels)
@@ -225,11 +226,63 @@ struct Raw_positions
   std::unique_ptr<Neighbor_query> query;
 };
 
-/// Smooths `cloud` if its estimated noise exceeds `min_noise`, keeping its positions before in `raw`;
-/// returns the estimated noise in rho. `levels`: the points' density levels (empty: all 0), whose
-/// sampling sets the lengths of their smoothing fits.
+/// the median of `values` (entries below 0 left out) per density level (`levels` empty: all 0); 0 for
+/// a level without values
+inline std::vector<double> median_per_level(const std::vector<float>& values, const std::vector<unsigned char>& levels)
+{
+  const std::size_t n_levels = levels.empty() ? 1 : std::size_t(*std::max_element(levels.begin(), levels.end())) + 1;
+  std::vector<std::vector<float> > of_level(n_levels);
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (values[i] >= 0.f) of_level[levels.empty() ? 0 : levels[i]].push_back(values[i]);
+  std::vector<double> median(n_levels, 0.);
+  for (std::size_t l = 0; l < n_levels; ++l)
+    if (!of_level[l].empty()) median[l] = median_in_place(of_level[l]);
+  return median;
+}
+
+/*
+  After the smoothing passes, the normals that the package estimated (and the jet normals that
+  replaced given ones at their jumps) are checked against a jet fitted within the radius of their
+  first fit (normal_fit_radius(): `normal_radius`, or `radius_of_level` in sparser regions) through
+  the smoothed positions. The smoothing quadric, fitted within 3-4 rho and of degree 2, averages the
+  normal across a crease narrower than its reach; the jet follows the crease but carries more of the
+  noise. With CGAL's joint and fandisk blurred by sigma = rho and 0.1 rho of noise (quality
+  benchmark, 20000 random samples), where the exact normals of 6 nearest neighbours differ by more
+  than 10 degrees, the quadric's normals are 7.2 degrees off (median), the jets' 3.7; elsewhere 1.1
+  and 1.6. So the jet's normal replaces the quadric's only where the two differ by more than
+  `s.refit_over_median_turn` times their median difference in the point's density level (the jet's
+  own scatter): there the quadric is biased. Point F1 of the detection: joint 0.91 / 0.93 with the
+  quadric's normals at 0.1 / 0.2 rho of noise, 0.96 / 0.95 so; fandisk 0.95 / 0.96 and 0.97 / 0.97
+  (the jets everywhere: 0.96 / 0.96 and 0.97 / 0.97, but false crests on noisy smooth surfaces).
+*/
 template <typename ConcurrencyTag>
-double smooth_if_noisy(Point_cloud& cloud, const Smoothing_settings& s, const std::vector<unsigned char>& levels,
+void refit_estimated_normals(Point_cloud& cloud, const Smoothing_settings& s, double normal_radius,
+                             const std::vector<unsigned char>& levels, const std::vector<double>& radius_of_level)
+{
+  if (!cloud.normals_estimated && cloud.jet_normals.empty()) return;
+  std::vector<Dvector> jets(cloud.size(), CGAL::NULL_VECTOR);
+  std::vector<float> turn(cloud.size(), -1.f);  // angle between the jet's normal and the quadric's
+  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, cloud.size()), [&](std::size_t i) -> bool {
+    if (!cloud.normals_estimated && !cloud.jet_normals[i]) return true;
+    Dvector jet;
+    if (!jet_normal(cloud, i, normal_fit_radius(cloud, i, normal_radius, levels, radius_of_level), jet)) return true;
+    jets[i] = jet * cloud.normals[i] < 0. ? -jet : jet;
+    turn[i] = float(std::acos((std::min)(1., jets[i] * cloud.normals[i])));
+    return true;
+  });
+  const std::vector<double> median_turn = median_per_level(turn, levels);
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (turn[i] >= 0.f && turn[i] > s.refit_over_median_turn * median_turn[levels.empty() ? 0 : levels[i]])
+      cloud.normals[i] = jets[i];
+}
+
+/// Smooths `cloud` if its estimated noise exceeds `min_noise`, keeping its positions before in `raw`,
+/// and fits its estimated normals again (refit_estimated_normals(), within `normal_radius`); returns
+/// the estimated noise in rho. `levels`: the points' density levels (empty: all 0), whose sampling
+/// sets the lengths of their smoothing fits.
+template <typename ConcurrencyTag>
+double smooth_if_noisy(Point_cloud& cloud, const Smoothing_settings& s, double normal_radius,
+                       const std::vector<double>& normal_radius_of_level, const std::vector<unsigned char>& levels,
                        Raw_positions& raw)
 {
   if (cloud.size() < 12) return 0.;
@@ -238,6 +291,7 @@ double smooth_if_noisy(Point_cloud& cloud, const Smoothing_settings& s, const st
     raw.points = cloud.points;
     raw.query.reset(new Neighbor_query(raw.points, Coincident_points::ONCE, is_parallel<ConcurrencyTag>()));
     for (unsigned int k = 0; k < s.passes; ++k) smooth_positions<ConcurrencyTag>(cloud, s, levels);
+    refit_estimated_normals<ConcurrencyTag>(cloud, s, normal_radius, levels, normal_radius_of_level);
   }
   return noise;
 }

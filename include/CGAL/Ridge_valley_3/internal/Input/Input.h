@@ -50,6 +50,9 @@ struct Prepared_input
   Point_cloud cloud;
   Mls_settings mls;
   double normal_radius = 0.;
+  // the normal fit's radius per density level (empty: normal_radius everywhere; Point_cloud.h's
+  // normal_fit_radius())
+  std::vector<double> normal_radius_of_level;
   // the lengths the user gave (0: not given)
   double user_spacing = 0., user_radius = 0., user_width = 0.;
   Density_levels density;  // asked for by the detection only (empty levels: none, or a uniform cloud)
@@ -336,7 +339,7 @@ void prepare_input(const PointRange& points, const NamedParameters& np, const ch
   }
   set_default_lengths(in);
   in.normal_radius = user_normal_radius > 0. ? user_normal_radius : in.mls.radius;
-  std::vector<double> radius_of_level;  // empty: in.normal_radius for all
+  std::vector<double>& radius_of_level = in.normal_radius_of_level;
   if (!in.density.level.empty() && user_normal_radius == 0.)
     for (double sp : in.density.spacing) radius_of_level.push_back(sp > 0. ? in.normal_radius * sp / in.cloud.spacing : 0.);
   if (!has_normals) estimate_or_reuse_normals<ConcurrencyTag>(in, in.normal_radius, radius_of_level, shared);

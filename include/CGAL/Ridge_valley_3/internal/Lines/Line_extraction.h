@@ -85,6 +85,7 @@ class Feature_graph
   };
   std::vector<Node> m_nodes;
   std::vector<char> m_corner;  // degree-2 nodes where the line turns sharply: junctions as well
+  std::vector<char> m_attached;  // free ends that attach_ends() joined to another line
   Line_settings m_s;
 
   bool stops(std::size_t v) const { return m_nodes[v].adj.size() != 2 || (!m_corner.empty() && m_corner[v]); }
@@ -325,14 +326,16 @@ class Feature_graph
   }
 
   // sharp turns of a line (a CAD corner where two edges were joined): local maxima of the turning
-  // angle, measured three nodes away on each side, above 50 degrees
+  // angle, measured three nodes away on each side, above 50 degrees. An end that attach_ends() joined
+  // is not one: its attachment may turn by up to 60 degrees where the detection faded short of the
+  // line it meets, and a corner there would split the attachment off as a line of its own.
   void find_corners()
   {
     const std::size_t n = m_nodes.size();
     m_corner.assign(n, 0);
     std::vector<double> angle(n, 0.);
     for (std::size_t v = 0; v < n; ++v) {
-      if (!m_nodes[v].alive || m_nodes[v].adj.size() != 2) continue;
+      if (!m_nodes[v].alive || m_nodes[v].adj.size() != 2 || (!m_attached.empty() && m_attached[v])) continue;
       const Dvector d1 = unit_or(m_nodes[step_along(v, m_nodes[v].adj[0], 3)].p - m_nodes[v].p, CGAL::NULL_VECTOR);
       const Dvector d2 = unit_or(m_nodes[step_along(v, m_nodes[v].adj[1], 3)].p - m_nodes[v].p, CGAL::NULL_VECTOR);
       angle[v] = std::acos((std::max)(-1., (std::min)(1., -(d1 * d2))));
@@ -356,6 +359,7 @@ class Feature_graph
     for (const Node& v : m_nodes) pts.push_back(v.p);
     const double reach = 1.5 * m_s.link_length;
     const Closed_ball_query balls(pts);
+    m_attached.assign(m_nodes.size(), 0);
     std::vector<std::size_t> near, own;
     for (std::size_t e = 0; e < m_nodes.size(); ++e) {
       if (!m_nodes[e].alive || m_nodes[e].adj.size() != 1) continue;
@@ -388,6 +392,7 @@ class Feature_graph
       if (best == m_nodes.size()) continue;
       m_nodes[e].adj.push_back(best);
       m_nodes[best].adj.push_back(e);
+      m_attached[e] = 1;
     }
   }
 
