@@ -251,9 +251,10 @@ inline std::vector<double> median_per_level(const std::vector<float>& values, co
   than 10 degrees, the quadric's normals are 7.2 degrees off (median), the jets' 3.7; elsewhere 1.1
   and 1.6. So the jet's normal replaces the quadric's only where the two differ by more than
   `s.refit_over_median_turn` times their median difference in the point's density level (the jet's
-  own scatter): there the quadric is biased. Point F1 of the detection: joint 0.91 / 0.93 with the
-  quadric's normals at 0.1 / 0.2 rho of noise, 0.96 / 0.95 so; fandisk 0.95 / 0.96 and 0.97 / 0.97
-  (the jets everywhere: 0.96 / 0.96 and 0.97 / 0.97, but false crests on noisy smooth surfaces).
+  own scatter): there the quadric is biased. Point F1 of the detection at 0.1 / 0.2 rho of noise:
+  joint 0.91 / 0.93 with the quadric's normals, 0.96 / 0.95 with this choice; fandisk 0.95 / 0.96
+  and 0.97 / 0.97. The jets everywhere score the same there, but they draw a false line along the
+  overlap of a region scanned twice 0.5 rho apart (test_detect_ridge_valley_points).
 */
 template <typename ConcurrencyTag>
 void refit_estimated_normals(Point_cloud& cloud, const Smoothing_settings& s, double normal_radius,
@@ -277,9 +278,10 @@ void refit_estimated_normals(Point_cloud& cloud, const Smoothing_settings& s, do
 }
 
 /// Smooths `cloud` if its estimated noise exceeds `min_noise`, keeping its positions before in `raw`,
-/// and fits its estimated normals again (refit_estimated_normals(), within `normal_radius`); returns
-/// the estimated noise in rho. `levels`: the points' density levels (empty: all 0), whose sampling
-/// sets the lengths of their smoothing fits.
+/// and fits its estimated normals again where the smoothing bent them (refit_estimated_normals():
+/// within `normal_radius`, or `normal_radius_of_level` in sparser regions); returns the estimated
+/// noise in rho. `levels`: the points' density levels (empty: all 0), whose sampling sets the lengths
+/// of their smoothing fits.
 template <typename ConcurrencyTag>
 double smooth_if_noisy(Point_cloud& cloud, const Smoothing_settings& s, double normal_radius,
                        const std::vector<double>& normal_radius_of_level, const std::vector<unsigned char>& levels,
