@@ -254,13 +254,17 @@ inline std::vector<double> median_per_level(const std::vector<float>& values, co
   own scatter): there the quadric is biased. Point F1 of the detection at 0.1 / 0.2 rho of noise:
   joint 0.91 / 0.93 with the quadric's normals, 0.96 / 0.95 with this choice; fandisk 0.95 / 0.96
   and 0.97 / 0.97. The jets everywhere score the same there, but they draw a false line along the
-  overlap of a region scanned twice 0.5 rho apart (test_detect_ridge_valley_points).
+  overlap of a region scanned twice 0.5 rho apart (test_detect_ridge_valley_points). Not on an
+  anisotropic cloud (cloud.surround_radius > 0: scan lines), whose jets span a few noisy lines: on the
+  quality benchmark's scan-line box of 20000 points with 0.2 rho_even of noise the refit lowers the
+  point F1 from 0.94-0.95 / 0.85 / 0.82 to 0.86-0.88 / 0.68-0.71 / 0.75 at gaps of 2 / 2.5 / 3
+  rho_even (seeds 1 and 2).
 */
 template <typename ConcurrencyTag>
 void refit_estimated_normals(Point_cloud& cloud, const Smoothing_settings& s, double normal_radius,
                              const std::vector<unsigned char>& levels, const std::vector<double>& radius_of_level)
 {
-  if (!cloud.normals_estimated && cloud.jet_normals.empty()) return;
+  if ((!cloud.normals_estimated && cloud.jet_normals.empty()) || cloud.surround_radius > 0.) return;
   std::vector<Dvector> jets(cloud.size(), CGAL::NULL_VECTOR);
   std::vector<float> turn(cloud.size(), -1.f);  // angle between the jet's normal and the quadric's
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, cloud.size()), [&](std::size_t i) -> bool {
