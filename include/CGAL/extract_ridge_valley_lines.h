@@ -116,7 +116,7 @@ double crease_angle(const Feature_line<GeomTraits>& line)
    model's most pronounced lines, the 90th percentile of the lines' values weighted by their length.
    Relative thresholds keep the lines of a model whose only features are gentle (the sine surface of
    the paper's Fig. 5: crease angles about 30 degrees and contrast 0.3 on both of its lines) and drop
-   the crests of a model that also has pronounced features (CGAL's kitten scan: 17 of its 60 lines kept,
+   the crests of a model that also has pronounced features (CGAL's kitten scan: 17 of its 58 lines kept,
    the rims of its ears and base, its tail, the valley of its neck). The measured precision and recall
    against lines labelled by hand are in the benchmarks' README, section "Line significance".
 
