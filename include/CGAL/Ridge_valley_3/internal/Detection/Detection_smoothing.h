@@ -259,6 +259,13 @@ inline std::vector<double> median_per_level(const std::vector<float>& values, co
   quality benchmark's scan-line box of 20000 points with 0.2 rho_even of noise the refit lowers the
   point F1 from 0.94-0.95 / 0.85 / 0.82 to 0.86-0.88 / 0.68-0.71 / 0.75 at gaps of 2 / 2.5 / 3
   rho_even (seeds 1 and 2).
+  What it costs (benchmarks README, "Scan defects"): the box with a density step at 0.2 rho of noise
+  loses 0.01-0.02 of point F1, a region scanned twice 0.5 rho apart 0.01-0.02 on the box, up to 0.09
+  on the clean sine, and one draw of the noisy sine with a density step 0.23 in its sparse half. It is
+  not the accuracy of the jets: in that box's sparse half they are closer to the true normals than the
+  quadric's where they replace them (3.2-3.5 against 4.7-7.0 degrees, median), yet its recall falls
+  0.895 -> 0.860, and as far with the jets everywhere. A larger threshold trades one for the other
+  (6 median differences: that sine draw 0.67 -> 0.91, fandisk -0.01 at 0.1 and 0.2 rho).
 */
 template <typename ConcurrencyTag>
 void refit_estimated_normals(Point_cloud& cloud, const Smoothing_settings& s, double normal_radius,
