@@ -99,7 +99,9 @@ constexpr double segmentation_graph_radius = 2.;
    3. each barrier point gets the patch of the nearest patch point along the graph: the barrier is
       symmetric about its line, so the points on each side of a line join the patch of that side;
    4. the patches of fewer than `minimum_patch_size` points are merged, smallest first, into the
-      adjacent patch that they touch by the most graph links.
+      adjacent patch that they touch by the most graph links; one that touches none (isolated points
+      farther than \f$ 2\rho \f$ from every other, a clump off the surface) joins the patch of at least
+      `minimum_patch_size` points nearest to it.
 
    A fillet between two faces is split at the line on its crest: a rounded box gives its 6 faces.
    A line that bounds nothing (a line ending in the middle of a face) cuts no patch.
@@ -242,6 +244,7 @@ std::size_t segment_by_feature_lines(const PointRange& points, const LineRange& 
   const std::size_t min_size = user_min_size > 0 ? user_min_size
                              : std::size_t(std::ceil(disc_ratio * RVI::mean_neighbourhood_size(adjacent)));
   patches = RVI::merge_small_patches(adjacent, patches, min_size, patch);
+  patches = RVI::join_isolated_patches(*cloud.query, patches, min_size, patch);
 
   std::size_t i = 0;
   for (const auto& item : points) put(patch_id_map, item, patch[i++]);

@@ -251,7 +251,9 @@ bool test_minimal_traits()
 /*
   The crease's ridge line runs along x = 0 over the whole grid (its ends extended to the border): two
   patches, the points with x < 0 in one and x > 0 in the other; the column x = 0 lies on the line and
-  may go either way. The same with each kernel (the package computes in double).
+  may go either way. Two points isolated above the faces (no other point within the graph radius)
+  join the patch of their side, not patches of their own. The same with each kernel (the package
+  computes in double).
 */
 template <typename Kernel>
 bool test_segmentation_with_kernel(const char* name)
@@ -266,24 +268,29 @@ bool test_segmentation_with_kernel(const char* name)
     RV_np::point_map(CGAL::First_of_pair_property_map<Item>()).normal_map(CGAL::Second_of_pair_property_map<Item>()));
   std::vector<RV::Feature_line<Kernel> > lines;
   CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines));
-  std::vector<std::size_t> index(cloud.size()), patch(cloud.size());
   std::vector<Point> points;
-  for (std::size_t i = 0; i < cloud.size(); ++i) { index[i] = i; points.push_back(cloud[i].first); }
+  for (const Item& item : cloud) points.push_back(item.first);
+  // two isolated points 0.3 above the faces (0.21, 3.7 rho, from the surface): no graph link reaches them
+  const std::size_t on_surface = points.size();
+  points.push_back(Point(-0.6, 0., 0.6 - 0.15 + 0.3));
+  points.push_back(Point(0.6, 0.3, 0.6 - 0.15 + 0.3));
+  std::vector<std::size_t> index(points.size()), patch(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) index[i] = i;
   const std::size_t patches =
     CGAL::segment_by_feature_lines(index, lines, CGAL::make_property_map(patch), RV_np::point_map(CGAL::make_property_map(points)));
   std::size_t left = patches, right = patches, wrong = 0;
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
     const double x = CGAL::to_double(points[i].x());
     if (std::abs(x) < 0.025) continue;
     std::size_t& side = x < 0. ? left : right;
     if (side == patches) side = patch[i];
     wrong += patch[i] != side;
   }
-  std::vector<std::size_t> parallel_patch(cloud.size());
+  std::vector<std::size_t> parallel_patch(points.size());
   const std::size_t parallel_patches = CGAL::segment_by_feature_lines<CGAL::Parallel_if_available_tag>(
     index, lines, CGAL::make_property_map(parallel_patch), RV_np::point_map(CGAL::make_property_map(points)));
   std::cout << "  " << name << ": " << lines.size() << " lines, " << patches << " patches, " << wrong
-            << " points off their side's patch; Parallel_if_available_tag "
+            << " points off their side's patch (the " << points.size() - on_surface << " isolated ones counted); Parallel_if_available_tag "
             << (parallel_patches == patches && parallel_patch == patch ? "identical" : "DIFFERENT") << std::endl;
   CHECK(patches == 2 && left != right && wrong == 0);
   CHECK(parallel_patches == patches && parallel_patch == patch);

@@ -117,10 +117,23 @@ inline std::size_t fill_unassigned(const std::vector<std::vector<std::size_t> >&
   return patches;
 }
 
+/// renumbers the ids in `patch` (below `patches`) 0, 1, ... in the order of their first point; returns
+/// the number of distinct ids
+inline std::size_t renumber_patches(std::size_t patches, std::vector<std::size_t>& patch)
+{
+  std::vector<std::size_t> id(patches, no_patch);
+  std::size_t count = 0;
+  for (std::size_t& p : patch) {
+    if (id[p] == no_patch) id[p] = count++;
+    p = id[p];
+  }
+  return count;
+}
+
 /*
   Merges each patch of fewer than `min_size` points, smallest first, into the adjacent patch that it
   touches by the most graph edges (ties: the larger one, then the lower index); a small patch that
-  touches none stays. Patch ids are then renumbered 0, 1, ... in the order of their first point.
+  touches none stays (join_isolated_patches()). Patch ids are then renumbered 0, 1, ... in the order of their first point.
   Returns the number of patches.
 */
 inline std::size_t merge_small_patches(const std::vector<std::vector<std::size_t> >& adjacent, std::size_t patches,
@@ -160,14 +173,47 @@ inline std::size_t merge_small_patches(const std::vector<std::vector<std::size_t
       if (c.first != best) contacts[best][c.first] += c.second;
     contacts[small].clear();
   }
-  std::vector<std::size_t> id(patches, no_patch);
-  std::size_t count = 0;
-  for (std::size_t& p : patch) {
-    const std::size_t root = find_root(parent, p);
-    if (id[root] == no_patch) id[root] = count++;
-    p = id[root];
+  for (std::size_t& p : patch) p = find_root(parent, p);
+  return renumber_patches(patches, patch);
+}
+
+/*
+  A patch of fewer than `min_size` points that merge_small_patches() left alone touches no other patch
+  along the graph: isolated samples farther than the graph radius from every other point, or a clump
+  off the surface. It joins the patch of at least `min_size` points nearest to it in space (the
+  nearest such point of all its points, found by `query`); without one among the 4096 nearest points
+  of each of its points it stays. Patch ids are renumbered as merge_small_patches() does. Returns the
+  number of patches.
+*/
+inline std::size_t join_isolated_patches(const Neighbor_query& query, std::size_t patches, std::size_t min_size,
+                                         std::vector<std::size_t>& patch)
+{
+  std::vector<std::size_t> size(patches, 0);
+  for (std::size_t p : patch) ++size[p];
+  std::vector<std::vector<std::size_t> > members(patches);
+  for (std::size_t i = 0; i < patch.size(); ++i)
+    if (size[patch[i]] < min_size) members[patch[i]].push_back(i);
+  std::vector<std::size_t> target(patches);
+  for (std::size_t p = 0; p < patches; ++p) target[p] = p;
+  std::vector<std::size_t> near;
+  for (std::size_t p = 0; p < patches; ++p) {
+    if (members[p].empty()) continue;
+    double best_distance = std::numeric_limits<double>::infinity();
+    for (std::size_t i : members[p])
+      for (std::size_t k = members[p].size() + 16; ; k *= 2) {
+        query.k_nearest(query.point(i), k, near);
+        bool found = false;
+        for (std::size_t j : near)
+          if (size[patch[j]] >= min_size) {
+            found = true;
+            const double d = CGAL::squared_distance(query.point(i), query.point(j));
+            if (d < best_distance) { best_distance = d; target[p] = patch[j]; }
+          }
+        if (found || k >= 4096 || near.size() < k) break;
+      }
   }
-  return count;
+  for (std::size_t& p : patch) p = target[p];
+  return renumber_patches(patches, patch);
 }
 
 } // namespace internal
