@@ -63,6 +63,10 @@ public:
       if (wanted("features")) timed([&] { write_feature_points(output("_features.ply"), o_, r); });
     }
     if (wanted("points")) timed([&] { write_annotated_cloud(output("_points.ply"), o_, r); });
+    // without pictures, what only the pictures read later is freed once written: the per-point
+    // records now, the input cloud after its last step, so that they do not add to the peaks of the
+    // lines, the segmentation and the enhancement
+    if (!o_.render) release_point_records(r);
     const bool lines = o_.step == Step::LINES || o_.step == Step::ENHANCE || o_.step == Step::ALL || o_.step == Step::SEGMENT;
     if (lines) {
       pipeline_.lines(r);
@@ -73,10 +77,15 @@ public:
       if (wanted("augmented"))
         timed([&] { write_flagged_cloud(output("_augmented.ply"), o_, o_.twofold_normals ? r.twofold : r.augmented); });
       r.twofold = Point_set();  // only written: no second copy of the cloud through the later steps
+      if (!o_.render && o_.step == Step::ENHANCE) r.input = Point_set();  // the enhancement reads r.augmented
     }
     if (o_.step == Step::SEGMENT || o_.step == Step::ALL) {
       pipeline_.segment(r);
       if (wanted("segments")) timed([&] { write_segments(output("_segments.ply"), o_, r); });
+      if (!o_.render) {
+        r.input = Point_set();
+        std::vector<std::size_t>().swap(r.patch);
+      }
     }
     if (o_.step == Step::ENHANCE || o_.step == Step::ALL) {
       pipeline_.enhance(r);
@@ -87,6 +96,13 @@ public:
   }
 
 private:
+  static void release_point_records(Results& r)
+  {
+    std::vector<RV::Mls_curvature<Kernel> >().swap(r.curvature);
+    std::vector<RV::Fit_status>().swap(r.status);
+    std::vector<double>().swap(r.epd);
+  }
+
   void sample()
   {
     Progress_bar bar("sampling the mesh", o_.quiet);

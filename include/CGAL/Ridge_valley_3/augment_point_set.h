@@ -127,6 +127,13 @@ std::size_t augment_point_set(CGAL::Point_set_3<Point, Vector>& point_set, const
 
   const bool twofold = parameters::choose_parameter(
     parameters::get_parameter(np, internal_np::twofold_normals), false);
+  // room for every insertion at once: growing by insertions doubles the capacity of each property
+  // array, a cloud's size more than a large cloud needs, and the enhancement holds it throughout
+  std::size_t to_insert = 0;
+  if constexpr (Kind::kind == 1) to_insert = std::size_t(std::distance(features.begin(), features.end()));
+  else
+    for (const Value& line : features) to_insert += line.nodes.size();  // junction copies counted
+  point_set.reserve(point_set.size() + (twofold ? 2 : 1) * to_insert);
   std::size_t inserted = 0;
   auto insert_one = [&](const typename GT::Point_3& p, const typename GT::Vector_3& n, Feature_type type) {
     typename Point_set::iterator it = point_set.insert(conv.point(p), conv.vector(n));

@@ -339,7 +339,9 @@ public:
     // conformal needs an amplitude: 3 rho by default (a visible but moderate change)
     double amplitude = o_.amplitude.resolve(r.rho);
     if (mode == RV::Enhancement_mode::CONFORMAL && !o_.amplitude.set && !o_.adaptive) amplitude = 3. * r.rho;
-    r.enhanced = r.augmented;
+    // only the before/after picture reads the augmented cloud again
+    if (o_.render) r.enhanced = r.augmented;
+    else r.enhanced = std::move(r.augmented);
     Progress_bar bar("enhancement", o_.quiet);
     const RV::Enhancement_result<Kernel> result = CGAL::enhance_features<Concurrency_tag>(
       r.enhanced, r.lines,

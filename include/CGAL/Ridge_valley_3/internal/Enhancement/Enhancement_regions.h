@@ -83,8 +83,12 @@ inline void enh_build_items(const std::vector<Dpoint>& cloud_pts, const std::vec
 {
   const std::size_t N = cloud_pts.size();
   items.cloud_size = N;
-  items.pts = cloud_pts;
-  items.nrm = cloud_nrm;
+  // room for the node items appended below: growing by them would double the arrays' capacity
+  items.pts.reserve(N + nodes.size());
+  items.nrm.reserve(N + nodes.size());
+  items.info.reserve(N + nodes.size());
+  items.pts.assign(cloud_pts.begin(), cloud_pts.end());
+  items.nrm.assign(cloud_nrm.begin(), cloud_nrm.end());
   items.info.assign(N, Enh_item());
   // cloud points that coincide with a node carry it (first point wins)
   std::vector<std::size_t> nn;

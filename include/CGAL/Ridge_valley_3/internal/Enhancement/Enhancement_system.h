@@ -49,6 +49,8 @@ inline void enh_admissible_neighbors(std::size_t i, const std::vector<Enh_node>&
   }
 }
 
+/// the system of (7) and its solution; `targets`: one per item of the enhance region, in the items'
+/// order (enh_targets())
 template <typename SolverTraits>
 Enh_solve_status enh_solve(const std::vector<Enh_node>& nodes, const Enh_items& items, const Neighbor_query& query,
                            const std::vector<Enh_target>& targets, const Enh_settings& s, SolverTraits& solver,
@@ -68,13 +70,14 @@ Enh_solve_status enh_solve(const std::vector<Enh_node>& nodes, const Enh_items& 
   };
 
   Enh_least_squares ls(cols);
-  std::vector<std::vector<std::size_t> > neighbors(n);
-  std::vector<std::size_t> nn;
+  // the admissible neighbours of the current item only: the normals below find them again (twice as
+  // many), so no item keeps its own vector
+  std::vector<std::size_t> neighbors, nn;
   progress.start_stage(n, 0.5, 0.3);
   for (std::size_t i = 0; i < n; ++i) {
     if (!progress.step()) return Enh_solve_status::CANCELLED;
     if (col[i] == enh_none) continue;
-    const Enh_target& tg = targets[i];
+    const Enh_target& tg = targets[col[i] / dim];
     // position rows
     for (std::size_t k = 0; k < dim; ++k) {
       const Dvector d = basis(i, k);
@@ -82,10 +85,10 @@ Enh_solve_status enh_solve(const std::vector<Enh_node>& nodes, const Enh_items& 
       const double a[1] = {1.};
       ls.add_row(c, a, 1, d * (tg.p - items.pts[i]), s.lambda * tg.w_pos);
     }
-    enh_admissible_neighbors(i, nodes, items, query, s.neighbors, nn, neighbors[i]);
-    if (!tg.normal_rows || neighbors[i].empty() || !(s.lambda < 1.)) continue;
-    const double w = (1. - s.lambda) / double(neighbors[i].size());
-    for (std::size_t j : neighbors[i]) {
+    enh_admissible_neighbors(i, nodes, items, query, s.neighbors, nn, neighbors);
+    if (!tg.normal_rows || neighbors.empty() || !(s.lambda < 1.)) continue;
+    const double w = (1. - s.lambda) / double(neighbors.size());
+    for (std::size_t j : neighbors) {
       std::size_t c[6];
       double a[6];
       std::size_t m = 0;
@@ -107,7 +110,8 @@ Enh_solve_status enh_solve(const std::vector<Enh_node>& nodes, const Enh_items& 
     for (std::size_t k = 0; k < dim; ++k) d = d + x[col[i] + k] * basis(i, k);
     // a restoration moves no point farther than the corner of its rounded edge lies (Enh_target::reach)
     const double l2 = d.squared_length();
-    if (l2 > CGAL::square(targets[i].reach)) d = d * (targets[i].reach / std::sqrt(l2));
+    const double reach = targets[col[i] / dim].reach;
+    if (l2 > CGAL::square(reach)) d = d * (reach / std::sqrt(l2));
     out_p[i] = items.pts[i] + d;
   }
   // achieved normals
@@ -116,17 +120,17 @@ Enh_solve_status enh_solve(const std::vector<Enh_node>& nodes, const Enh_items& 
   for (std::size_t i = 0; i < n; ++i) {
     if (!progress.step()) return Enh_solve_status::CANCELLED;
     if (col[i] == enh_none) continue;
-    const Dvector expected = targets[i].n;
+    const Dvector expected = targets[col[i] / dim].n;
     out_n[i] = expected;
     // a larger same-side neighbourhood than the rows' (near the line the rows see mostly nodes, in a row)
-    std::vector<std::size_t>& around = neighbors[i];
+    std::vector<std::size_t>& around = neighbors;
     enh_admissible_neighbors(i, nodes, items, query, 2 * s.neighbors, nn, around);
     if (around.size() < 3) continue;
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     std::size_t count = 0;
     auto add = [&](const Dpoint& q) { mean += Eigen::Vector3d(q.x(), q.y(), q.z()); ++count; };
     add(out_p[i]);
-    for (std::size_t j : neighbors[i]) add(out_p[j]);
+    for (std::size_t j : around) add(out_p[j]);
     mean /= double(count);
     Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
     auto acc = [&](const Dpoint& q) {
@@ -134,7 +138,7 @@ Enh_solve_status enh_solve(const std::vector<Enh_node>& nodes, const Enh_items& 
       cov += d * d.transpose();
     };
     acc(out_p[i]);
-    for (std::size_t j : neighbors[i]) acc(out_p[j]);
+    for (std::size_t j : around) acc(out_p[j]);
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
     if (es.info() != Eigen::Success || !(es.eigenvalues()(1) > 1e-6 * es.eigenvalues()(2))) continue;
     const Eigen::Vector3d v = es.eigenvectors().col(0);

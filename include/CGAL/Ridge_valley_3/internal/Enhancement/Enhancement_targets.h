@@ -198,8 +198,8 @@ inline Dpoint enh_node_on_planes(const Enh_node& nd, const Enh_node_planes& pl, 
   return q;
 }
 
-/// expected positions and normals of every item of the enhance region; node amplitudes achieved by the
-/// targets. Around a node whose planes do not meet as a rounded edge (enh_node_on_planes()), the points
+/// expected positions and normals of every item of the enhance region, one target per such item in
+/// the order of the items (the other items have none); node amplitudes achieved by the targets. Around a node whose planes do not meet as a rounded edge (enh_node_on_planes()), the points
 /// keep their positions and normals as in the maintain region: a fit that sees two edges, or a curved
 /// side, has no corner to restore.
 inline void enh_targets(std::vector<Enh_node>& nodes, const Enh_items& items, const std::vector<Enh_node_planes>& planes,
@@ -219,13 +219,16 @@ inline void enh_targets(std::vector<Enh_node>& nodes, const Enh_items& items, co
       node_target[a] = enh_node_on_planes(nodes[a], planes[a], s, reach[a], ok);
       consistent[a] = ok ? 1 : 0;
     }
-  targets.assign(items.pts.size(), Enh_target());
+  std::size_t enhanced = 0;
+  for (const Enh_item& it : items.info) enhanced += it.region == Enh_region::ENHANCE;
+  targets.assign(enhanced, Enh_target());
+  std::size_t e = 0;
   for (std::size_t i = 0; i < items.pts.size(); ++i) {
     const Enh_item& it = items.info[i];
     if (it.region != Enh_region::ENHANCE) continue;
     Enh_node& nd = nodes[it.node];
     const Enh_node_planes& pl = planes[it.node];
-    Enh_target& tg = targets[i];
+    Enh_target& tg = targets[e++];
     const Dvector z = nd.n;
     const Dpoint& p = items.pts[i];
     tg.reach = reach[it.node];

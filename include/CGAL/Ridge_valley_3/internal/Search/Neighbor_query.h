@@ -197,6 +197,8 @@ class Neighbor_query
     bool any = order.size() != m_points.size();
     for (std::size_t j = 1; j < order.size() && !any; ++j) any = m_points[order[j]] == m_points[order[j - 1]];
     if (!any) return false;
+    m_first.reserve(order.size() + 1);  // at most one group per point, without growth's doubled capacity
+    m_distinct.reserve(order.size());
     for (std::size_t j = 0; j < order.size(); ++j)
       if (j == 0 || m_points[order[j]] != m_points[order[j - 1]]) {
         m_first.push_back(j);
