@@ -65,11 +65,11 @@ std::vector<Barrier_polyline> barrier_polylines(const LineRange& lines, const Po
 }
 
 /// the mean number of graph neighbours of a point, the point itself counted
-inline double mean_neighbourhood_size(const std::vector<std::vector<std::size_t> >& adjacent)
+inline double mean_neighbourhood_size(const Neighbour_graph& adjacent)
 {
   if (adjacent.empty()) return 0.;
   double sum = 0.;
-  for (const std::vector<std::size_t>& a : adjacent) sum += double(a.size() + 1);
+  for (std::size_t i = 0; i < adjacent.size(); ++i) sum += double(adjacent[i].size() + 1);
   return sum / double(adjacent.size());
 }
 
@@ -230,7 +230,7 @@ std::size_t segment_by_feature_lines(const PointRange& points, const LineRange& 
   barrier.surface_radius = RVI::segmentation_graph_radius * rho;
   const RVI::Line_barrier line_barrier(RVI::barrier_polylines(lines, cloud, min_angle, caller), barrier, *cloud.query);
 
-  const std::vector<std::vector<std::size_t> > adjacent =
+  const RVI::Neighbour_graph adjacent =
     RVI::neighbour_graph<ConcurrencyTag>(*cloud.query, RVI::segmentation_graph_radius * rho);
   std::vector<char> grows(cloud.size());
   CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, cloud.size()), [&](std::size_t i) -> bool {

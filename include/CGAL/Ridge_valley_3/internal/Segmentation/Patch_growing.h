@@ -29,34 +29,92 @@ namespace internal {
 
 constexpr std::size_t no_patch = (std::numeric_limits<std::size_t>::max)();
 
-/// the symmetric neighbour graph: the points within `radius` of each point (itself left out); the
-/// queries run in parallel with Parallel_tag, the graph is the same for every tag
+/// a graph in compressed rows: the neighbours of point i are `targets[offsets[i]]` to
+/// `targets[offsets[i + 1] - 1]`, in increasing order
+struct Neighbour_graph
+{
+  struct Row
+  {
+    const std::size_t* first;
+    const std::size_t* last;
+    const std::size_t* begin() const { return first; }
+    const std::size_t* end() const { return last; }
+    std::size_t size() const { return std::size_t(last - first); }
+  };
+  std::vector<std::size_t> offsets{0};
+  std::vector<std::size_t> targets;
+
+  std::size_t size() const { return offsets.size() - 1; }
+  bool empty() const { return size() == 0; }
+  Row operator[](std::size_t i) const
+  {
+    return Row{targets.data() + offsets[i], targets.data() + offsets[i + 1]};
+  }
+};
+
+/*
+  The symmetric neighbour graph: the points within `radius` of each point (itself left out). The
+  queries run twice, in parallel with Parallel_tag (to count, then to fill the rows in place: one
+  array for all rows, where a vector per point costs a million allocations and their slack); the
+  graph is the same for every tag. A query returns one point per position, so a repeated point may
+  miss from its neighbours' rows: the reverse edges that no query found are added.
+*/
 template <typename ConcurrencyTag>
-std::vector<std::vector<std::size_t> > neighbour_graph(const Neighbor_query& query, double radius)
+Neighbour_graph neighbour_graph(const Neighbor_query& query, double radius)
 {
   const std::size_t n = query.size();
-  std::vector<std::vector<std::size_t> > near(n);
-  CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
-    query.in_radius(query.point(i), radius, near[i]);
-    return true;
+  Neighbour_graph found;
+  found.offsets.assign(n + 1, 0);
+  auto each_point = [&](auto&& f) {
+    CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
+      thread_local std::vector<std::size_t> near;
+      query.in_radius(query.point(i), radius, near);
+      near.erase(std::remove(near.begin(), near.end(), i), near.end());
+      f(i, near);
+      return true;
+    });
+  };
+  each_point([&](std::size_t i, const std::vector<std::size_t>& near) { found.offsets[i + 1] = near.size(); });
+  for (std::size_t i = 0; i < n; ++i) found.offsets[i + 1] += found.offsets[i];
+  found.targets.resize(found.offsets[n]);
+  each_point([&](std::size_t i, std::vector<std::size_t>& near) {
+    std::sort(near.begin(), near.end());
+    near.erase(std::unique(near.begin(), near.end()), near.end());
+    std::copy(near.begin(), near.end(), found.targets.begin() + std::ptrdiff_t(found.offsets[i]));
+    std::fill(found.targets.begin() + std::ptrdiff_t(found.offsets[i] + near.size()),
+              found.targets.begin() + std::ptrdiff_t(found.offsets[i + 1]), no_patch);  // none: a query returns each point once
   });
-  std::vector<std::vector<std::size_t> > adjacent(n);
+  // the reverse edges that no query found
+  std::vector<std::pair<std::size_t, std::size_t> > missing;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j : found[i]) {
+      if (j == no_patch) continue;
+      const Neighbour_graph::Row r = found[j];
+      if (!std::binary_search(r.begin(), r.end(), i)) missing.push_back(std::make_pair(j, i));
+    }
+  bool padded = false;
+  for (std::size_t t : found.targets) padded = padded || t == no_patch;
+  if (missing.empty() && !padded) return found;
+  std::sort(missing.begin(), missing.end());
+  Neighbour_graph graph;
+  graph.offsets.assign(n + 1, 0);
+  graph.targets.reserve(found.targets.size() + missing.size());
+  std::size_t m = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j : near[i])
-      if (j != i) { adjacent[i].push_back(j); adjacent[j].push_back(i); }
-    std::vector<std::size_t>().swap(near[i]);
+    const std::size_t row = graph.targets.size();
+    for (std::size_t j : found[i])
+      if (j != no_patch) graph.targets.push_back(j);
+    for (; m < missing.size() && missing[m].first == i; ++m) graph.targets.push_back(missing[m].second);
+    std::sort(graph.targets.begin() + std::ptrdiff_t(row), graph.targets.end());
+    graph.targets.erase(std::unique(graph.targets.begin() + std::ptrdiff_t(row), graph.targets.end()), graph.targets.end());
+    graph.offsets[i + 1] = graph.targets.size();
   }
-  // a query returns one point per position: the reverse edges give the repeated points theirs
-  for (std::vector<std::size_t>& a : adjacent) {
-    std::sort(a.begin(), a.end());
-    a.erase(std::unique(a.begin(), a.end()), a.end());
-  }
-  return adjacent;
+  return graph;
 }
 
 /// connected components of the points with `grows[i]` over the edges between such points; the
 /// others get no_patch; returns the number of components
-inline std::size_t grow_regions(const std::vector<std::vector<std::size_t> >& adjacent, const std::vector<char>& grows,
+inline std::size_t grow_regions(const Neighbour_graph& adjacent, const std::vector<char>& grows,
                                 std::vector<std::size_t>& patch)
 {
   patch.assign(adjacent.size(), no_patch);
@@ -83,7 +141,7 @@ inline std::size_t grow_regions(const std::vector<std::vector<std::size_t> >& ad
   its two sides meet on the line. Points that no patch reaches start patches of their own, one per
   connected component. Returns the number of patches.
 */
-inline std::size_t fill_unassigned(const std::vector<std::vector<std::size_t> >& adjacent, const std::vector<Dpoint>& points,
+inline std::size_t fill_unassigned(const Neighbour_graph& adjacent, const std::vector<Dpoint>& points,
                                    std::size_t patches, std::vector<std::size_t>& patch)
 {
   typedef std::pair<double, std::size_t> Item;
@@ -136,7 +194,7 @@ inline std::size_t renumber_patches(std::size_t patches, std::vector<std::size_t
   touches none stays (join_isolated_patches()). Patch ids are then renumbered 0, 1, ... in the order of their first point.
   Returns the number of patches.
 */
-inline std::size_t merge_small_patches(const std::vector<std::vector<std::size_t> >& adjacent, std::size_t patches,
+inline std::size_t merge_small_patches(const Neighbour_graph& adjacent, std::size_t patches,
                                        std::size_t min_size, std::vector<std::size_t>& patch)
 {
   std::vector<std::size_t> size(patches, 0), parent(patches);
