@@ -199,8 +199,9 @@ inline Dpoint enh_node_on_planes(const Enh_node& nd, const Enh_node_planes& pl, 
 }
 
 /// expected positions and normals of every item of the enhance region, one target per such item in
-/// the order of the items (the other items have none); node amplitudes achieved by the targets. Around a node whose planes do not meet as a rounded edge (enh_node_on_planes()), the points
-/// keep their positions and normals as in the maintain region: a fit that sees two edges, or a curved
+/// the order of the items (the other items have none); node amplitudes achieved by the targets.
+/// Around a node whose planes do not meet as a rounded edge (enh_node_on_planes()), the points keep
+/// their positions and normals as in the maintain region: a fit that sees two edges, or a curved
 /// side, has no corner to restore.
 inline void enh_targets(std::vector<Enh_node>& nodes, const Enh_items& items, const std::vector<Enh_node_planes>& planes,
                         const Enh_settings& s, std::vector<Enh_target>& targets)

@@ -28,6 +28,7 @@ namespace Ridge_valley_3 {
 namespace internal {
 
 constexpr std::size_t no_patch = (std::numeric_limits<std::size_t>::max)();
+constexpr std::size_t no_point = (std::numeric_limits<std::size_t>::max)();  // an unused entry of a graph row
 
 /// a graph in compressed rows: the neighbours of point i are `targets[offsets[i]]` to
 /// `targets[offsets[i + 1] - 1]`, in increasing order
@@ -82,18 +83,18 @@ Neighbour_graph neighbour_graph(const Neighbor_query& query, double radius)
     near.erase(std::unique(near.begin(), near.end()), near.end());
     std::copy(near.begin(), near.end(), found.targets.begin() + std::ptrdiff_t(found.offsets[i]));
     std::fill(found.targets.begin() + std::ptrdiff_t(found.offsets[i] + near.size()),
-              found.targets.begin() + std::ptrdiff_t(found.offsets[i + 1]), no_patch);  // none: a query returns each point once
+              found.targets.begin() + std::ptrdiff_t(found.offsets[i + 1]), no_point);  // where a query repeated a point
   });
   // the reverse edges that no query found
   std::vector<std::pair<std::size_t, std::size_t> > missing;
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j : found[i]) {
-      if (j == no_patch) continue;
+      if (j == no_point) continue;
       const Neighbour_graph::Row r = found[j];
       if (!std::binary_search(r.begin(), r.end(), i)) missing.push_back(std::make_pair(j, i));
     }
   bool padded = false;
-  for (std::size_t t : found.targets) padded = padded || t == no_patch;
+  for (std::size_t t : found.targets) padded = padded || t == no_point;
   if (missing.empty() && !padded) return found;
   std::sort(missing.begin(), missing.end());
   Neighbour_graph graph;
@@ -103,7 +104,7 @@ Neighbour_graph neighbour_graph(const Neighbor_query& query, double radius)
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t row = graph.targets.size();
     for (std::size_t j : found[i])
-      if (j != no_patch) graph.targets.push_back(j);
+      if (j != no_point) graph.targets.push_back(j);
     for (; m < missing.size() && missing[m].first == i; ++m) graph.targets.push_back(missing[m].second);
     std::sort(graph.targets.begin() + std::ptrdiff_t(row), graph.targets.end());
     graph.targets.erase(std::unique(graph.targets.begin() + std::ptrdiff_t(row), graph.targets.end()), graph.targets.end());
