@@ -156,7 +156,8 @@ struct Enh_outcome
   its lines (non-empty): the regions, the rotation optimisation (8)-(9), the expected positions and
   normals of the mode, and the solve of (7). `stray`: the stray points of the cloud (empty: none),
   which are in no neighbourhood and never move; `spacing`: rho of the other points (prepare_points()
-  in internal/Input/Input.h, as for the detection). Throws std::invalid_argument when the radii
+  in internal/Input/Input.h, as for the detection). The cloud's points and normals move into the
+  working items: afterwards `cloud` holds its offset only. Throws std::invalid_argument when the radii
   contradict each other; every other outcome is out.status.
 */
 template <typename ConcurrencyTag, typename SolverTraits>
@@ -177,7 +178,8 @@ void enhance_cloud(Point_cloud& cloud, std::vector<Enh_node>& nodes, std::vector
   for (const Enh_node& nd : nodes) node_points.push_back(nd.p);
   const Neighbor_query node_query(node_points);
   Enh_items items;
-  enh_build_items(cloud.points, cloud.normals, nodes, node_query, 1e-9 * (1. + extent), items);
+  enh_build_items(std::move(cloud.points), std::move(cloud.normals), nodes, node_query, 1e-9 * (1. + extent), items);
+  // from here on the cloud's points are the first items.pts (its offset still maps them to the world)
   if (!stray.empty()) stray.resize(items.pts.size(), 0);  // the nodes' own items are no stray points
   const Neighbor_query query(items.pts, Coincident_points::ONCE, false, &stray);  // the cloud's repeated points count once
   const double rho = spacing > 0. ? spacing : (extent > 0. ? 1e-3 * extent : 1.);  // all points coincide: a small length

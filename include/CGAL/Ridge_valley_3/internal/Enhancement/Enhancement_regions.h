@@ -19,6 +19,7 @@
 #include <limits>
 #include <map>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -76,26 +77,28 @@ struct Enh_items
   std::size_t cloud_size = 0;
 };
 
-/// sets `node.item` for every node; appends the virtual node items; tolerance `tol` for coincidence
-inline void enh_build_items(const std::vector<Dpoint>& cloud_pts, const std::vector<Dvector>& cloud_nrm,
+/// sets `node.item` for every node; appends the virtual node items; tolerance `tol` for coincidence.
+/// The items take over the cloud's points and normals (moved in: one copy of the cloud, not two,
+/// through the solve).
+inline void enh_build_items(std::vector<Dpoint> cloud_pts, std::vector<Dvector> cloud_nrm,
                             std::vector<Enh_node>& nodes, const Neighbor_query& node_query, double tol,
                             Enh_items& items)
 {
   const std::size_t N = cloud_pts.size();
   items.cloud_size = N;
+  items.pts = std::move(cloud_pts);
+  items.nrm = std::move(cloud_nrm);
   // room for the node items appended below: growing by them would double the arrays' capacity
   items.pts.reserve(N + nodes.size());
   items.nrm.reserve(N + nodes.size());
   items.info.reserve(N + nodes.size());
-  items.pts.assign(cloud_pts.begin(), cloud_pts.end());
-  items.nrm.assign(cloud_nrm.begin(), cloud_nrm.end());
   items.info.assign(N, Enh_item());
   // cloud points that coincide with a node carry it (first point wins)
   std::vector<std::size_t> nn;
   for (std::size_t i = 0; i < N; ++i) {
-    node_query.k_nearest(cloud_pts[i], (std::min<std::size_t>)(8, nodes.size()), nn);
+    node_query.k_nearest(items.pts[i], (std::min<std::size_t>)(8, nodes.size()), nn);
     for (std::size_t k : nn)
-      if (nodes[k].item == enh_none && CGAL::squared_distance(cloud_pts[i], nodes[k].p) <= tol * tol) {
+      if (nodes[k].item == enh_none && CGAL::squared_distance(items.pts[i], nodes[k].p) <= tol * tol) {
         nodes[k].item = i;
         items.info[i].is_node = true;
       }
