@@ -77,17 +77,16 @@ public:
       if (wanted("augmented"))
         timed([&] { write_flagged_cloud(output("_augmented.ply"), o_, o_.twofold_normals ? r.twofold : r.augmented); });
       r.twofold = Point_set();  // only written: no second copy of the cloud through the later steps
-      if (!o_.render && o_.step == Step::ENHANCE) r.input = Point_set();  // the enhancement reads r.augmented
     }
     if (o_.step == Step::SEGMENT || o_.step == Step::ALL) {
       pipeline_.segment(r);
       if (wanted("segments")) timed([&] { write_segments(output("_segments.ply"), o_, r); });
-      if (!o_.render) {
+    }
+    if (o_.step == Step::ENHANCE || o_.step == Step::ALL) {
+      if (!o_.render) {  // the enhancement reads r.augmented
         r.input = Point_set();
         std::vector<std::size_t>().swap(r.patch);
       }
-    }
-    if (o_.step == Step::ENHANCE || o_.step == Step::ALL) {
       pipeline_.enhance(r);
       if (r.has_enhanced && wanted("enhanced")) timed([&] { write_flagged_cloud(output("_enhanced.ply"), o_, r.enhanced); });
     }

@@ -123,14 +123,13 @@ Enh_solve_status enh_solve(const std::vector<Enh_node>& nodes, const Enh_items& 
     const Dvector expected = targets[col[i] / dim].n;
     out_n[i] = expected;
     // a larger same-side neighbourhood than the rows' (near the line the rows see mostly nodes, in a row)
-    std::vector<std::size_t>& around = neighbors;
-    enh_admissible_neighbors(i, nodes, items, query, 2 * s.neighbors, nn, around);
-    if (around.size() < 3) continue;
+    enh_admissible_neighbors(i, nodes, items, query, 2 * s.neighbors, nn, neighbors);
+    if (neighbors.size() < 3) continue;
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     std::size_t count = 0;
     auto add = [&](const Dpoint& q) { mean += Eigen::Vector3d(q.x(), q.y(), q.z()); ++count; };
     add(out_p[i]);
-    for (std::size_t j : around) add(out_p[j]);
+    for (std::size_t j : neighbors) add(out_p[j]);
     mean /= double(count);
     Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
     auto acc = [&](const Dpoint& q) {
@@ -138,7 +137,7 @@ Enh_solve_status enh_solve(const std::vector<Enh_node>& nodes, const Enh_items& 
       cov += d * d.transpose();
     };
     acc(out_p[i]);
-    for (std::size_t j : around) acc(out_p[j]);
+    for (std::size_t j : neighbors) acc(out_p[j]);
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
     if (es.info() != Eigen::Success || !(es.eigenvalues()(1) > 1e-6 * es.eigenvalues()(2))) continue;
     const Eigen::Vector3d v = es.eigenvectors().col(0);

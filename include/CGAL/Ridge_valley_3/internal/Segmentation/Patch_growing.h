@@ -28,7 +28,6 @@ namespace Ridge_valley_3 {
 namespace internal {
 
 constexpr std::size_t no_patch = (std::numeric_limits<std::size_t>::max)();
-constexpr std::size_t no_point = (std::numeric_limits<std::size_t>::max)();  // an unused entry of a graph row
 
 /// a graph in compressed rows: the neighbours of point i are `targets[offsets[i]]` to
 /// `targets[offsets[i + 1] - 1]`, in increasing order
@@ -66,11 +65,14 @@ Neighbour_graph neighbour_graph(const Neighbor_query& query, double radius)
   const std::size_t n = query.size();
   Neighbour_graph found;
   found.offsets.assign(n + 1, 0);
+  // each point's neighbours, sorted, itself left out: the same in both passes
   auto each_point = [&](auto&& f) {
     CGAL::for_each<ConcurrencyTag>(CGAL::make_counting_range<std::size_t>(0, n), [&](std::size_t i) -> bool {
       thread_local std::vector<std::size_t> near;
       query.in_radius(query.point(i), radius, near);
       near.erase(std::remove(near.begin(), near.end(), i), near.end());
+      std::sort(near.begin(), near.end());
+      near.erase(std::unique(near.begin(), near.end()), near.end());
       f(i, near);
       return true;
     });
@@ -78,24 +80,17 @@ Neighbour_graph neighbour_graph(const Neighbor_query& query, double radius)
   each_point([&](std::size_t i, const std::vector<std::size_t>& near) { found.offsets[i + 1] = near.size(); });
   for (std::size_t i = 0; i < n; ++i) found.offsets[i + 1] += found.offsets[i];
   found.targets.resize(found.offsets[n]);
-  each_point([&](std::size_t i, std::vector<std::size_t>& near) {
-    std::sort(near.begin(), near.end());
-    near.erase(std::unique(near.begin(), near.end()), near.end());
+  each_point([&](std::size_t i, const std::vector<std::size_t>& near) {
     std::copy(near.begin(), near.end(), found.targets.begin() + std::ptrdiff_t(found.offsets[i]));
-    std::fill(found.targets.begin() + std::ptrdiff_t(found.offsets[i] + near.size()),
-              found.targets.begin() + std::ptrdiff_t(found.offsets[i + 1]), no_point);  // where a query repeated a point
   });
   // the reverse edges that no query found
   std::vector<std::pair<std::size_t, std::size_t> > missing;
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j : found[i]) {
-      if (j == no_point) continue;
       const Neighbour_graph::Row r = found[j];
       if (!std::binary_search(r.begin(), r.end(), i)) missing.push_back(std::make_pair(j, i));
     }
-  bool padded = false;
-  for (std::size_t t : found.targets) padded = padded || t == no_point;
-  if (missing.empty() && !padded) return found;
+  if (missing.empty()) return found;
   std::sort(missing.begin(), missing.end());
   Neighbour_graph graph;
   graph.offsets.assign(n + 1, 0);
@@ -103,8 +98,7 @@ Neighbour_graph neighbour_graph(const Neighbor_query& query, double radius)
   std::size_t m = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t row = graph.targets.size();
-    for (std::size_t j : found[i])
-      if (j != no_point) graph.targets.push_back(j);
+    graph.targets.insert(graph.targets.end(), found[i].begin(), found[i].end());
     for (; m < missing.size() && missing[m].first == i; ++m) graph.targets.push_back(missing[m].second);
     std::sort(graph.targets.begin() + std::ptrdiff_t(row), graph.targets.end());
     graph.targets.erase(std::unique(graph.targets.begin() + std::ptrdiff_t(row), graph.targets.end()), graph.targets.end());
@@ -192,8 +186,8 @@ inline std::size_t renumber_patches(std::size_t patches, std::vector<std::size_t
 /*
   Merges each patch of fewer than `min_size` points, smallest first, into the adjacent patch that it
   touches by the most graph edges (ties: the larger one, then the lower index); a small patch that
-  touches none stays (join_isolated_patches()). Patch ids are then renumbered 0, 1, ... in the order of their first point.
-  Returns the number of patches.
+  touches none stays (join_isolated_patches()). Patch ids are then renumbered 0, 1, ... in the order
+  of their first point. Returns the number of patches.
 */
 inline std::size_t merge_small_patches(const Neighbour_graph& adjacent, std::size_t patches,
                                        std::size_t min_size, std::vector<std::size_t>& patch)
