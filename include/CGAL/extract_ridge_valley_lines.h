@@ -12,9 +12,11 @@
 #include <CGAL/Ridge_valley_3/parameters.h>
 #include <CGAL/Ridge_valley_3/internal/Input/Input.h>
 #include <CGAL/Ridge_valley_3/internal/Lines/Line_extraction.h>
+#include <CGAL/Ridge_valley_3/internal/Lines/Line_joining.h>
 #include <CGAL/Ridge_valley_3/internal/Lines/Line_measures.h>
 #include <CGAL/Ridge_valley_3/Feature_types.h>
 
+#include <CGAL/iterator.h>
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
@@ -27,6 +29,7 @@
 #include <string>
 #include <type_traits>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -165,6 +168,42 @@ bool is_significant_line(const Feature_line<GeomTraits>& line, const Line_signif
   return (angle < 0. || angle >= thresholds.crease_angle) && (!(contrast > 0.) || contrast >= thresholds.contrast);
 }
 
+/**
+   \ingroup PkgRidgeValley3Algorithms
+   writes the lines of `lines` that the significance rule with `thresholds` keeps (`is_significant_line()`)
+   to `kept`, and the others to `dropped`.
+
+   A line extracted by `CGAL::extract_ridge_valley_lines()` ends wherever another one meets it, so
+   dropping a line leaves the lines it met cut at their junction. Where two kept lines are the only
+   kept ones at a junction and continue each other there (turning by at most 50 degrees, the
+   extraction's limit of a sharp turn, measured three nodes away), they are written as one line (a
+   loop if they close one), with the node at the junction once, its tangent and normal taken across
+   it, and the measures of the whole; a junction where only one kept line ends becomes a free end.
+   On a dense sample of a tessellated part the creases between facets meet the edges every few
+   \f$ \rho \f$: without the joining, each edge would come out in as many pieces.
+
+   \tparam GeomTraits a model of `RidgeValleyTraits_3`
+   \tparam KeptOutputIterator, DroppedOutputIterator output iterators accepting
+           `CGAL::Ridge_valley_3::Feature_line<GeomTraits>`
+
+   \return the two output iterators past the last lines written
+*/
+template <typename GeomTraits, typename KeptOutputIterator, typename DroppedOutputIterator>
+std::pair<KeptOutputIterator, DroppedOutputIterator>
+select_significant_lines(const std::vector<Feature_line<GeomTraits> >& lines, const Line_significance_thresholds& thresholds,
+                         KeptOutputIterator kept, DroppedOutputIterator dropped)
+{
+  std::vector<char> keep;
+  for (const Feature_line<GeomTraits>& line : lines) {
+    keep.push_back(is_significant_line(line, thresholds) ? 1 : 0);
+    if (!keep.back()) *dropped++ = line;
+  }
+  if (std::find(keep.begin(), keep.end(), 0) == keep.end())
+    return std::make_pair(std::copy(lines.begin(), lines.end(), kept), dropped);
+  for (const Feature_line<GeomTraits>& line : internal::Kept_line_joining<GeomTraits>(lines, keep).joined()) *kept++ = line;
+  return std::make_pair(kept, dropped);
+}
+
 } // namespace Ridge_valley_3
 
 /**
@@ -207,8 +246,9 @@ bool is_significant_line(const Feature_line<GeomTraits>& line, const Line_signif
       `CGAL::Ridge_valley_3::Feature_line`);
    10. only with `minimum_line_crease_angle` or `minimum_line_contrast` (the significance rule, off by
       default): the lines that do not reach the thresholds that
-      `CGAL::Ridge_valley_3::line_significance_thresholds()` resolves for all the lines are not written
-      (the lines that ended at the junction of a dropped line keep its index).
+      `CGAL::Ridge_valley_3::line_significance_thresholds()` resolves for all the lines are not written,
+      and the kept lines that only dropped ones had cut are joined again
+      (`CGAL::Ridge_valley_3::select_significant_lines()`).
 
    \tparam FeatureRange a model of `ConstRange` with value type `CGAL::Ridge_valley_3::Feature_point<GeomTraits>`
    \tparam OutputIterator an output iterator accepting `CGAL::Ridge_valley_3::Feature_line<GeomTraits>`
@@ -447,9 +487,7 @@ OutputIterator extract_ridge_valley_lines(const FeatureRange& features, OutputIt
     all.push_back(line);
   }
   const RV::Line_significance_thresholds thresholds = RVI::significance_thresholds(all, min_angle, min_contrast, caller);
-  for (const RV::Feature_line<Geom_traits>& line : all)
-    if (RV::is_significant_line(line, thresholds)) *lines++ = line;
-  return lines;
+  return RV::select_significant_lines(all, thresholds, lines, CGAL::Emptyset_iterator()).first;
 }
 
 } // namespace CGAL

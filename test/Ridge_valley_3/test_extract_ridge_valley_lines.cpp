@@ -12,7 +12,8 @@
 //  (5) the lines' measures (length, strength, sharpness, width): on hand-made feature points with known
 //      values (a straight line and a loop, three kernels), on the sine surface against its curvature and
 //      normals, on the rounded boxes against the fillet's curvature 1/R and the faces' right angle;
-//  (6) the significance rule: its thresholds on hand-made lines (three kernels), and on a rounded roof
+//  (6) the significance rule: its thresholds on hand-made lines (three kernels), the kept lines joined
+//      again where dropped ones cut them (hand-made, three kernels), and on a rounded roof
 //      crossed by gentle waves, where it keeps the roof's crest only; the sine's two lines are kept.
 // Ground truth comes from the surface equations only, never from the package.
 
@@ -29,6 +30,7 @@
 #include <CGAL/Point_set_3.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -439,6 +441,117 @@ bool test_significance_rule()
 }
 
 /*
+  (6) The kept lines joined again where dropped ones cut them (select_significant_lines()), on
+  hand-made lines in the plane z = 0 (normal +z) with crease angles 80 degrees (kept) or 10 (dropped;
+  threshold 40): a straight edge from x = 0 to 30 in three pieces, the middle one running backwards,
+  met at x = 10 and x = 20 by weak lines, comes out as one line of length 30, free at both ends, its
+  tangents along +x and its side normals in one frame; an L of two kept lines turning by 90 degrees at
+  a junction that a weak line shares stays two lines there (a corner); a kept line whose junction
+  holds only a weak line becomes free there; a circle in two halves, met by weak lines at both
+  junctions, comes out closed with each node once.
+*/
+template <typename K>
+RV::Feature_line<K> hand_line(const std::vector<std::array<double, 3> >& p, double angle_degrees,
+                              std::size_t start_junction, std::size_t end_junction)
+{
+  typedef typename K::Vector_3 KV;
+  RV::Feature_line<K> line;
+  const double h = 0.5 * angle_degrees * PI / 180.;
+  double s = 0.;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::array<double, 3>& a = p[i == 0 ? 0 : i - 1];
+    const std::array<double, 3>& b = p[i + 1 == p.size() ? i : i + 1];
+    const double dx = b[0] - a[0], dy = b[1] - a[1], l = std::sqrt(dx * dx + dy * dy);
+    const double tx = dx / l, ty = dy / l;  // n x t = (-ty, tx, 0) for n = +z
+    if (i > 0) s += std::hypot(p[i][0] - p[i - 1][0], p[i][1] - p[i - 1][1]);
+    RV::Feature_line_node<K> node;
+    node.position = typename K::Point_3(p[i][0], p[i][1], p[i][2]);
+    node.tangent = KV(tx, ty, 0.);
+    node.normal = KV(0., 0., 1.);
+    node.arc_length = s;
+    node.side_normals[0] = KV(std::sin(h) * ty, -std::sin(h) * tx, std::cos(h));
+    node.side_normals[1] = KV(-std::sin(h) * ty, std::sin(h) * tx, std::cos(h));
+    node.sharpness = 2. * h;
+    line.nodes.push_back(node);
+  }
+  line.length = s;
+  line.start_junction = start_junction;
+  line.end_junction = end_junction;
+  return line;
+}
+
+inline std::vector<std::array<double, 3> > segment_points(double x0, double y0, double x1, double y1, int steps)
+{
+  std::vector<std::array<double, 3> > p;
+  for (int i = 0; i <= steps; ++i) p.push_back({{x0 + (x1 - x0) * i / steps, y0 + (y1 - y0) * i / steps, 0.}});
+  return p;
+}
+
+template <typename K>
+bool test_kept_line_joining()
+{
+  typedef RV::Feature_line<K> Line;
+  const std::size_t free_end = Line::no_junction;
+  std::vector<std::array<double, 3> > upper, lower;  // the circle of radius 5 around (50, 0) in halves
+  for (int i = 0; i <= 16; ++i) {
+    const double a = PI * i / 16.;
+    upper.push_back({{50. + 5. * std::cos(a), 5. * std::sin(a), 0.}});
+    lower.push_back({{50. + 5. * std::cos(PI + a), 5. * std::sin(PI + a), 0.}});
+  }
+  const std::vector<Line> lines = {
+    hand_line<K>(segment_points(0, 0, 10, 0, 10), 80., free_end, 0),       // the edge, first piece
+    hand_line<K>(segment_points(20, 0, 10, 0, 10), 80., 1, 0),             // its middle piece, backwards
+    hand_line<K>(segment_points(20, 0, 30, 0, 10), 80., 1, free_end),      // its last piece
+    hand_line<K>(segment_points(10, 0, 10, 5, 5), 10., 0, free_end),       // weak lines meeting it
+    hand_line<K>(segment_points(20, 0, 20, -5, 5), 10., 1, free_end),
+    hand_line<K>(segment_points(0, 10, 10, 10, 10), 80., free_end, 2),     // the L: a corner at (10, 10)
+    hand_line<K>(segment_points(10, 10, 10, 20, 10), 80., 2, free_end),
+    hand_line<K>(segment_points(10, 10, 15, 10, 5), 10., 2, free_end),     // a weak line there too
+    hand_line<K>(segment_points(0, 30, 10, 30, 10), 80., free_end, 3),     // kept, alone at junction 3
+    hand_line<K>(segment_points(10, 30, 10, 35, 5), 10., 3, free_end),
+    hand_line<K>(upper, 80., 5, 4),                                        // the circle, from (55, 0)
+    hand_line<K>(lower, 80., 4, 5),                                        // and from (45, 0)
+    hand_line<K>(segment_points(45, 0, 40, 0, 5), 10., 4, free_end),
+    hand_line<K>(segment_points(55, 0, 60, 0, 5), 10., 5, free_end)};
+  RV::Line_significance_thresholds t;
+  t.crease_angle = 40.;
+  t.contrast = 0.;
+  std::vector<Line> kept, dropped;
+  RV::select_significant_lines(lines, t, std::back_inserter(kept), std::back_inserter(dropped));
+  CHECK(dropped.size() == 6 && kept.size() == 5);
+  if (kept.size() != 5) return false;
+  // the edge: one line, x from 0 to 30, each node once, tangents +x, sides in the first piece's frame
+  const Line& edge = kept[0];
+  CHECK(edge.nodes.size() == 31 && !edge.is_closed && edge.start_junction == free_end && edge.end_junction == free_end);
+  CHECK(std::abs(CGAL::to_double(edge.length) - 30.) < 1e-9);
+  CHECK(std::abs(CGAL::to_double(edge.nodes.back().arc_length) - 30.) < 1e-9);
+  const double h = 40. * PI / 180.;
+  for (std::size_t i = 0; i < edge.nodes.size(); ++i) {
+    const auto& nd = edge.nodes[i];
+    CHECK(std::abs(CGAL::to_double(nd.position.x()) - double(i)) < 1e-12);
+    CHECK(std::abs(CGAL::to_double(nd.tangent.x()) - 1.) < 1e-12);
+    CHECK(std::abs(CGAL::to_double(nd.side_normals[0].y()) + std::sin(h)) < 1e-12);  // the -y side, -(n x t)
+    CHECK(std::abs(CGAL::to_double(nd.side_normals[1].y()) - std::sin(h)) < 1e-12);
+  }
+  CHECK(std::abs(RV::crease_angle(edge) - 80.) < 1e-9);
+  // the corner stays: two lines ending at junction 2
+  CHECK(kept[1].end_junction == 2 && kept[2].start_junction == 2);
+  CHECK(kept[1].nodes.size() == 11 && kept[2].nodes.size() == 11);
+  // alone at its junction: free
+  CHECK(kept[3].nodes.size() == 11 && kept[3].start_junction == free_end && kept[3].end_junction == free_end);
+  // the circle: closed, 32 nodes (17 + 17, the two shared ones once), perimeter of the 32-gon
+  const Line& circle = kept[4];
+  CHECK(circle.is_closed && circle.nodes.size() == 32 && circle.start_junction == free_end);
+  CHECK(std::abs(CGAL::to_double(circle.length) - 32. * 2. * 5. * std::sin(PI / 32.)) < 1e-9);
+  // without a dropped line the lines are written as they are
+  RV::Line_significance_thresholds none;
+  kept.clear();
+  RV::select_significant_lines(lines, none, std::back_inserter(kept), CGAL::Emptyset_iterator());
+  CHECK(kept.size() == lines.size() && kept[1].nodes.front().position == lines[1].nodes.front().position);
+  return true;
+}
+
+/*
   (6) The significance rule on detected lines: a rounded roof z = -s sqrt(x^2 + R^2) (slope s = 1, so
   its faces meet at 90 degrees; fillet radius R about 1.4 rho) with gentle waves a cos(2 pi y / L) across
   it (L = 40 rho, a = 1.5 rho: |k| = a (2 pi / L)^2 = 0.037 / rho on the wave crests, against 1 / (2 R) on
@@ -447,7 +560,8 @@ bool test_significance_rule()
   keeps the roof's crest (x = 0) and drops every line farther than 3 rho from it. The bounds: every kept
   node within 1.5 rho of the crest (the detection's feature points lie within rho of it, plus the
   wave's lift of the crest, 0.1 rho over a 3-rho fit), the kept lines covering 90 % of the crest
-  within rho, away from the domain's borders (3 rho, where the detection's fits are cut).
+  within rho, away from the domain's borders (3 rho, where the detection's fits are cut), and one of
+  them alone covering as much: the crest is one line, not the pieces that the dropped wave lines cut.
 */
 bool test_significance_on_roof()
 {
@@ -481,28 +595,39 @@ bool test_significance_on_roof()
     kept_off += off_crest(l);
     for (const auto& nd : l.nodes) worst = (std::max)(worst, std::abs(nd.position.x()));
   }
-  int covered = 0, total = 0;
+  // the crest's coverage by the kept lines, and by the longest one alone: the wave lines that meet the
+  // crest cut it at their junctions, and once they are dropped its pieces are joined again
+  std::size_t longest = 0;
+  for (std::size_t k = 0; k < kept.size(); ++k)
+    if (kept[k].nodes.size() > kept[longest].nodes.size()) longest = k;
+  int covered = 0, covered_by_one = 0, total = 0;
   for (double y = -half + 3. * rho; y <= half - 3. * rho; y += rho / 4.) {
     ++total;
     const Point q(0., y, -s * R + a * std::cos(2. * PI / L * y));
-    bool near = false;
-    for (const auto& l : kept)
-      for (std::size_t i = 0; i + 1 < l.nodes.size() && !near; ++i) {
+    bool near = false, near_longest = false;
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+      const auto& l = kept[k];
+      for (std::size_t i = 0; i + 1 < l.nodes.size(); ++i) {
         const Point& p0 = l.nodes[i].position;
         const Point& p1 = l.nodes[i + 1].position;
-        near = Segment_truth{p0, unit(p1 - p0), std::sqrt(CGAL::squared_distance(p0, p1))}.distance(q) <= rho;
+        if (Segment_truth{p0, unit(p1 - p0), std::sqrt(CGAL::squared_distance(p0, p1))}.distance(q) > rho) continue;
+        near = true;
+        near_longest = near_longest || k == longest;
       }
+    }
     covered += near;
+    covered_by_one += near_longest;
   }
   const RV::Line_significance_thresholds t = RV::line_significance_thresholds(all);
   std::cout << "  roof with waves: " << all.size() << " lines (" << gentle << " off the crest), " << kept.size()
             << " significant (thresholds " << t.crease_angle << " degrees, contrast " << t.contrast << "), "
             << kept_off << " of them off the crest; farthest kept node " << worst / rho << " rho; crest covered "
-            << double(covered) / total << std::endl;
+            << double(covered) / total << ", by its longest kept line " << double(covered_by_one) / total << std::endl;
   CHECK(gentle >= 2);  // the rule has lines to drop
   CHECK(kept_off == 0);
   CHECK(worst <= 1.5 * rho);
   CHECK(double(covered) >= 0.9 * double(total));
+  CHECK(double(covered_by_one) >= 0.9 * double(total));
   return true;
 }
 
@@ -1135,6 +1260,9 @@ int main()
   ok = test::report("significance rule, Simple_cartesian<double>", test_significance_rule<Sc>()) && ok;
   ok = test::report("significance rule, Epick", test_significance_rule<Epick>()) && ok;
   ok = test::report("significance rule, Epeck", test_significance_rule<Epeck>()) && ok;
+  ok = test::report("kept lines joined, Simple_cartesian<double>", test_kept_line_joining<Sc>()) && ok;
+  ok = test::report("kept lines joined, Epick", test_kept_line_joining<Epick>()) && ok;
+  ok = test::report("kept lines joined, Epeck", test_kept_line_joining<Epeck>()) && ok;
   ok = test::report("significance rule, roof with waves", test_significance_on_roof()) && ok;
   std::cout << (ok ? "OK" : "FAILED") << std::endl;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;

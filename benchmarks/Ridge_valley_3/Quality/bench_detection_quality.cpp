@@ -298,6 +298,19 @@ quality::Cloud make_cloud(const quality::Case& c, double noise, unsigned int see
 // normal_radius = 6 rho (what the detection's documentation recommends for 0.2 rho noise), for diagnosis.
 // Prints a "# diag" line: how many points got an EPD at all (a sound, significant fit), how many of the
 // points near a true line did, and the error of the MLS mean curvature against the analytic one.
+std::vector<quality::Line> polylines_of(const std::vector<CGAL::Ridge_valley_3::Feature_line<K> >& lines)
+{
+  std::vector<quality::Line> pl;
+  for (const auto& l : lines) {
+    quality::Line q;
+    for (const auto& nd : l.nodes) q.pts.push_back(P3{nd.position.x(), nd.position.y(), nd.position.z()});
+    if (l.is_closed && !l.nodes.empty()) q.pts.push_back(q.pts.front());
+    q.type = l.type == CGAL::Ridge_valley_3::Feature_type::RIDGE ? quality::RIDGE : quality::VALLEY;
+    pl.push_back(q);
+  }
+  return pl;
+}
+
 quality::Row run_epd(const quality::Case& c, const quality::Cloud& cl, bool with_normals, double radius_factor = 0.,
                      double width_factor = 0., double normal_factor = 6., bool paper = false)
 {
@@ -370,14 +383,7 @@ quality::Row run_epd(const quality::Case& c, const quality::Cloud& cl, bool with
     // the polylines of the feature points (default parameters), scored against the true lines
     std::vector<RV::Feature_line<K> > lines;
     CGAL::extract_ridge_valley_lines(found, std::back_inserter(lines));
-    std::vector<quality::Line> pl;
-    for (const auto& l : lines) {
-      quality::Line q;
-      for (const auto& nd : l.nodes) q.pts.push_back(P3{nd.position.x(), nd.position.y(), nd.position.z()});
-      if (l.is_closed && !l.nodes.empty()) q.pts.push_back(q.pts.front());
-      q.type = l.type == RV::Feature_type::RIDGE ? quality::RIDGE : quality::VALLEY;
-      pl.push_back(q);
-    }
+    const std::vector<quality::Line> pl = polylines_of(lines);
     const quality::Line_score ls = quality::score_lines(c, pl);
     // the polylines (kind 5 ridge, 6 valley, then the line index, then -1), the truth samples (kind 3
     // ridge, 4 valley, then the line index, then its chain of sharp edges between corners), the weak
@@ -409,6 +415,30 @@ quality::Row run_epd(const quality::Case& c, const quality::Cloud& cl, bool with
     std::printf("lines, %s, %s, %s, polylines %zu, chains %zu, matched %zu, fragments %zu, unmatched %zu, precision %.4f, "
                 "recall %.4f, f1 %.4f, far_points %zu, border_points %zu\n", c.name.c_str(), cl.noise.c_str(), method.c_str(), ls.lines,
                 ls.chains, ls.matched_chains, ls.fragments, ls.unmatched, ls.s.precision, ls.s.recall, ls.s.f1, far, border);
+    // the lines that the significance rule keeps (automatic thresholds: the program's default)
+    std::vector<RV::Feature_line<K> > kept;
+    const RV::Line_significance_thresholds t = RV::line_significance_thresholds(lines);
+    RV::select_significant_lines(lines, t, std::back_inserter(kept), CGAL::Emptyset_iterator());
+    if (std::getenv("RV3_JDIAG")) {
+      std::map<std::size_t, int> ends; std::size_t free_ends = 0, all_free = 0; std::map<std::size_t, int> all_ends;
+      for (const auto& l : kept) for (std::size_t j : {l.start_junction, l.end_junction}) { if (l.is_closed) continue; if (j == l.no_junction) ++free_ends; else ++ends[j]; }
+      for (const auto& l : lines) for (std::size_t j : {l.start_junction, l.end_junction}) { if (l.is_closed) continue; if (j == l.no_junction) ++all_free; else ++all_ends[j]; }
+      std::map<int, int> hist, ahist; for (auto& e : ends) ++hist[e.second]; for (auto& e : all_ends) ++ahist[e.second];
+      std::printf("# jdiag rho %g, kept free ends %zu", c.rho, free_ends); for (auto& h : hist) std::printf(", %d-end junctions %d", h.first, h.second);
+      std::printf("; all lines free ends %zu", all_free); for (auto& h : ahist) std::printf(", %d-end junctions %d", h.first, h.second); std::printf("\n");
+    }
+    const std::vector<quality::Line> kpl = polylines_of(kept);
+    const quality::Line_score ks = quality::score_lines(c, kpl);
+    if (const char* dir = std::getenv("RV3_DUMP_DIR")) {  // the kept polylines as the lines above, kinds 5 and 6
+      std::ofstream out(std::string(dir) + "/" + c.name + "_" + cl.noise + "_" + method + "_kept_lines.csv");
+      out.precision(10);
+      for (std::size_t k = 0; k < kpl.size(); ++k)
+        for (const P3& q : kpl[k].pts) out << q[0] << ',' << q[1] << ',' << q[2] << ',' << (kpl[k].type == quality::RIDGE ? 5 : 6) << ',' << k << ",-1\n";
+    }
+    std::printf("kept_lines, %s, %s, %s, polylines %zu, chains %zu, matched %zu, fragments %zu, unmatched %zu, precision %.4f, "
+                "recall %.4f, f1 %.4f, crease_angle %.1f\n", c.name.c_str(), cl.noise.c_str(), method.c_str(), ks.lines,
+                ks.chains, ks.matched_chains, ks.fragments, ks.unmatched, ks.s.precision, ks.s.recall, ks.s.f1,
+                t.crease_angle);
     std::fflush(stdout);
   }
   // RV3_DUMP_DIR=DIR: the cloud (kind 0) and the feature points (1 ridge, 2 valley) as x,y,z,kind per line,

@@ -211,7 +211,7 @@ public:
         .merge_distance(o_.merge_distance.resolve(rho_lines)));
     const RV::Line_significance_thresholds thresholds = RV::line_significance_thresholds(
       all, RV::parameters::minimum_line_crease_angle(o_.min_line_angle).minimum_line_contrast(o_.min_line_contrast));
-    for (const auto& l : all) (RV::is_significant_line(l, thresholds) ? r.lines : r.dropped_lines).push_back(l);
+    RV::select_significant_lines(all, thresholds, std::back_inserter(r.lines), std::back_inserter(r.dropped_lines));
     timing("lines", bar.finish());
     r.augmented = r.input;
     const std::size_t inserted = RV::augment_point_set(r.augmented, r.lines);
