@@ -448,7 +448,8 @@ bool test_significance_rule()
   tangents along +x and its side normals in one frame; an L of two kept lines turning by 90 degrees at
   a junction that a weak line shares stays two lines there (a corner); a kept line whose junction
   holds only a weak line becomes free there; a circle in two halves, met by weak lines at both
-  junctions, comes out closed with each node once.
+  junctions, comes out closed with each node once; two collinear lines 4 node spacings apart become
+  one, two lines whose gap runs 63 degrees off their direction do not.
 */
 template <typename K>
 RV::Feature_line<K> hand_line(const std::vector<std::array<double, 3> >& p, double angle_degrees,
@@ -512,14 +513,18 @@ bool test_kept_line_joining()
     hand_line<K>(upper, 80., 5, 4),                                        // the circle, from (55, 0)
     hand_line<K>(lower, 80., 4, 5),                                        // and from (45, 0)
     hand_line<K>(segment_points(45, 0, 40, 0, 5), 10., 4, free_end),
-    hand_line<K>(segment_points(55, 0, 60, 0, 5), 10., 5, free_end)};
+    hand_line<K>(segment_points(55, 0, 60, 0, 5), 10., 5, free_end),
+    hand_line<K>(segment_points(0, 50, 10, 50, 10), 80., free_end, free_end),  // a gap of 4 between them
+    hand_line<K>(segment_points(24, 50, 14, 50, 10), 80., free_end, free_end),
+    hand_line<K>(segment_points(0, 60, 10, 60, 10), 80., free_end, free_end),  // not facing: 63 degrees off
+    hand_line<K>(segment_points(13, 66, 23, 66, 10), 80., free_end, free_end)};
   RV::Line_significance_thresholds t;
   t.crease_angle = 40.;
   t.contrast = 0.;
   std::vector<Line> kept, dropped;
   RV::select_significant_lines(lines, t, std::back_inserter(kept), std::back_inserter(dropped));
-  CHECK(dropped.size() == 6 && kept.size() == 5);
-  if (kept.size() != 5) return false;
+  CHECK(dropped.size() == 6 && kept.size() == 8);
+  if (kept.size() != 8) return false;
   // the edge: one line, x from 0 to 30, each node once, tangents +x, sides in the first piece's frame
   const Line& edge = kept[0];
   CHECK(edge.nodes.size() == 31 && !edge.is_closed && edge.start_junction == free_end && edge.end_junction == free_end);
@@ -543,6 +548,11 @@ bool test_kept_line_joining()
   const Line& circle = kept[4];
   CHECK(circle.is_closed && circle.nodes.size() == 32 && circle.start_junction == free_end);
   CHECK(std::abs(CGAL::to_double(circle.length) - 32. * 2. * 5. * std::sin(PI / 32.)) < 1e-9);
+  // the gap bridged: one line of 22 nodes from x = 0 to 24, tangents +x; the pair off the cone stays apart
+  const Line& bridged = kept[5];
+  CHECK(bridged.nodes.size() == 22 && std::abs(CGAL::to_double(bridged.length) - 24.) < 1e-9);
+  for (const auto& nd : bridged.nodes) CHECK(std::abs(CGAL::to_double(nd.tangent.x()) - 1.) < 1e-12);
+  CHECK(kept[6].nodes.size() == 11 && kept[7].nodes.size() == 11);
   // without a dropped line the lines are written as they are
   RV::Line_significance_thresholds none;
   kept.clear();

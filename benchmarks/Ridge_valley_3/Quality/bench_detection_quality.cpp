@@ -419,14 +419,6 @@ quality::Row run_epd(const quality::Case& c, const quality::Cloud& cl, bool with
     std::vector<RV::Feature_line<K> > kept;
     const RV::Line_significance_thresholds t = RV::line_significance_thresholds(lines);
     RV::select_significant_lines(lines, t, std::back_inserter(kept), CGAL::Emptyset_iterator());
-    if (std::getenv("RV3_JDIAG")) {
-      std::map<std::size_t, int> ends; std::size_t free_ends = 0, all_free = 0; std::map<std::size_t, int> all_ends;
-      for (const auto& l : kept) for (std::size_t j : {l.start_junction, l.end_junction}) { if (l.is_closed) continue; if (j == l.no_junction) ++free_ends; else ++ends[j]; }
-      for (const auto& l : lines) for (std::size_t j : {l.start_junction, l.end_junction}) { if (l.is_closed) continue; if (j == l.no_junction) ++all_free; else ++all_ends[j]; }
-      std::map<int, int> hist, ahist; for (auto& e : ends) ++hist[e.second]; for (auto& e : all_ends) ++ahist[e.second];
-      std::printf("# jdiag rho %g, kept free ends %zu", c.rho, free_ends); for (auto& h : hist) std::printf(", %d-end junctions %d", h.first, h.second);
-      std::printf("; all lines free ends %zu", all_free); for (auto& h : ahist) std::printf(", %d-end junctions %d", h.first, h.second); std::printf("\n");
-    }
     const std::vector<quality::Line> kpl = polylines_of(kept);
     const quality::Line_score ks = quality::score_lines(c, kpl);
     if (const char* dir = std::getenv("RV3_DUMP_DIR")) {  // the kept polylines as the lines above, kinds 5 and 6

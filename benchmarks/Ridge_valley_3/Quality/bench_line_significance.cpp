@@ -302,9 +302,8 @@ int main(int argc, char** argv)
     }
     if (name.rfind("mesh:", 0) != 0) {
       const RV::Line_significance_thresholds t = RV::line_significance_thresholds(lines);
-      std::vector<RV::Feature_line<K> > kept;
-      for (const auto& l : lines)
-        if (RV::is_significant_line(l, t)) kept.push_back(l);
+      std::vector<RV::Feature_line<K> > kept;  // as the program keeps them: joined where dropped lines cut them
+      RV::select_significant_lines(lines, t, std::back_inserter(kept), CGAL::Emptyset_iterator());
       enhancement_row(name, "auto", points, kept, rho);
       enhancement_row(name, "auto, adaptive regions", points, kept, rho, true);
       enhancement_row(name, "none", points, lines, rho);

@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <limits>
 #include <map>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -28,7 +29,8 @@ namespace internal {
   facets meet every edge every few rho, so once they are dropped an edge would stay cut in as many
   pieces as creases met it. Two kept lines that are the only kept ones at a junction, and continue
   each other there (turning by at most 50 degrees, the limit of a sharp turn of the extraction,
-  measured three nodes away), become one line; a junction where one kept line ends is a free end.
+  measured three nodes away), become one line; a junction where one kept line ends is a free end;
+  free ends facing each other across a short gap are joined too (bridge_gaps()).
 */
 template <typename GeomTraits>
 class Kept_line_joining
@@ -48,6 +50,7 @@ public:
     for (Index i = 0; i < lines.size(); ++i)
       if (keep[i]) m_kept.push_back(&lines[i]);
     find_links();
+    bridge_gaps();
   }
 
   /// the kept lines, joined, in the order of their first piece
@@ -76,6 +79,7 @@ public:
 private:
   std::vector<const Line*> m_kept;
   std::vector<std::array<End, 2> > m_link;             // per kept line and end: the end it continues into
+  std::vector<std::array<char, 2> > m_bridge;          // whether that link spans a gap (no shared node)
   std::map<Index, std::vector<End> > m_ends;           // per junction, the kept lines' ends there
 
   const Line& kept(Index k) const { return *m_kept[k]; }
@@ -103,6 +107,7 @@ private:
   void find_links()
   {
     m_link.assign(m_kept.size(), {{End(none, 0), End(none, 0)}});
+    m_bridge.assign(m_kept.size(), {{0, 0}});
     for (Index k = 0; k < m_kept.size(); ++k)
       for (int e = 0; e < 2; ++e)
         if (!kept(k).is_closed && junction_at(kept(k), e) != Line::no_junction)
@@ -119,11 +124,64 @@ private:
     }
   }
 
-  // appends the nodes of line l to `out`, entering it at end `from` (reversed when that is its back)
-  static void append(const Line& l, int from, Line& out)
+  // the free ends of open kept lines: at no junction, or at one where no other kept line ends
+  bool is_free(End e) const
+  {
+    const Index j = junction_at(kept(e.first), e.second);
+    return !kept(e.first).is_closed && m_link[e.first][std::size_t(e.second)].first == none &&
+           (j == Line::no_junction || m_ends.at(j).size() == 1);
+  }
+
+  /*
+    Free ends that face each other across a gap: the detection misses a few points along an edge here
+    and there (5 to 16 node spacings on CAD meshes sampled at 10^5 to 3 10^5 points), and the
+    extraction bridges up to 1.5 link lengths only. Each end's direction within 30 degrees of the gap,
+    the gap at most 16 median node spacings of the kept lines; the shortest gaps first, each end once.
+  */
+  void bridge_gaps()
+  {
+    std::vector<double> steps;
+    for (const Line* l : m_kept)
+      for (std::size_t i = 0; i + 1 < l->nodes.size(); ++i)
+        steps.push_back(std::sqrt(CGAL::squared_distance(position(l->nodes[i]), position(l->nodes[i + 1]))));
+    if (steps.empty()) return;
+    std::nth_element(steps.begin(), steps.begin() + std::ptrdiff_t(steps.size() / 2), steps.end());
+    const double reach = 16. * steps[steps.size() / 2], cos_cone = std::cos(30. * 3.14159265358979323846 / 180.);
+    std::vector<End> ends;
+    for (Index k = 0; k < m_kept.size(); ++k)
+      for (int e = 0; e < 2; ++e)
+        if (is_free(End(k, e))) ends.push_back(End(k, e));
+    std::vector<std::tuple<double, std::size_t, std::size_t> > gaps;
+    for (std::size_t a = 0; a < ends.size(); ++a)
+      for (std::size_t b = a + 1; b < ends.size(); ++b) {
+        const Line& la = kept(ends[a].first);
+        const Line& lb = kept(ends[b].first);
+        if (la.type != lb.type) continue;
+        const Dvector g = position(end_node(lb, ends[b].second)) - position(end_node(la, ends[a].second));
+        const double l = std::sqrt(g.squared_length());
+        if (!(l > 0.) || l > reach) continue;
+        // facing: each end's outward direction (against `inward`) towards the other end
+        if (-(inward(la, ends[a].second) * g) < cos_cone * l || inward(lb, ends[b].second) * g < cos_cone * l) continue;
+        gaps.emplace_back(l, a, b);
+      }
+    std::sort(gaps.begin(), gaps.end());
+    for (const auto& gap : gaps) {
+      const End a = ends[std::get<1>(gap)], b = ends[std::get<2>(gap)];
+      if (!is_free(a) || !is_free(b)) continue;
+      m_link[a.first][std::size_t(a.second)] = b;
+      m_link[b.first][std::size_t(b.second)] = a;
+      m_bridge[a.first][std::size_t(a.second)] = m_bridge[b.first][std::size_t(b.second)] = 1;
+    }
+  }
+
+  static const Node& end_node(const Line& l, int end) { return end == 0 ? l.nodes.front() : l.nodes.back(); }
+
+  // appends the nodes of line l to `out`, entering it at end `from` (reversed when that is its back);
+  // `shared`: its first node is the last one of `out` (a junction), appended once
+  static void append(const Line& l, int from, bool shared, Line& out)
   {
     const std::size_t n = l.nodes.size();
-    for (std::size_t s = out.nodes.empty() ? 0 : 1; s < n; ++s) {  // the shared junction node once
+    for (std::size_t s = shared ? 1 : 0; s < n; ++s) {
       Node node = l.nodes[from == 0 ? s : n - 1 - s];
       if (from == 1) {  // reversed: the tangent turns, and with it normal x tangent, so the sides swap
         node.tangent = -node.tangent;
@@ -151,19 +209,25 @@ private:
     Line out;
     out.type = kept(k).type;
     out.start_junction = junction_at(kept(k), from);
-    std::vector<std::size_t> joints;  // the nodes where two pieces meet
+    std::vector<std::size_t> joints;  // the nodes where two pieces meet, or either side of a gap
+    bool shared = false;
     for (;;) {
       done[k] = 1;
-      if (!out.nodes.empty()) joints.push_back(out.nodes.size() - 1);
-      append(kept(k), from, out);
+      if (!out.nodes.empty()) {
+        joints.push_back(out.nodes.size() - 1);
+        if (!shared) joints.push_back(out.nodes.size());
+      }
+      append(kept(k), from, shared, out);
       const End next = m_link[k][std::size_t(1 - from)];
+      shared = !m_bridge[k][std::size_t(1 - from)];
       if (next.first == none) {
         out.end_junction = junction_at(kept(k), 1 - from);
         break;
       }
-      if (done[next.first]) {  // back at the first piece: a loop, whose first node came again last
+      if (done[next.first]) {  // back at the first piece: a loop
         out.is_closed = true;
-        out.nodes.pop_back();
+        if (shared) out.nodes.pop_back();  // its first node came again last
+        else joints.push_back(out.nodes.size() - 1);
         joints.push_back(0);
         break;
       }
