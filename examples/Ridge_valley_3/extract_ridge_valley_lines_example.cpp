@@ -1,7 +1,9 @@
 // Feature polylines from feature points that come from elsewhere (here: made by hand, as another
 // edge detector would give them). The points sample the three edges of a cube's corner, a few
-// points per unit and jittered by a tenth of their spacing; the lines must be three ridges that
-// end at one shared junction. Writes them in CGAL's polylines text format.
+// points per unit and jittered by a tenth of their spacing, and a faint crease that crosses the x
+// edge (as the creases between the facets of a tessellated part do), which cuts that edge in two.
+// The significance rule drops the crease and joins the edge again: the lines must be three ridges
+// that end at one shared junction. Writes them in CGAL's polylines text format.
 // Usage: extract_ridge_valley_lines_example [lines.polylines.txt]
 
 #include <CGAL/Simple_cartesian.h>
@@ -40,13 +42,34 @@ int main(int argc, char** argv)
       f.normal = n / std::sqrt(n.squared_length());
       f.tangent = axis[e];
       f.type = RV::Feature_type::RIDGE;  // convex edge
+      // the normals of its two faces: -(n x t) is on the side of the face of normal -axis[e + 2]
+      f.side_normals = {{-axis[(e + 2) % 3], -axis[(e + 1) % 3]}};
       features.push_back(f);
     }
+  // the faint crease: a ridge across the x edge at x = 4, in the face z = 0, whose sides are 10 degrees apart
+  for (double t = -3.; t <= 3.; t += step) {
+    RV::Feature_point<Kernel> f;
+    f.position = Point(4., t < 0. ? 0. : t, t < 0. ? -t : 0.);  // along the face y = 0, then the face z = 0
+    f.normal = t < 0. ? Vector(0, -1, 0) : Vector(0, 0, -1);
+    f.tangent = t < 0. ? Vector(0, 0, -1) : Vector(0, 1, 0);
+    const Vector across = CGAL::cross_product(f.normal, f.tangent), n = f.normal;
+    const double h = 5. * CGAL_PI / 180.;
+    f.side_normals = {{std::cos(h) * n - std::sin(h) * across, std::cos(h) * n + std::sin(h) * across}};
+    f.type = RV::Feature_type::RIDGE;
+    features.push_back(f);
+  }
 
   // spacing 0 in the points: the function estimates their spacing itself; here it is given
-  std::vector<RV::Feature_line<Kernel> > lines;
-  CGAL::extract_ridge_valley_lines(features, std::back_inserter(lines),
-                                   RV::parameters::average_spacing(step));
+  std::vector<RV::Feature_line<Kernel> > all;
+  CGAL::extract_ridge_valley_lines(features, std::back_inserter(all), RV::parameters::average_spacing(step));
+
+  // which lines matter: crease angles of at least half those of the most pronounced lines (automatic
+  // thresholds); the kept pieces of the edge that the dropped crease had cut are joined again
+  const RV::Line_significance_thresholds significance = RV::line_significance_thresholds(all);
+  std::vector<RV::Feature_line<Kernel> > lines, dropped;
+  RV::select_significant_lines(all, significance, std::back_inserter(lines), std::back_inserter(dropped));
+  std::cout << all.size() << " lines extracted; the significance rule (crease angle >= " << significance.crease_angle
+            << " degrees) drops " << dropped.size() << ", and the others make " << lines.size() << " lines:" << std::endl;
 
   std::ofstream out(lines_file);
   out.precision(10);

@@ -179,8 +179,13 @@ bool is_significant_line(const Feature_line<GeomTraits>& line, const Line_signif
    extraction's limit of a sharp turn, measured three nodes away), they are written as one line (a
    loop if they close one), with the node at the junction once, its tangent and normal taken across
    it, and the measures of the whole; a junction where only one kept line ends becomes a free end.
-   On a dense sample of a tessellated part the creases between facets meet the edges every few
-   \f$ \rho \f$: without the joining, each edge would come out in as many pieces.
+   Two free ends of kept lines of the same type that face each other across a gap (each end's
+   direction, three nodes back, within 30 degrees of the gap; the gap at most 16 times the median
+   distance between consecutive nodes of the kept lines, about 15 to 20 \f$ \rho \f$) are joined
+   too, the shortest gaps first: the detection misses a few points along an edge here and there, and
+   the extraction bridges 1.5 `maximum_link_length` at most. On a dense sample of a tessellated
+   part the creases between facets meet the edges every few \f$ \rho \f$: without the joining, each
+   edge would come out in as many pieces (benchmarks README, "Sharp CAD meshes").
 
    \tparam GeomTraits a model of `RidgeValleyTraits_3`
    \tparam KeptOutputIterator, DroppedOutputIterator output iterators accepting

@@ -236,7 +236,7 @@ public:
     json_.value("augmented_points", r.augmented.size());
     if (o_.twofold_normals) json_.value("twofold_augmented_points", r.twofold.size());
     const std::string measures = line_measures(r.lines);
-    const std::string significance = report_significance(r, thresholds);
+    const std::string significance = report_significance(r, thresholds, all.size());
     json_.end();
     say() << r.lines.size() << " feature lines (" << ridge_lines << " ridge, " << r.lines.size() - ridge_lines
           << " valley), " << nodes << " nodes, total length " << length << "; augmented cloud "
@@ -245,10 +245,12 @@ public:
     if (!r.lines.empty()) say() << measures << "\n";
   }
 
-  // the summary's "significance" object (in the current one): the thresholds and how many lines each
-  // one dropped; and the same as a line of text
-  std::string report_significance(const Results& r, const RV::Line_significance_thresholds& t)
+  // the summary's "significance" object (in the current one): the thresholds, how many of the `lines`
+  // extracted they kept and how many each one dropped, how many lines the kept ones make once joined
+  // where dropped lines had cut them; and the same as a line of text
+  std::string report_significance(const Results& r, const RV::Line_significance_thresholds& t, std::size_t lines)
   {
+    const std::size_t kept = lines - r.dropped_lines.size();
     std::size_t by_angle = 0, by_contrast = 0;
     for (const auto& l : r.dropped_lines) {
       const double angle = RV::crease_angle(l), contrast = CGAL::to_double(l.contrast);
@@ -261,16 +263,18 @@ public:
     json_.value("crease_angle_rule", auto_angle ? "auto" : "given");
     json_.value("minimum_contrast", t.contrast);
     json_.value("contrast_rule", auto_contrast ? "auto" : "given");
-    json_.value("kept", r.lines.size());
+    json_.value("kept", kept);
+    json_.value("kept_joined_into", r.lines.size());
     json_.value("dropped", r.dropped_lines.size());
     json_.value("dropped_below_crease_angle", by_angle);
     json_.value("dropped_below_contrast", by_contrast);
     json_.end();
     std::ostringstream text;
-    text << "significance: kept " << r.lines.size() << " of " << r.lines.size() + r.dropped_lines.size()
+    text << "significance: kept " << kept << " of " << lines
          << " lines (crease angle >= " << t.crease_angle << " degrees" << (auto_angle ? " (auto)" : "")
-         << ", contrast >= " << t.contrast << (auto_contrast ? " (auto)" : "") << "); dropped "
-         << r.dropped_lines.size() << " (" << by_angle << " below the angle, " << by_contrast << " below the contrast; a line may fail both)";
+         << ", contrast >= " << t.contrast << (auto_contrast ? " (auto)" : "") << "), " << r.lines.size()
+         << " once the pieces that dropped lines or gaps had cut are joined; dropped " << r.dropped_lines.size() << " (" << by_angle
+         << " below the angle, " << by_contrast << " below the contrast; a line may fail both)";
     return text.str();
   }
 
