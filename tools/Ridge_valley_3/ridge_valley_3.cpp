@@ -97,7 +97,7 @@ public:
 private:
   static void release_point_records(Results& r)
   {
-    std::vector<RV::Mls_curvature<Kernel> >().swap(r.curvature);
+    std::vector<Point_curvature_values>().swap(r.curvature);
     std::vector<RV::Fit_status>().swap(r.status);
     std::vector<double>().swap(r.epd);
   }

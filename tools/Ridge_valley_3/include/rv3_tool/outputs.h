@@ -26,7 +26,7 @@ inline std::vector<Rgb> mean_curvature_colors(const Results& r)
 {
   std::vector<double> h;
   h.reserve(r.curvature.size());  // part of the output's writing time: no regrowth
-  for (const auto& c : r.curvature) h.push_back(CGAL::to_double(c.mean_curvature));
+  for (const Point_curvature_values& c : r.curvature) h.push_back(c.mean);
   const double range = robust_abs_range(h);
   std::vector<Rgb> colors;
   colors.reserve(h.size());
@@ -91,11 +91,11 @@ inline void write_annotated_cloud(const std::string& file, const Options& o, con
   auto outlier = new_property<unsigned char>(s, "outlier");
   std::size_t k = 0;
   for (Point_set::Index i : s) {
-    const auto& c = r.curvature[k++];
-    mean[i] = static_cast<float>(CGAL::to_double(c.mean_curvature));
-    gauss[i] = static_cast<float>(CGAL::to_double(c.gaussian_curvature));
-    kmax[i] = static_cast<float>(CGAL::to_double(c.k_max));
-    kmin[i] = static_cast<float>(CGAL::to_double(c.k_min));
+    const Point_curvature_values& c = r.curvature[k++];
+    mean[i] = static_cast<float>(c.mean);
+    gauss[i] = c.gaussian;
+    kmax[i] = c.k_max;
+    kmin[i] = c.k_min;
     outlier[i] = r.status[k - 1] == RV::Fit_status::STRAY_POINT ? 1 : 0;
   }
   if (detected) {

@@ -7,6 +7,7 @@
 #include <rv3_tool/files.h>
 #include <rv3_tool/json_writer.h>
 #include <rv3_tool/options.h>
+#include <rv3_tool/point_records.h>
 #include <rv3_tool/progress_bar.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -48,7 +49,7 @@ struct Results
   Point_set input;           // the cloud as read, with normals (estimated if absent)
   bool normals_estimated = false;
   double rho = 0.;           // average spacing used by every step
-  std::vector<RV::Mls_curvature<Kernel> > curvature;  // per input point
+  std::vector<Point_curvature_values> curvature;      // per input point
   std::vector<RV::Fit_status> status;                 // per input point, the curvature fit's outcome
   std::size_t stray_points = 0;  // points every function left out (Fit_status::STRAY_POINT)
   std::vector<double> epd;                            // per input point, +inf without a peak
@@ -139,14 +140,14 @@ public:
     record_curvature_parameters(r);
     json_.end();
     say() << "\n";
-    Point_set::Property_map<RV::Mls_curvature<Kernel> > map =
-      r.input.add_property_map<RV::Mls_curvature<Kernel> >("rv3_curvature").first;
-    Point_set::Property_map<RV::Fit_status> status = status_property(r);
+    std::vector<Vector> normals;
+    const Curvature_write_map<Point_set, Kernel> map = curvature_records(r, normals);
+    const Index_write_map<Point_set, RV::Fit_status> status{&r.status};
     Progress_bar bar("MLS curvature", o_.quiet);
     CGAL::estimate_mls_curvature<Concurrency_tag>(
       r.input, map, curvature_parameters(r, RV::parameters::callback(bar.callback()).fit_status_map(status)));
     timing("curvature", bar.finish());
-    collect(r, map, status);
+    collect(r, normals);
   }
 
   void detect(Results& r)
@@ -164,10 +165,11 @@ public:
     say() << ", tau = " << tau << ", scales = " << (o_.scales == 0 ? std::string("auto") : std::to_string(o_.scales))
           << ", screening " << (o_.screening ? "on" : "off") << "\n";
 
-    Point_set::Property_map<RV::Mls_curvature<Kernel> > curvature_map =
-      r.input.add_property_map<RV::Mls_curvature<Kernel> >("rv3_curvature").first;
-    Point_set::Property_map<double> epd_map = r.input.add_property_map<double>("rv3_epd", 0.).first;
-    Point_set::Property_map<RV::Fit_status> status = status_property(r);
+    std::vector<Vector> normals;
+    const Curvature_write_map<Point_set, Kernel> curvature_map = curvature_records(r, normals);
+    r.epd.assign(r.input.size(), 0.);
+    const Index_write_map<Point_set, double> epd_map{&r.epd};
+    const Index_write_map<Point_set, RV::Fit_status> status{&r.status};
     Progress_bar bar("ridge/valley points", o_.quiet);
     CGAL::detect_ridge_valley_points<Concurrency_tag>(
       r.input, std::back_inserter(r.features),
@@ -181,9 +183,7 @@ public:
                                 .fit_status_map(status)
                                 .callback(bar.callback())));
     timing("detection", bar.finish());
-    collect(r, curvature_map, status);
-    r.epd.assign(epd_map.begin(), epd_map.end());
-    r.input.remove_property_map(epd_map);
+    collect(r, normals);
 
     std::size_t ridges = 0;
     for (const auto& f : r.features) ridges += f.type == RV::Feature_type::RIDGE;
@@ -400,33 +400,39 @@ public:
   }
 
 private:
-  static Point_set::Property_map<RV::Fit_status> status_property(Results& r)
+  /// the per-point records, sized for the package to write into (point_records.h); `normals` receives
+  /// the MLS normals of a cloud without normals
+  static Curvature_write_map<Point_set, Kernel> curvature_records(Results& r, std::vector<Vector>& normals)
   {
-    return r.input.add_property_map<RV::Fit_status>("rv3_fit_status", RV::Fit_status::SUCCESS).first;
+    r.curvature.assign(r.input.size(), Point_curvature_values());
+    r.status.assign(r.input.size(), RV::Fit_status::SUCCESS);
+    Curvature_write_map<Point_set, Kernel> map;
+    map.values = &r.curvature;
+    if (!r.input.has_normal_map()) {
+      normals.assign(r.input.size(), CGAL::NULL_VECTOR);
+      map.normals = &normals;
+    }
+    return map;
   }
 
-  /// keeps the curvatures and fit outcomes (counting the stray points); a cloud without normals gets
-  /// the MLS normals, oriented as the normals the package estimated (jet fits within the normal
-  /// radius, spanning-tree orientation)
-  template <typename Map>
-  void collect(Results& r, Map map, Point_set::Property_map<RV::Fit_status> status)
+  /// counts the stray points of the fit outcomes; a cloud without normals gets the MLS `normals`,
+  /// oriented as the normals the package estimated (jet fits within the normal radius, spanning-tree
+  /// orientation)
+  void collect(Results& r, std::vector<Vector>& normals)
   {
-    r.curvature.assign(map.begin(), map.end());
-    r.input.remove_property_map(map);
-    r.status.assign(status.begin(), status.end());
-    r.input.remove_property_map(status);
     r.stray_points = std::size_t(std::count(r.status.begin(), r.status.end(), RV::Fit_status::STRAY_POINT));
     json_.value("stray_points", r.stray_points);
     if (r.stray_points > 0)
       say() << r.stray_points << " stray points left out (far from the surface; outlier = 1 in _points.ply)\n";
     if (r.input.has_normal_map()) return;
     r.input.add_normal_map();
-    std::size_t k = 0, missing = 0;
+    std::size_t missing = 0;
     for (Point_set::Index i : r.input) {
-      const Vector& n = r.curvature[k++].normal;
+      const Vector& n = normals[std::size_t(i)];
       r.input.normal(i) = n;
       missing += !(n.squared_length() > 0.);
     }
+    std::vector<Vector>().swap(normals);
     if (missing > 0) copy_nearest_normals(r.input);
     r.normals_estimated = true;
     say() << "normals estimated (jet fits within the normal radius " << (o_.normal_radius.set ? o_.normal_radius.resolve(r.rho) : radius_)
