@@ -184,7 +184,7 @@ private:
     for (std::size_t s = shared ? 1 : 0; s < n; ++s) {
       Node node = l.nodes[from == 0 ? s : n - 1 - s];
       if (from == 1) {  // reversed: the tangent turns, and with it normal x tangent, so the sides swap
-        node.tangent = -node.tangent;
+        node.tangent = Vector_3(-node.tangent.x(), -node.tangent.y(), -node.tangent.z());  // traits need no unary minus
         std::swap(node.side_normals[0], node.side_normals[1]);
       }
       out.nodes.push_back(node);
