@@ -181,7 +181,8 @@ bool is_significant_line(const Feature_line<GeomTraits>& line, const Line_signif
    it, and the measures of the whole; a junction where only one kept line ends becomes a free end.
    Two free ends of kept lines of the same type that face each other across a gap (each end's
    direction, three nodes back, within 30 degrees of the gap; the gap at most 16 times the median
-   distance between consecutive nodes of the kept lines, about 15 to 20 \f$ \rho \f$) are joined
+   distance between consecutive nodes of the kept lines, which is 1.2 \f$ \rho \f$ on \f$ 10^5 \f$
+   random samples of CGAL's part) are joined
    too, the shortest gaps first: the detection misses a few points along an edge here and there, and
    the extraction bridges 1.5 `maximum_link_length` at most. On a dense sample of a tessellated
    part the creases between facets meet the edges every few \f$ \rho \f$: without the joining, each
@@ -252,7 +253,7 @@ select_significant_lines(const std::vector<Feature_line<GeomTraits> >& lines, co
    10. only with `minimum_line_crease_angle` or `minimum_line_contrast` (the significance rule, off by
       default): the lines that do not reach the thresholds that
       `CGAL::Ridge_valley_3::line_significance_thresholds()` resolves for all the lines are not written,
-      and the kept lines that only dropped ones had cut are joined again
+      and the kept lines that only dropped ones had cut, or that a short gap parts, are joined again
       (`CGAL::Ridge_valley_3::select_significant_lines()`).
 
    \tparam FeatureRange a model of `ConstRange` with value type `CGAL::Ridge_valley_3::Feature_point<GeomTraits>`
