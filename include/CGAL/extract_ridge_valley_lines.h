@@ -178,8 +178,8 @@ bool is_significant_line(const Feature_line<GeomTraits>& line, const Line_signif
    kept ones at a junction and continue each other there (turning by at most 50 degrees, the
    extraction's limit of a sharp turn, measured three nodes away), they are written as one line (a
    loop if they close one), with the node at the junction once, its tangent and normal taken across
-   it, and the measures of the whole; a junction where only one kept line ends becomes a free end.
-   Two free ends of kept lines of the same type that face each other across a gap (each end's
+   it, and the measures of the whole. Two ends of kept lines of the same type that face each other
+   across a gap, each free or at a junction where no other kept line ends (each end's
    direction, three nodes back, within 30 degrees of the gap; the gap at most 16 times the median
    distance between consecutive nodes of the kept lines, which is 1.2 \f$ \rho \f$ on \f$ 10^5 \f$
    random samples of CGAL's part) are joined

@@ -447,7 +447,7 @@ bool test_significance_rule()
   met at x = 10 and x = 20 by weak lines, comes out as one line of length 30, free at both ends, its
   tangents along +x and its side normals in one frame; an L of two kept lines turning by 90 degrees at
   a junction that a weak line shares stays two lines there (a corner); a kept line whose junction
-  holds only a weak line becomes free there; a circle in two halves, met by weak lines at both
+  holds only a weak line keeps that junction; a circle in two halves, met by weak lines at both
   junctions, comes out closed with each node once; two collinear lines 4 node spacings apart become
   one, two lines whose gap runs 63 degrees off their direction do not.
 */
@@ -542,8 +542,8 @@ bool test_kept_line_joining()
   // the corner stays: two lines ending at junction 2
   CHECK(kept[1].end_junction == 2 && kept[2].start_junction == 2);
   CHECK(kept[1].nodes.size() == 11 && kept[2].nodes.size() == 11);
-  // alone at its junction: free
-  CHECK(kept[3].nodes.size() == 11 && kept[3].start_junction == free_end && kept[3].end_junction == free_end);
+  // alone at its junction: keeps the junction's index
+  CHECK(kept[3].nodes.size() == 11 && kept[3].start_junction == free_end && kept[3].end_junction == 3);
   // the circle: closed, 32 nodes (17 + 17, the two shared ones once), perimeter of the 32-gon
   const Line& circle = kept[4];
   CHECK(circle.is_closed && circle.nodes.size() == 32 && circle.start_junction == free_end);

@@ -29,8 +29,10 @@ namespace internal {
   facets meet every edge every few rho, so once they are dropped an edge would stay cut in as many
   pieces as creases met it. Two kept lines that are the only kept ones at a junction, and continue
   each other there (turning by at most 50 degrees, the limit of a sharp turn of the extraction,
-  measured three nodes away), become one line; a junction where one kept line ends is a free end;
-  free ends facing each other across a short gap are joined too (bridge_gaps()).
+  measured three nodes away), become one line; ends facing each other across a short gap are joined
+  too (bridge_gaps()). An end at a junction where no other kept line ends keeps the junction's index
+  (the segmentation does not extend it: letting it extend, as a free end, cut one more patch on blurred
+  fandisk, Rand index 0.957 -> 0.940).
 */
 template <typename GeomTraits>
 class Kept_line_joining
@@ -124,7 +126,8 @@ private:
     }
   }
 
-  // the free ends of open kept lines: at no junction, or at one where no other kept line ends
+  // the ends that may be bridged, of open kept lines: at no junction, or at one where no other kept
+  // line ends
   bool is_free(End e) const
   {
     const Index j = junction_at(kept(e.first), e.second);
@@ -191,20 +194,11 @@ private:
     }
   }
 
-  // a junction where this line alone ends is a free end
-  void free_lonely_ends(Line& l) const
-  {
-    for (std::size_t* j : {&l.start_junction, &l.end_junction})
-      if (*j != Line::no_junction && m_ends.at(*j).size() == 1) *j = Line::no_junction;
-  }
-
   Line chain_from(Index k, int from, std::vector<char>& done) const
   {
     if (m_link[k][0].first == none && m_link[k][1].first == none) {  // a piece on its own
       done[k] = 1;
-      Line single = kept(k);
-      free_lonely_ends(single);
-      return single;
+      return kept(k);
     }
     Line out;
     out.type = kept(k).type;
@@ -235,7 +229,6 @@ private:
       from = next.second;
     }
     if (out.is_closed) out.start_junction = out.end_junction = Line::no_junction;
-    free_lonely_ends(out);
     finish(joints, out);
     return out;
   }
