@@ -1,9 +1,9 @@
 // What the program keeps per input point of the curvature and the detection, and the property maps
 // through which the package writes it there. The package's Mls_curvature holds 13 doubles (104
 // bytes: the directions and the normal too); the program writes four curvatures to `_points.ply`,
-// as floats, and colours by the mean curvature. Writing straight into compact vectors keeps the
-// records at 24 + 8 + 1 bytes per point during the detection, instead of a 113-byte Point_set
-// property copied into a vector of 104 bytes afterwards.
+// as floats, and colours by the mean curvature. Written straight into compact vectors, the records
+// take 24 + 8 + 1 bytes per point during the detection; Point_set properties of the package's types
+// would take 113, and a copy into vectors afterwards 104 more.
 
 #ifndef RV3_TOOL_POINT_RECORDS_H
 #define RV3_TOOL_POINT_RECORDS_H
