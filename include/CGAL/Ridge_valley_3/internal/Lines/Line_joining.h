@@ -5,6 +5,8 @@
 #define CGAL_RIDGE_VALLEY_3_INTERNAL_LINE_JOINING_H
 
 #include <CGAL/Ridge_valley_3/Feature_types.h>
+#include <CGAL/Ridge_valley_3/internal/Input/Point_cloud.h>
+#include <CGAL/Ridge_valley_3/internal/Lines/Line_extraction.h>
 #include <CGAL/Ridge_valley_3/internal/Lines/Line_measures.h>
 
 #include <CGAL/number_utils.h>
@@ -88,12 +90,7 @@ private:
 
   static Index junction_at(const Line& l, int end) { return end == 0 ? l.start_junction : l.end_junction; }
 
-  static Dvector to_dvector(const Vector_3& v) { return Dvector(CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z())); }
-
-  static Dpoint position(const Node& n)
-  {
-    return Dpoint(CGAL::to_double(n.position.x()), CGAL::to_double(n.position.y()), CGAL::to_double(n.position.z()));
-  }
+  static Dpoint position(const Node& n) { return to_double_point(n.position); }
 
   // the unit direction from an end of a line into it, to the node three nodes away
   static Dvector inward(const Line& l, int end)
@@ -101,9 +98,7 @@ private:
     const std::size_t n = l.nodes.size(), steps = (std::min<std::size_t>)(3, n - 1);
     const Dpoint a = position(end == 0 ? l.nodes.front() : l.nodes.back());
     const Dpoint b = position(end == 0 ? l.nodes[steps] : l.nodes[n - 1 - steps]);
-    const Dvector d = b - a;
-    const double len = std::sqrt(d.squared_length());
-    return len > 0. ? d / len : CGAL::NULL_VECTOR;
+    return unit_or(b - a, CGAL::NULL_VECTOR);
   }
 
   void find_links()
@@ -240,14 +235,11 @@ private:
     std::vector<Dpoint> p;
     for (const Node& node : out.nodes) p.push_back(position(node));
     for (std::size_t i : joints) {
-      const Dvector d = p[(i + 1) % n] - p[i == 0 ? n - 1 : i - 1];
-      const double len = std::sqrt(d.squared_length());
-      if (!(len > 0.)) continue;
-      const Dvector t = d / len, nn = to_dvector(out.nodes[i].normal);
-      const Dvector m = nn - (nn * t) * t;
-      const double ml = std::sqrt(m.squared_length());
+      const Dvector t = unit_or(p[(i + 1) % n] - p[i == 0 ? n - 1 : i - 1], CGAL::NULL_VECTOR);
+      if (t == CGAL::NULL_VECTOR) continue;
+      const Dvector nn = to_double_vector(out.nodes[i].normal), m = unit_or(nn - (nn * t) * t, nn);
       out.nodes[i].tangent = Vector_3(FT(t.x()), FT(t.y()), FT(t.z()));
-      if (ml > 0.) out.nodes[i].normal = Vector_3(FT(m.x() / ml), FT(m.y() / ml), FT(m.z() / ml));
+      out.nodes[i].normal = Vector_3(FT(m.x()), FT(m.y()), FT(m.z()));
     }
     Line_node_values values;
     double s = 0.;
