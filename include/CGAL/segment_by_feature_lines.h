@@ -36,6 +36,29 @@ namespace Ridge_valley_3 {
 namespace internal {
 
 
+/// removes from each free end of `b` the nodes of `line` whose crease angle is below `min_angle`,
+/// keeping two nodes at least, and leaves a shortened end out of the gap closing: a crease that fades
+/// out ends inside its face (the face on both sides is one patch, as in the segmentation of a CAD
+/// mesh), where a line that stops short of a corner keeps its crease to its end
+template <typename Line>
+void trim_fading_ends(const Line& line, double min_angle, Barrier_polyline& b)
+{
+  if (b.closed) return;
+  auto fades = [&](std::size_t i) {
+    const double angle = node_crease_angle(line.nodes[i]);
+    return angle >= 0. && angle < min_angle;
+  };
+  std::size_t first = 0, last = b.nodes.size();
+  if (b.free_start)
+    while (last - first > 2 && fades(first)) ++first;
+  if (b.free_end)
+    while (last - first > 2 && fades(last - 1)) --last;
+  if (first > 0) b.free_start = false;
+  if (last < b.nodes.size()) b.free_end = false;
+  b.nodes = std::vector<Dpoint>(b.nodes.begin() + std::ptrdiff_t(first), b.nodes.begin() + std::ptrdiff_t(last));
+  b.tangents = std::vector<Dvector>(b.tangents.begin() + std::ptrdiff_t(first), b.tangents.begin() + std::ptrdiff_t(last));
+}
+
 /// the lines of crease angle `min_angle` or more (and those without side normals) in the local
 /// coordinates of `cloud`; throws std::invalid_argument for a non-finite node
 template <typename LineRange>
@@ -59,7 +82,9 @@ std::vector<Barrier_polyline> barrier_polylines(const LineRange& lines, const Po
       b.tangents.push_back(l > 0. ? t / l : t);
     }
     const double angle = crease_angle(line);
-    if (angle < 0. || angle >= min_angle) out.push_back(b);
+    if (angle >= 0. && angle < min_angle) continue;
+    trim_fading_ends(line, min_angle, b);
+    out.push_back(b);
   }
   return out;
 }
@@ -87,8 +112,12 @@ constexpr double segmentation_graph_radius = 2.;
    the patch of each point in `patch_id_map` (the segmentation of Fig. 6(e) of Nie et al.).
 
    The steps, with \f$ \rho \f$ the average spacing of `points`:
-   1. the points closer than `barrier_width` to a line are barrier points; free line ends (at no
-      junction) are first extended along their tangent, by at most `gap_closing_length`, until they
+   1. the points closer than `barrier_width` to a line are barrier points. A line whose crease
+      fades out towards a free end (at no junction) bounds patches only where its crease angle is at
+      least `minimum_crease_angle`: the nodes below it at that end are left out, and the end is not
+      extended (the face on both sides of a crease that fades is one patch, as in the segmentation
+      of a CAD mesh by its dihedral angles). The other free ends are first extended along their
+      tangent, by at most `gap_closing_length`, until they
       come within `barrier_width` of another line or leave the surface (no point within
       \f$ 2\rho \f$); an end whose extension meets no line is joined by a straight segment to the
       nearest other line within `gap_closing_length`, if any: detected lines stop short of corners,
@@ -162,7 +191,9 @@ constexpr double segmentation_graph_radius = 2.;
      \cgalParamNBegin{minimum_crease_angle}
        \cgalParamDescription{(package parameter) the lines whose crease angle is smaller bound no
                              patch, in degrees; the crease angle of a line is the median over its nodes
-                             of the angle between their two `side_normals` (`CGAL::Ridge_valley_3::crease_angle()`)}
+                             of the angle between their two `side_normals` (`CGAL::Ridge_valley_3::crease_angle()`);
+                             the nodes of smaller angle at a free end of the other lines bound
+                             nothing either (step 1)}
        \cgalParamType{floating scalar value}
        \cgalParamDefault{`20`}
        \cgalParamExtra{on blurred CAD parts the crease angles of the detected lines fall into two

@@ -9,6 +9,7 @@
 //      area with fillets 6.5 rho and 14.5 rho wide (the same object at 2 10^4 and 10^5 points);
 //  (4) segment_by_feature_lines() on the lines of the random rounded box: its 6 faces, each fillet
 //      split at its crest line, against the analytic labelling (the face of the largest normal component);
+//      a hand-made crease that fades out inside a plane does not split it, a pronounced one does;
 //  (5) the lines' measures (length, strength, sharpness, width): on hand-made feature points with known
 //      values (a straight line and a loop, three kernels), on the sine surface against its curvature and
 //      normals, on the rounded boxes against the fillet's curvature 1/R and the faces' right angle;
@@ -1249,6 +1250,48 @@ bool test_segmented_rounded_box(std::size_t n)
   return true;
 }
 
+/*
+  A crease that fades out inside a face does not split it (segment_by_feature_lines()): the plane
+  z = 0 sampled on the unit grid over [0, 40]^2 (rho = 1.14, the gap closing reaches 8 rho = 9.1), a
+  hand-made line along x = 20 from the border y = 0 to y = 34, 6 short of the far border. With a
+  crease angle of 40 degrees all along, its free end is extended to the border and the face is cut in
+  two. When the angle falls from 40 degrees at y = 24 to 4 at y = 34, the nodes below the segmentation's
+  20 degrees (y > 29.6) bound nothing and the end is not extended: 11 from the border, the face stays
+  one patch, as the mesh segmentation of a CAD part keeps the faces on both sides of a crease that fades.
+*/
+bool test_fading_crease_segmentation()
+{
+  std::vector<Point> points;
+  std::vector<std::size_t> index;
+  for (int i = 0; i <= 40; ++i)
+    for (int j = 0; j <= 40; ++j) { index.push_back(points.size()); points.push_back(Point(i, j, 0.)); }
+  auto patches_of = [&](bool fading, std::vector<std::size_t>& patch) {
+    RV::Feature_line<Sc> line = hand_line<Sc>(segment_points(20, 0, 20, 34, 34), 40., RV::Feature_line<Sc>::no_junction,
+                                              RV::Feature_line<Sc>::no_junction);
+    for (RV::Feature_line_node<Sc>& node : line.nodes) {
+      const double y = CGAL::to_double(node.position.y());
+      if (!fading || y <= 24.) continue;
+      const double h = 0.5 * (40. - 3.6 * (y - 24.)) * PI / 180.;  // half the crease angle; t = +y
+      node.side_normals[0] = Vector(std::sin(h), 0., std::cos(h));
+      node.side_normals[1] = Vector(-std::sin(h), 0., std::cos(h));
+      node.sharpness = 2. * h;
+    }
+    patch.assign(points.size(), 0);
+    return CGAL::segment_by_feature_lines(index, std::vector<RV::Feature_line<Sc> >(1, line),
+                                          CGAL::make_property_map(patch),
+                                          RV_np::point_map(CGAL::make_property_map(points)));
+  };
+  std::vector<std::size_t> constant_patch, fading_patch;
+  const std::size_t constant = patches_of(false, constant_patch), fading = patches_of(true, fading_patch);
+  const std::size_t left = 10 * 41 + 10, right = 30 * 41 + 10;  // the points (10, 10) and (30, 10)
+  std::cout << "  crease along x = 20: " << constant << " patches at 40 degrees, " << fading << " when it fades"
+            << std::endl;
+  CHECK(constant == 2);
+  CHECK(constant_patch[left] != constant_patch[right]);
+  CHECK(fading == 1);
+  return true;
+}
+
 int main()
 {
   bool ok = true;
@@ -1267,6 +1310,7 @@ int main()
   ok = test_feature_order() && ok;
   ok = test::report("augmented cloud", test_augmented_cloud()) && ok;
   ok = test::report("segmentation of the rounded box", test_segmented_rounded_box(20000)) && ok;
+  ok = test::report("segmentation, a fading crease", test_fading_crease_segmentation()) && ok;
   ok = test::report("significance rule, Simple_cartesian<double>", test_significance_rule<Sc>()) && ok;
   ok = test::report("significance rule, Epick", test_significance_rule<Epick>()) && ok;
   ok = test::report("significance rule, Epeck", test_significance_rule<Epeck>()) && ok;

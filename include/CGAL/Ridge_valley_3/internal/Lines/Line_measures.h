@@ -62,6 +62,17 @@ inline Line_measures measure_line(const std::vector<Dpoint>& p, const Line_node_
   return m;
 }
 
+/// the angle between the two side normals of a line node, in degrees; -1 where they are missing
+/// (null vectors)
+template <typename Node>
+double node_crease_angle(const Node& node)
+{
+  const Dvector a = to_double_vector(node.side_normals[0]), b = to_double_vector(node.side_normals[1]);
+  const double a2 = a.squared_length(), b2 = b.squared_length();
+  if (!(a2 > 0.) || !(b2 > 0.) || !std::isfinite(a2) || !std::isfinite(b2)) return -1.;
+  return angle_between(a, b) * 180. / CGAL_PI;
+}
+
 /*
   The crease angle of a line, in degrees: the median over its nodes of the angle between their two
   side normals (the dihedral angle as the detection sees it, smaller than the true one on a blurred
@@ -72,10 +83,8 @@ double crease_angle(const Line& line)
 {
   std::vector<double> angles;
   for (const auto& node : line.nodes) {
-    const Dvector a = to_double_vector(node.side_normals[0]), b = to_double_vector(node.side_normals[1]);
-    const double a2 = a.squared_length(), b2 = b.squared_length();
-    if (!(a2 > 0.) || !(b2 > 0.) || !std::isfinite(a2) || !std::isfinite(b2)) continue;
-    angles.push_back(angle_between(a, b) * 180. / CGAL_PI);
+    const double angle = node_crease_angle(node);
+    if (angle >= 0.) angles.push_back(angle);
   }
   if (angles.empty()) return -1.;
   std::nth_element(angles.begin(), angles.begin() + std::ptrdiff_t(angles.size() / 2), angles.end());
