@@ -195,7 +195,11 @@ FT no_epd_value()
        \cgalParamType{an instance of `std::function<bool(double)>`.}
        \cgalParamDefault{unused}
        \cgalParamExtra{called with the advancement (between 0 and 1), one call at a time; if it returns
-                       `false`, the algorithm stops, writes nothing and returns `output` unchanged}
+                       `false`, the algorithm stops and returns `output` unchanged, without writing the
+                       EPD map. The maps `curvature_map` and `fit_status_map` are written, for every
+                       point, once the finest scale is done (at an advancement of 0.56 to 0.7, or at
+                       the end with one scale), and the curvature records are freed then: interrupted
+                       later, these two maps hold their values; interrupted earlier, they are untouched}
      \cgalParamNEnd
      \cgalParamNBegin{geom_traits}
        \cgalParamDescription{an instance of a geometric traits class}
@@ -266,29 +270,35 @@ OutputIterator detect_ridge_valley_points(const PointRange& points, OutputIterat
     in.mls.estimator = RV::Curvature_estimator::IMPLICIT_MLS;
   RVI::Progress progress(callback);
   RVI::Detection_outcome out;
-  if (!RVI::detect_features<ConcurrencyTag>(in, par, progress, out))
+  // sequential emission in index order: identical output for every concurrency tag. The curvature
+  // and status maps are written as soon as the finest scale is done (the detection then frees its
+  // curvature records), the EPD map and the feature points at the end.
+  auto write_curvatures = [&](const std::vector<RVI::Point_curvature>& curvatures) {
+    std::size_t i = 0;
+    RVI::Point_curvature stray;
+    stray.status = RV::Fit_status::STRAY_POINT;
+    for (const auto& item : points) {
+      const std::size_t k = in.cloud_of(i++);
+      const RVI::Point_curvature& c = k == in.no_cloud_point ? stray : curvatures[k];
+      put(curvature_map, item, RV::internal::to_user_curvature<Geom_traits>(c));
+      put(status_map, item, c.status);
+    }
+  };
+  if (!RVI::detect_features<ConcurrencyTag>(in, par, progress, out, write_curvatures))
     return output;
   const RVI::Point_cloud& cloud = in.cloud;
-  const std::vector<RVI::Point_curvature>& curvatures = out.curvatures;
   const RVI::Epd_results& finest = out.scales[0].results;
 
-  // sequential emission in index order: identical output for every concurrency tag
   const FT no_epd = RVI::no_epd_value<FT>();
   std::size_t i = 0;
-  RVI::Point_curvature stray;
-  stray.status = RV::Fit_status::STRAY_POINT;
   for (const auto& item : points) {
     const std::size_t k = in.cloud_of(i++);
     if (k == in.no_cloud_point) {
       put(epd_map, item, no_epd);
-      put(curvature_map, item, RV::internal::to_user_curvature<Geom_traits>(stray));
-      put(status_map, item, stray.status);
       continue;
     }
     const RVI::Epd_point& e = finest[k];
     put(epd_map, item, e.status == RVI::Epd_point::PEAK ? FT(e.epd) : no_epd);
-    put(curvature_map, item, RV::internal::to_user_curvature<Geom_traits>(curvatures[k]));
-    put(status_map, item, curvatures[k].status);
   }
   for (const RVI::Scaled_feature& sf : out.features) {
     const RVI::Epd_point& e = sf.epd;

@@ -232,17 +232,20 @@ enhance_features(PointRange& points, const FeatureLineRange& lines,
   const Point_map point_map = NP_helper::get_point_map(points, np);
   const Normal_map normal_map = NP_helper::get_normal_map(points, np);
   if (!RVI::map_is_valid(normal_map)) RVI::enh_reject("the normal map is empty (the points have no normals)");
+  Result result;
+  result.message = "enhance_features(): no feature line";
+  using std::begin;
+  using std::end;
+  // the stray points and rho first: their search structures are freed before the working copy is made
+  std::vector<char> stray;
+  double spacing = 0.;
+  if (begin(lines) != end(lines))
+    RVI::stray_points_and_spacing<ConcurrencyTag>(points, np, par.user_spacing, "enhance_features()", stray, spacing);
   RVI::Point_cloud cloud;
   RVI::copy_points(points, point_map, cloud, "enhance_features()");
   RVI::copy_normals(points, normal_map, cloud, "enhance_features()");
   std::vector<RVI::Enh_node> nodes = RVI::enh_nodes_of(lines, cloud.offset);
-
-  Result result;
-  result.message = "enhance_features(): no feature line";
   if (nodes.empty()) return result;  // NOTHING_TO_ENHANCE
-  std::vector<char> stray;
-  double spacing = 0.;
-  RVI::stray_points_and_spacing<ConcurrencyTag>(points, np, par.user_spacing, "enhance_features()", stray, spacing);
   RVI::Enh_outcome out;
   RVI::enhance_cloud<ConcurrencyTag>(cloud, nodes, std::move(stray), spacing, par, solver, out);
   result.status = out.status;
@@ -250,12 +253,12 @@ enhance_features(PointRange& points, const FeatureLineRange& lines,
   if (out.status != RV::Enhancement_status::SUCCESS) return result;
 
   // ---- write (only now: all or nothing)
-  std::size_t i = 0;
+  std::size_t i = 0, moved = 0;
   for (auto it = points.begin(); it != points.end(); ++it, ++i) {
     if (!out.moved[i]) continue;
     // input + displacement: exact coordinates (Epeck) and components that did not move stay bitwise
-    const RVI::Dvector& d = out.displacement[i];
-    const RVI::Dvector& nv = out.normal[i];
+    const RVI::Dvector& d = out.displacement[moved];
+    const RVI::Dvector& nv = out.normal[moved++];
     const Point_3 p = get(point_map, *it);
     put(point_map, *it, p + Vector_3(FT(d.x()), FT(d.y()), FT(d.z())));
     put(normal_map, *it, Vector_3(FT(nv.x()), FT(nv.y()), FT(nv.z())));

@@ -1611,6 +1611,16 @@ struct Counting_map
   friend void put(const Counting_map& m, const std::pair<Sc::Point_3, Sc::Vector_3>&, double) { ++*m.count; }
 };
 
+struct Counting_status_map
+{
+  typedef Sc::Point_3 key_type;
+  typedef RV::Fit_status value_type;
+  typedef RV::Fit_status reference;
+  typedef boost::writable_property_map_tag category;
+  std::size_t* count;
+  friend void put(const Counting_status_map& m, const key_type&, RV::Fit_status) { ++*m.count; }
+};
+
 // Output maps keyed by the elements of a std::vector, written by position (the function passes
 // references to the range's elements).
 typedef std::pair<Sc::Point_3, Sc::Vector_3> PN;
@@ -1701,7 +1711,7 @@ bool test_parameters_and_bad_input()
               << "), all on the right line: OK" << std::endl;
   }
 
-  // callback: progress reaches 1; interrupting leaves the output and the maps untouched
+  // callback: progress reaches 1; interrupting leaves the output and the EPD map untouched
   {
     std::vector<Point> pts;
     for (const Sample& smp : samples) pts.push_back(Point(smp.p[0], smp.p[1], smp.p[2]));
@@ -1712,11 +1722,24 @@ bool test_parameters_and_bad_input()
       pts, std::back_inserter(out), RV_np::callback([&](double x) { monotone = monotone && x >= last; last = x; return true; }));
     CHECK(monotone && last == 1.);
     CHECK(!out.empty());  // defaults only, estimated normals
+    // interrupted before the finest scale is done: nothing written; after it: the curvature and
+    // status maps for every point, the EPD map and the output untouched (a cloud of two scales at
+    // least: with one, the finest scale ends at an advancement of 1)
+    std::vector<Point> dense;
+    for (const Sample& smp : sine_surface(0.05, 0.1, 3)) dense.push_back(Point(smp.p[0], smp.p[1], smp.p[2]));
+    for (const double stop_at : {0.1, 0.8}) {
+      std::size_t writes = 0, status_writes = 0;
+      std::vector<RV::Feature_point<Sc> > none;
+      CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(
+        dense, std::back_inserter(none),
+        RV_np::callback([stop_at](double x) { return x < stop_at; })
+          .epd_map(Counting_map{&writes})
+          .fit_status_map(Counting_status_map{&status_writes}));
+      CHECK(none.empty() && writes == 0);
+      CHECK(status_writes == (stop_at < 0.5 ? 0 : dense.size()));
+    }
     std::size_t writes = 0;
     std::vector<RV::Feature_point<Sc> > none;
-    CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(
-      pts, std::back_inserter(none), RV_np::callback([](double x) { return x < 0.6; }).epd_map(Counting_map{&writes}));
-    CHECK(none.empty() && writes == 0);
     CGAL::detect_ridge_valley_points<CGAL::Sequential_tag>(pts, std::back_inserter(none), RV_np::epd_map(Counting_map{&writes}));
     CHECK(writes == pts.size());
   }

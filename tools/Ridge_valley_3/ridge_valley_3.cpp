@@ -4,6 +4,7 @@
 
 #include <rv3_samples/blurred_mesh_sample.h>
 #include <rv3_samples/blurred_surface.h>
+#include <rv3_tool/free_memory.h>
 #include <rv3_tool/options.h>
 #include <rv3_tool/outputs.h>
 #include <rv3_tool/pictures.h>
@@ -56,10 +57,12 @@ public:
     read_timer.stop();
     read_seconds_ = read_timer.time();
     pipeline_.prepare(r);
+    return_free_memory();
     if (o_.step == Step::CURVATURE) {
       pipeline_.curvature(r);
     } else {
       pipeline_.detect(r);
+      return_free_memory();
       if (wanted("features")) timed([&] { write_feature_points(output("_features.ply"), o_, r); });
     }
     if (wanted("points")) timed([&] { write_annotated_cloud(output("_points.ply"), o_, r); });
@@ -67,6 +70,7 @@ public:
     // records now, the input cloud after its last step, so that they do not add to the peaks of the
     // lines, the segmentation and the enhancement
     if (!o_.render) release_point_records(r);
+    return_free_memory();
     const bool lines = o_.step == Step::LINES || o_.step == Step::ENHANCE || o_.step == Step::ALL || o_.step == Step::SEGMENT;
     if (lines) {
       pipeline_.lines(r);
@@ -77,6 +81,14 @@ public:
       if (wanted("augmented"))
         timed([&] { write_flagged_cloud(output("_augmented.ply"), o_, o_.twofold_normals ? r.twofold : r.augmented); });
       r.twofold = Point_set();  // only written: no second copy of the cloud through the later steps
+      return_free_memory();
+    }
+    // without pictures the augmented cloud is not held through the segmentation: the enhancement
+    // builds it again from the input and the lines (the same cloud)
+    const bool rebuild_augmented = !o_.render && o_.step == Step::ALL;
+    if (rebuild_augmented) {
+      r.augmented = Point_set();
+      return_free_memory();
     }
     if (o_.step == Step::SEGMENT || o_.step == Step::ALL) {
       pipeline_.segment(r);
@@ -84,11 +96,13 @@ public:
     }
     if (o_.step == Step::ENHANCE || o_.step == Step::ALL) {
       if (!o_.render) {  // the enhancement reads r.augmented
+        if (rebuild_augmented) pipeline_.augment(r);
         r.input = Point_set();
         std::vector<std::size_t>().swap(r.patch);
       }
+      return_free_memory();
       pipeline_.enhance(r);
-      if (r.has_enhanced && wanted("enhanced")) timed([&] { write_flagged_cloud(output("_enhanced.ply"), o_, r.enhanced); });
+      if (r.has_enhanced && wanted("enhanced")) timed([&] { write_flagged_cloud(output("_enhanced.ply"), o_, r.enhanced_cloud()); });
     }
     if (o_.render) render(r);
     finish();
@@ -294,6 +308,7 @@ int fail(int code, const std::string& message)
 
 int main(int argc, char** argv)
 {
+  map_large_blocks();
   Options o;
   bool help = false, version = false;
   try {

@@ -208,6 +208,25 @@ static void test_writer()
   const Point_set copy = rv3_tool::ply_copy(s);
   check(copy.number_of_removed_points() == 0 && !copy.property_map<std::string>("label").second && !copy.property_map<bool>("is_feature").second, "ply_copy() keeps what a PLY holds");
   check(rv3_tool::write_binary_ply(ours, copy) && contents(ours) == contents(theirs), "ply_copy() is written as the original");
+  // columns added by the writer, by position: the bytes of CGAL's writer on a copy that has them as properties
+  std::vector<float> f(s.number_of_points());
+  std::vector<int> g(f.size());
+  for (std::size_t k = 0; k < f.size(); ++k) { f[k] = float(k) * 0.25f - 3.f; g[k] = int(k % 7) - 3; }
+  const std::vector<rv3_tool::Extra_column<Point_set> > extra = {
+    rv3_tool::extra_column<float, Point_set>("fcol", [&f](std::size_t k) { return f[k]; }),
+    rv3_tool::extra_column<int, Point_set>("icol", [&g](std::size_t k) { return g[k]; })};
+  Point_set with = rv3_tool::ply_copy(s);
+  auto fmap = with.add_property_map<float>("fcol", 0.f).first;
+  auto gmap = with.add_property_map<int>("icol", 0).first;
+  std::size_t k = 0;
+  for (Point_set::Index i : with) { fmap[i] = f[k]; gmap[i] = g[k]; ++k; }
+  cgal_write(theirs, with, true);
+  check(rv3_tool::write_binary_ply(ours, s, extra) && contents(ours) == contents(theirs),
+        "extra columns: CGAL's bytes of the point set with them as properties");
+  const std::string through = work_file("through.ply");
+  rv3_tool::write_point_cloud(through, "", s, extra, false);
+  check(contents(through) == contents(theirs), "write_point_cloud with extra columns writes the same bytes");
+  check(!rv3_tool::write_binary_ply(ours, with, extra), "extra columns of a name the point set has: left to the copy");
   const Point_set empty;
   check(rv3_tool::write_binary_ply(ours, empty), "our writer takes an empty point set");
   cgal_write(theirs, empty, true);

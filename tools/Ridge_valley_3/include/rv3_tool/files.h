@@ -166,6 +166,26 @@ void write_point_cloud(const std::string& file, const std::string& input, PointS
   });
 }
 
+/// `points` with the columns `extra` after their own PLY properties. A binary PLY is written
+/// straight from them (no copy of the cloud: at 10^6 points the copy and its columns took 90 MiB
+/// more than the program's peak elsewhere); the other formats, and point sets that
+/// write_binary_ply() leaves to CGAL, through a copy with the columns as properties (ply_copy()).
+template <typename PointSet>
+void write_point_cloud(const std::string& file, const std::string& input, const PointSet& points,
+                       const std::vector<Extra_column<PointSet> >& extra, bool ascii)
+{
+  const bool binary_ply = !ascii && lower_extension(file) == ".ply";
+  write_atomically(file, input, [&](const std::string& tmp) {
+    if (binary_ply && write_binary_ply(tmp, points, extra)) return true;
+    PointSet copy = ply_copy(points, [&](PointSet& t) {
+      for (const Extra_column<PointSet>& c : extra) c.add_to(t);
+    });
+    for (const Extra_column<PointSet>& c : extra) c.fill(copy);
+    return (binary_ply && write_binary_ply(tmp, copy)) ||
+           CGAL::IO::write_point_set(tmp, copy, CGAL::parameters::use_binary_mode(!ascii).stream_precision(10));
+  });
+}
+
 } // namespace rv3_tool
 
 #endif // RV3_TOOL_FILES_H

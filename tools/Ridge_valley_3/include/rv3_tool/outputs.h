@@ -10,6 +10,7 @@
 #include <rv3_tool/pipeline.h>
 
 #include <iomanip>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -49,12 +50,6 @@ typename Point_set::template Property_map<T> new_property(Point_set& s, const st
   return s.add_property_map<T>(name, T()).first;
 }
 
-/// red, green, blue: of the copy that ply_copy() makes, or added by add_colors()
-inline void add_color_properties(Point_set& s)
-{
-  for (const char* c : {"red", "green", "blue"}) new_property<unsigned char>(s, c);
-}
-
 inline void add_colors(Point_set& s, const std::vector<Rgb>& colors)
 {
   auto red = new_property<unsigned char>(s, "red");
@@ -69,48 +64,41 @@ inline void add_colors(Point_set& s, const std::vector<Rgb>& colors)
   }
 }
 
+typedef Extra_column<Point_set> Column;
+
+/// red, green, blue columns of the colours
+inline void add_color_columns(std::vector<Column>& columns, std::shared_ptr<const std::vector<Rgb> > colors)
+{
+  columns.push_back(extra_column<unsigned char, Point_set>("red", [colors](std::size_t k) { return (*colors)[k].r; }));
+  columns.push_back(extra_column<unsigned char, Point_set>("green", [colors](std::size_t k) { return (*colors)[k].g; }));
+  columns.push_back(extra_column<unsigned char, Point_set>("blue", [colors](std::size_t k) { return (*colors)[k].b; }));
+}
+
 /// The input cloud with its normals and the per-point results: curvatures, outlier (1 for a stray
 /// point, which every function leaves out), EPD (-1 where no peak), feature_type (+1 / -1 at the
 /// sources of feature points, else 0), colours by mean curvature.
 inline void write_annotated_cloud(const std::string& file, const Options& o, const Results& r)
 {
-  const bool detected = !r.epd.empty();
-  Point_set s = ply_copy(r.input, [detected](Point_set& t) {  // the properties below, in their order
-    for (const char* name : {"mean_curvature", "gaussian_curvature", "k_max", "k_min"}) new_property<float>(t, name);
-    new_property<unsigned char>(t, "outlier");
-    if (detected) {
-      new_property<float>(t, "epd");
-      new_property<int>(t, "feature_type");
-    }
-    add_color_properties(t);
-  });
-  auto mean = new_property<float>(s, "mean_curvature");
-  auto gauss = new_property<float>(s, "gaussian_curvature");
-  auto kmax = new_property<float>(s, "k_max");
-  auto kmin = new_property<float>(s, "k_min");
-  auto outlier = new_property<unsigned char>(s, "outlier");
-  std::size_t k = 0;
-  for (Point_set::Index i : s) {
-    const Point_curvature_values& c = r.curvature[k++];
-    mean[i] = static_cast<float>(c.mean);
-    gauss[i] = c.gaussian;
-    kmax[i] = c.k_max;
-    kmin[i] = c.k_min;
-    outlier[i] = r.status[k - 1] == RV::Fit_status::STRAY_POINT ? 1 : 0;
+  const std::vector<Point_curvature_values>& c = r.curvature;
+  std::vector<Column> columns;
+  columns.push_back(extra_column<float, Point_set>("mean_curvature", [&c](std::size_t k) { return static_cast<float>(c[k].mean); }));
+  columns.push_back(extra_column<float, Point_set>("gaussian_curvature", [&c](std::size_t k) { return c[k].gaussian; }));
+  columns.push_back(extra_column<float, Point_set>("k_max", [&c](std::size_t k) { return c[k].k_max; }));
+  columns.push_back(extra_column<float, Point_set>("k_min", [&c](std::size_t k) { return c[k].k_min; }));
+  columns.push_back(extra_column<unsigned char, Point_set>("outlier", [&r](std::size_t k) -> unsigned char {
+    return r.status[k] == RV::Fit_status::STRAY_POINT ? 1 : 0;
+  }));
+  auto type = std::make_shared<std::vector<signed char> >();
+  if (!r.epd.empty()) {
+    type->assign(r.input.size(), 0);
+    for (const auto& f : r.features) (*type)[f.source_index] = static_cast<signed char>(RV::internal::sign_of(f.type));
+    columns.push_back(extra_column<float, Point_set>("epd", [&r](std::size_t k) {
+      return std::isfinite(r.epd[k]) ? static_cast<float>(r.epd[k]) : -1.f;
+    }));
+    columns.push_back(extra_column<int, Point_set>("feature_type", [type](std::size_t k) { return int((*type)[k]); }));
   }
-  if (detected) {
-    auto epd = new_property<float>(s, "epd");
-    auto type = new_property<int>(s, "feature_type");
-    k = 0;
-    for (Point_set::Index i : s) {
-      const double d = r.epd[k++];
-      epd[i] = std::isfinite(d) ? static_cast<float>(d) : -1.f;
-    }
-    for (const auto& f : r.features)
-      type[*(s.begin() + f.source_index)] = RV::internal::sign_of(f.type);
-  }
-  add_colors(s, mean_curvature_colors(r));
-  write_point_cloud(file, o.input, s, o.ascii);
+  add_color_columns(columns, std::make_shared<const std::vector<Rgb> >(mean_curvature_colors(r)));
+  write_point_cloud(file, o.input, r.input, columns, o.ascii);
 }
 
 /// a colour per patch: hues spread by the golden angle, so that neighbouring ids differ
@@ -144,15 +132,10 @@ inline std::vector<Rgb> patch_colors(const Results& r)
 /// the input with its patch (`patch`, from 0) and a colour per patch
 inline void write_segments(const std::string& file, const Options& o, const Results& r)
 {
-  Point_set s = ply_copy(r.input, [](Point_set& t) {  // the properties below, in their order
-    new_property<int>(t, "patch");
-    add_color_properties(t);
-  });
-  auto patch = new_property<int>(s, "patch");
-  std::size_t k = 0;
-  for (Point_set::Index i : s) patch[i] = static_cast<int>(r.patch[k++]);
-  add_colors(s, patch_colors(r));
-  write_point_cloud(file, o.input, s, o.ascii);
+  std::vector<Column> columns;
+  columns.push_back(extra_column<int, Point_set>("patch", [&r](std::size_t k) { return static_cast<int>(r.patch[k]); }));
+  add_color_columns(columns, std::make_shared<const std::vector<Rgb> >(patch_colors(r)));
+  write_point_cloud(file, o.input, r.input, columns, o.ascii);
 }
 
 /// feature points with normal, type, strength, k_max, width, EPD and the spacing of the scale that found them
@@ -245,8 +228,7 @@ inline void write_lines_ply(const std::string& file, const Options& o, const Res
 /// implied by it (PLY has no Boolean type: ply_copy() leaves it out)
 inline void write_flagged_cloud(const std::string& file, const Options& o, const Point_set& cloud)
 {
-  Point_set s = ply_copy(cloud);
-  write_point_cloud(file, o.input, s, o.ascii);
+  write_point_cloud(file, o.input, cloud, std::vector<Column>(), o.ascii);
 }
 
 } // namespace rv3_tool

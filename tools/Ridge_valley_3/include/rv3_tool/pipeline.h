@@ -58,10 +58,25 @@ struct Results
   std::vector<RV::Feature_line<Kernel> > dropped_lines;  // the lines it dropped
   Point_set augmented;       // P' = P u Pf (line nodes inserted)
   Point_set twofold;         // with --twofold-normals: P' with each node twice, with its side normals
-  Point_set enhanced;        // the augmented cloud after enhancement
+  Point_set enhanced;        // with --render: the augmented cloud after enhancement
+  // without --render the augmented cloud itself is enhanced: Point_set_3 has no move assignment, and
+  // a copy would hold the cloud twice through the enhancement
+  bool enhanced_in_place = false;
   bool has_enhanced = false;
+  const Point_set& enhanced_cloud() const { return enhanced_in_place ? augmented : enhanced; }
   std::vector<std::size_t> patch;  // per input point, its patch (segment step)
   std::size_t patches = 0;
+};
+
+/// the patch of each point of the input, by its index
+struct Patch_map
+{
+  typedef Point_set::Index key_type;
+  typedef std::size_t value_type;
+  typedef std::size_t reference;
+  typedef boost::writable_property_map_tag category;
+  std::vector<std::size_t>* patch;
+  friend void put(const Patch_map& m, const key_type& i, std::size_t p) { (*m.patch)[std::size_t(i)] = p; }
 };
 
 class Pipeline
@@ -213,8 +228,7 @@ public:
       all, RV::parameters::minimum_line_crease_angle(o_.min_line_angle).minimum_line_contrast(o_.min_line_contrast));
     RV::select_significant_lines(all, thresholds, std::back_inserter(r.lines), std::back_inserter(r.dropped_lines));
     timing("lines", bar.finish());
-    r.augmented = r.input;
-    const std::size_t inserted = RV::augment_point_set(r.augmented, r.lines);
+    const std::size_t inserted = augment(r);
     if (o_.twofold_normals) {  // written instead of r.augmented; the enhancement wants one point per position
       r.twofold = r.input;
       RV::augment_point_set(r.twofold, r.lines, RV::parameters::twofold_normals(true));
@@ -310,21 +324,24 @@ public:
     return text.str();
   }
 
+  /// r.augmented: the input with the nodes of the lines; returns the number of nodes inserted
+  std::size_t augment(Results& r) const
+  {
+    r.augmented = r.input;
+    return RV::augment_point_set(r.augmented, r.lines);
+  }
+
   void segment(Results& r)
   {
     Progress_bar bar("segmentation", o_.quiet);
-    std::vector<std::size_t> indices(r.input.size());
-    std::vector<Point> positions;
-    for (Point_set::Index i : r.input) positions.push_back(r.input.point(i));
-    for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = i;
-    r.patch.assign(indices.size(), 0);
-    const auto np = RV::parameters::point_map(CGAL::make_property_map(positions))
+    r.patch.assign(r.input.size(), 0);
+    const auto np = RV::parameters::point_map(r.input.point_map())
                       .average_spacing(r.rho)
                       .barrier_width(o_.barrier_width.resolve(r.rho))
                       .gap_closing_length(o_.gap_closing.resolve(r.rho))
                       .minimum_patch_size(o_.min_patch_size);
     auto run = [&](const auto& parameters) {
-      return CGAL::segment_by_feature_lines<Concurrency_tag>(indices, r.lines, CGAL::make_property_map(r.patch), parameters);
+      return CGAL::segment_by_feature_lines<Concurrency_tag>(r.input, r.lines, Patch_map{&r.patch}, parameters);
     };
     // the crease angle is passed only when given: its default is the package's
     r.patches = o_.min_crease_angle < 0. ? run(np) : run(np.minimum_crease_angle(o_.min_crease_angle));
@@ -345,12 +362,13 @@ public:
     if (mode == RV::Enhancement_mode::CONFORMAL && !o_.amplitude.set && !o_.adaptive) amplitude = 3. * r.rho;
     // only the before/after picture reads the augmented cloud again
     if (o_.render) r.enhanced = r.augmented;
-    else r.enhanced = std::move(r.augmented);
+    r.enhanced_in_place = !o_.render;
+    Point_set& cloud = r.enhanced_in_place ? r.augmented : r.enhanced;
     Progress_bar bar("enhancement", o_.quiet);
     const RV::Enhancement_result<Kernel> result = CGAL::enhance_features<Concurrency_tag>(
-      r.enhanced, r.lines,
+      cloud, r.lines,
       RV::parameters::combine(
-        r.enhanced.parameters(),
+        cloud.parameters(),
         RV::parameters::enhancement_mode(mode)
           .enhancement_amplitude(amplitude)
           .position_weight(o_.position_weight)

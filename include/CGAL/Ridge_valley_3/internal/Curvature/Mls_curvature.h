@@ -30,6 +30,14 @@ struct Point_curvature
   Fit_status status = Fit_status::DEGENERATE;
 };
 
+/// what the detection keeps of a point's curvature once its finest scale is done: the mean
+/// curvature and the fit's outcome (16 bytes instead of the 112 of a Point_curvature)
+struct Mean_curvature_record
+{
+  double mean = 0.;
+  Fit_status status = Fit_status::DEGENERATE;
+};
+
 struct Mls_settings
 {
   double radius = 0.;          // neighbourhood radius r

@@ -121,7 +121,10 @@ inline Epd_settings narrow_settings(const Epd_settings& finest, const Noise_mode
 /// every scale's results, the subsamples of the coarser ones and the merged feature points
 struct Detection_outcome
 {
-  std::vector<Point_curvature> curvatures;  // of the finest scale, per cloud point
+  // of the finest scale, per cloud point: the whole records until they are handed over
+  // (detect_features()), then their mean curvatures only, for the merge
+  std::vector<Point_curvature> curvatures;
+  std::vector<Mean_curvature_record> finest_mean;
   std::vector<Scale_result> scales;         // scales[0]: the finest
   std::vector<std::unique_ptr<Scale_level> > levels;  // levels[k - 1]: the subsample of scale k
   std::vector<Scaled_feature> features;
@@ -141,11 +144,13 @@ class Scale_loop
   const Epd_settings& m_finest;
   const unsigned int m_scales;
   const double m_coarse_share;  // the share of the progress of the coarser scales
+  const bool m_keep_levels;     // the merge reads the subsamples again (refine_sparser_regions())
 
 public:
   Scale_loop(const Prepared_input& in, const Noise_model& model, const Epd_settings& finest, unsigned int scales,
-             double coarse_share)
-    : m_in(in), m_model(model), m_finest(finest), m_scales(scales), m_coarse_share(coarse_share)
+             double coarse_share, bool keep_levels)
+    : m_in(in), m_model(model), m_finest(finest), m_scales(scales), m_coarse_share(coarse_share),
+      m_keep_levels(keep_levels)
   {}
 
   bool run(Detection_outcome& out, Progress& progress) const
@@ -179,7 +184,12 @@ public:
       sr.source = level->source;
       out.scales.push_back(std::move(sr));
       out.levels.push_back(std::move(level));
+      // the next scale reads the last subsample and the one mls_support_lag before it: the older
+      // ones (their points and search structures) are freed unless the merge needs them
+      if (!m_keep_levels && out.levels.size() > mls_support_lag)
+        out.levels[out.levels.size() - mls_support_lag - 1].reset();
     }
+    if (!m_keep_levels) out.levels.clear();
     return true;
   }
 };
@@ -212,7 +222,7 @@ void merge_feature_points(const Prepared_input& in, const Noise_model& model, co
   const std::vector<unsigned char>& density_level = in.density.level;
   const std::size_t first_scale = first_kept_scale(out.scales, model.noisy);
   merge_scales(cloud.points, out.scales, first_scale, density_level, out.features);
-  centre_on_plateaus<ConcurrencyTag>(cloud, out.curvatures, settings.radius / settings.spacing, out.features);
+  centre_on_plateaus<ConcurrencyTag>(cloud, out.finest_mean, settings.radius / settings.spacing, out.features);
   if (!model.noisy) return;
   if (model.epd_radius != model.narrow_mls.radius) {  // widened: the clean scale locates what the widened one found
     const Epd_settings narrow = narrow_settings(settings, model);
@@ -227,13 +237,28 @@ void merge_feature_points(const Prepared_input& in, const Noise_model& model, co
   settle_noisy_features(model.raw, settings.spacing, out.features, density_level);
 }
 
+/// hands the finest scale's curvature records to `take` and keeps their mean curvatures only
+template <typename TakeCurvatures>
+void hand_over_finest_curvatures(Detection_outcome& out, TakeCurvatures& take)
+{
+  take(static_cast<const std::vector<Point_curvature>&>(out.curvatures));
+  out.finest_mean.resize(out.curvatures.size());
+  for (std::size_t i = 0; i < out.curvatures.size(); ++i)
+    out.finest_mean[i] = Mean_curvature_record{out.curvatures[i].c.mean, out.curvatures[i].status};
+  std::vector<Point_curvature>().swap(out.curvatures);
+}
+
 /*
   The detection on a prepared input (prepare_input() with the density levels asked for): the scales
   afforded, the noise model, the finest scale, the coarser ones and the merge. Returns false when the
-  callback interrupted it.
+  callback interrupted it. Once the finest scale is done, its curvature records go to
+  `take_curvatures` (called once, with one record per cloud point) and are freed: the detection keeps
+  their mean curvatures only, and the records of every point (112 bytes) are the largest array of the
+  coarser scales and of the merge otherwise.
 */
-template <typename ConcurrencyTag>
-bool detect_features(Prepared_input& in, const Detection_parameters& p, Progress& progress, Detection_outcome& out)
+template <typename ConcurrencyTag, typename TakeCurvatures>
+bool detect_features(Prepared_input& in, const Detection_parameters& p, Progress& progress, Detection_outcome& out,
+                     TakeCurvatures take_curvatures)
 {
   const unsigned int affordable = affordable_scales(in.cloud.size(), in.density.level);
   const unsigned int scales = p.paper ? 1u : p.scales > 0 ? (std::min)(p.scales, affordable) : affordable;
@@ -250,6 +275,7 @@ bool detect_features(Prepared_input& in, const Detection_parameters& p, Progress
   const bool narrow = model.epd_radius != model.narrow_mls.radius;
   const double finest_share = (1. - coarse_share) * (narrow ? 0.8 : 1.);
   if (!detect_finest_scale<ConcurrencyTag>(in, settings, finest_share, progress, out)) return false;
+  hand_over_finest_curvatures(out, take_curvatures);
   if (narrow) {
     progress.start_stage(2 * in.cloud.size(), finest_share, 0.25 * finest_share);  // curvature, then EPD
     if (!strong_narrow_peaks<ConcurrencyTag>(in.cloud, model.narrow_mls, narrow_settings(settings, model),
@@ -257,7 +283,10 @@ bool detect_features(Prepared_input& in, const Detection_parameters& p, Progress
                                              model.smoothing.min_narrow_strength, progress, out.strong_narrow))
       return false;
   }
-  if (!Scale_loop<ConcurrencyTag>(in, model, settings, scales, coarse_share).run(out, progress)) return false;
+  // the subsamples of the coarser scales serve the merge on noisy clouds of several densities only
+  const bool keep_levels = model.noisy && narrow && !in.density.level.empty();
+  if (!Scale_loop<ConcurrencyTag>(in, model, settings, scales, coarse_share, keep_levels).run(out, progress))
+    return false;
   merge_feature_points<ConcurrencyTag>(in, model, settings, out);
   return true;
 }

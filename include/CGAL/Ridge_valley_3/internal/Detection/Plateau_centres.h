@@ -33,7 +33,7 @@ namespace internal {
   fewer than 10 points reach the level, or when the move would exceed the scale's spacing.
 */
 template <typename ConcurrencyTag>
-void centre_on_plateaus(const Point_cloud& cloud, const std::vector<Point_curvature>& curvatures,
+void centre_on_plateaus(const Point_cloud& cloud, const std::vector<Mean_curvature_record>& curvatures,
                         double radius_in_spacings, std::vector<Scaled_feature>& features)
 {
   constexpr std::size_t min_points = 10, surface_points = 8;
@@ -51,11 +51,11 @@ void centre_on_plateaus(const Point_cloud& cloud, const std::vector<Point_curvat
     across.clear();
     level.clear();
     for (std::size_t j : near) {
-      const Point_curvature& pc = curvatures[j];
+      const Mean_curvature_record& pc = curvatures[j];
       if (pc.status != Fit_status::SUCCESS) continue;
       const Dvector d = cloud.points[j] - e.position;
       if (std::abs(d * e.tangent) > sf.spacing) continue;
-      const double c = (cloud.normals[j] * own) < 0. ? -pc.c.mean : pc.c.mean;
+      const double c = (cloud.normals[j] * own) < 0. ? -pc.mean : pc.mean;
       across.push_back(d * ax);
       level.push_back(double(e.type) * c);
     }

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -145,8 +146,9 @@ struct Enh_outcome
   Enhancement_status status = Enhancement_status::SUCCESS;
   std::string message;                 // without the function's name
   std::vector<char> moved;             // 1: in an enhance region
-  std::vector<Dvector> displacement;   // new position - input position, where moved
-  std::vector<Dvector> normal;         // the new unit normal, where moved
+  // of the moved points only, in the order of their indices
+  std::vector<Dvector> displacement;   // new position - input position
+  std::vector<Dvector> normal;         // the new unit normal
   std::size_t enhanced = 0, maintained = 0, inserted_nodes = 0, unknowns = 0;
   double mean_amplitude = 0.;
 };
@@ -181,7 +183,8 @@ void enhance_cloud(Point_cloud& cloud, std::vector<Enh_node>& nodes, std::vector
   enh_build_items(std::move(cloud.points), std::move(cloud.normals), nodes, node_query, 1e-9 * (1. + extent), items);
   // from here on the cloud's points are the first items.pts (its offset still maps them to the world)
   if (!stray.empty()) stray.resize(items.pts.size(), 0);  // the nodes' own items are no stray points
-  const Neighbor_query query(items.pts, Coincident_points::ONCE, false, &stray);  // the cloud's repeated points count once
+  // the cloud's repeated points count once; freed by enh_solve() before its factorisation
+  std::unique_ptr<const Neighbor_query> query(new Neighbor_query(items.pts, Coincident_points::ONCE, false, &stray));
   const double rho = spacing > 0. ? spacing : (extent > 0. ? 1e-3 * extent : 1.);  // all points coincide: a small length
 
   // ---- radii and regions
@@ -232,7 +235,7 @@ void enhance_cloud(Point_cloud& cloud, std::vector<Enh_node>& nodes, std::vector
 
   // ---- expected positions and normals, system (7)
   std::vector<Enh_node_planes> planes;
-  enh_side_planes(nodes, items, query, s, planes);
+  enh_side_planes(nodes, items, *query, s, planes);
   std::vector<Enh_target> targets;
   enh_targets(nodes, items, planes, s, targets);
   std::vector<Dpoint> new_points;
@@ -243,17 +246,20 @@ void enhance_cloud(Point_cloud& cloud, std::vector<Enh_node>& nodes, std::vector
   if (st == Enh_solve_status::SOLVER_FAILED)
     return stop(Enhancement_status::SOLVER_FAILED, "the sparse solver failed or gave a non-finite solution");
 
+  // new_points and new_normals hold the items of the enhance region in their order: the cloud's
+  // points first, then the inserted nodes
   out.moved.assign(N, 0);
-  out.displacement.assign(N, CGAL::NULL_VECTOR);
-  out.normal.assign(N, CGAL::NULL_VECTOR);
-  for (std::size_t i = 0; i < N; ++i)
+  out.displacement.reserve(out.enhanced);
+  out.normal.reserve(out.enhanced);
+  for (std::size_t i = 0, moved = 0; i < N; ++i)
     if (items.info[i].region == Enh_region::ENHANCE) {
-      const Dpoint w = cloud.to_world(new_points[i]);
+      const Dpoint w = cloud.to_world(new_points[moved]);
       if (!std::isfinite(w.x()) || !std::isfinite(w.y()) || !std::isfinite(w.z()))
         return stop(Enhancement_status::SOLVER_FAILED, "non-finite result");
       out.moved[i] = 1;
-      out.displacement[i] = new_points[i] - items.pts[i];
-      out.normal[i] = new_normals[i];
+      out.displacement.push_back(new_points[moved] - items.pts[i]);
+      out.normal.push_back(new_normals[moved]);
+      ++moved;
     }
   double amp = 0.;
   for (const Enh_node& nd : nodes) amp += std::abs(nd.amplitude);

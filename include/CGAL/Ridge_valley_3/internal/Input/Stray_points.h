@@ -182,6 +182,7 @@ std::vector<char> find_stray_points(const Point_cloud& cloud)
       if (!stray[i] && flag[q.position_of(i)]) { stray[i] = 1; ++found; }
     count += found;
     if (found == 0 || 2 * count > points.size()) break;
+    without.reset();  // one query at a time
     without.reset(new Neighbor_query(points, Coincident_points::ONCE, is_parallel<ConcurrencyTag>(), &stray));
     without->build_grid(grid_cell * cloud.spacing);
   }

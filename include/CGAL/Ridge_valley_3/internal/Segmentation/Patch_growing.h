@@ -16,10 +16,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <map>
 #include <queue>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -30,19 +32,21 @@ namespace internal {
 constexpr std::size_t no_patch = (std::numeric_limits<std::size_t>::max)();
 
 /// a graph in compressed rows: the neighbours of point i are `targets[offsets[i]]` to
-/// `targets[offsets[i + 1] - 1]`, in increasing order
+/// `targets[offsets[i + 1] - 1]`, in increasing order. The targets are 32-bit: with 12-13
+/// neighbours a point, they are the segmentation's largest array.
 struct Neighbour_graph
 {
+  typedef std::uint32_t Target;
   struct Row
   {
-    const std::size_t* first;
-    const std::size_t* last;
-    const std::size_t* begin() const { return first; }
-    const std::size_t* end() const { return last; }
+    const Target* first;
+    const Target* last;
+    const Target* begin() const { return first; }
+    const Target* end() const { return last; }
     std::size_t size() const { return std::size_t(last - first); }
   };
   std::vector<std::size_t> offsets{0};
-  std::vector<std::size_t> targets;
+  std::vector<Target> targets;
 
   std::size_t size() const { return offsets.size() - 1; }
   bool empty() const { return size() == 0; }
@@ -63,6 +67,8 @@ template <typename ConcurrencyTag>
 Neighbour_graph neighbour_graph(const Neighbor_query& query, double radius)
 {
   const std::size_t n = query.size();
+  if (n > (std::numeric_limits<Neighbour_graph::Target>::max)())
+    throw std::length_error("segment_by_feature_lines(): more than 2^32 points");
   Neighbour_graph found;
   found.offsets.assign(n + 1, 0);
   // each point's neighbours, sorted, itself left out: the same in both passes
@@ -99,7 +105,8 @@ Neighbour_graph neighbour_graph(const Neighbor_query& query, double radius)
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t row = graph.targets.size();
     graph.targets.insert(graph.targets.end(), found[i].begin(), found[i].end());
-    for (; m < missing.size() && missing[m].first == i; ++m) graph.targets.push_back(missing[m].second);
+    for (; m < missing.size() && missing[m].first == i; ++m)
+      graph.targets.push_back(Neighbour_graph::Target(missing[m].second));
     std::sort(graph.targets.begin() + std::ptrdiff_t(row), graph.targets.end());
     graph.targets.erase(std::unique(graph.targets.begin() + std::ptrdiff_t(row), graph.targets.end()), graph.targets.end());
     graph.offsets[i + 1] = graph.targets.size();
