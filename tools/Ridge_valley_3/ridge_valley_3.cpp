@@ -308,6 +308,7 @@ int fail(int code, const std::string& message)
 
 int main(int argc, char** argv)
 {
+  restart_with_huge_pages(argv);
   map_large_blocks();
   Options o;
   bool help = false, version = false;

@@ -6,7 +6,12 @@
 
 #if defined(__GLIBC__)
 #include <malloc.h>
+#include <unistd.h>
 #endif
+
+#include <cstdlib>
+#include <cstring>
+#include <string>
 
 namespace rv3_tool {
 
@@ -29,6 +34,25 @@ inline void map_large_blocks()
 #if defined(__GLIBC__)
   mallopt(M_MMAP_THRESHOLD, 256 * 1024);
   mallopt(M_TRIM_THRESHOLD, 1024 * 1024);
+#endif
+}
+
+/// With blocks mapped as they are allocated (map_large_blocks()), each step's arrays start on fresh
+/// pages: at 10^6 points the program took 7 % longer (36.4 s against 34.0 s for `all`) for the page
+/// faults, and 3 % less than that (33.1 s) with glibc's transparent huge pages for those blocks.
+/// glibc reads that setting (the tunable glibc.malloc.hugetlb, glibc 2.35 and later) at start only,
+/// so the program starts itself again once with it; the exec failing, it goes on without.
+inline void restart_with_huge_pages(char** argv)
+{
+#if defined(__GLIBC__) && defined(__linux__)
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  if (tunables != nullptr && std::strstr(tunables, "glibc.malloc.hugetlb") != nullptr) return;
+  const std::string value = (tunables != nullptr && *tunables ? std::string(tunables) + ":" : std::string()) +
+                            "glibc.malloc.hugetlb=1";
+  if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
+  execv("/proc/self/exe", argv);
+#else
+  (void)argv;
 #endif
 }
 
