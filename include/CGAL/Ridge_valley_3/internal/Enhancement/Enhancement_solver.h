@@ -42,7 +42,7 @@ struct Enh_reads_lower_triangle<CGAL::Eigen_solver_traits<Eigen::SimplicialLLT<M
 
 class Enh_least_squares
 {
-  typedef std::pair<std::uint32_t, double> Entry;  // (column, value)
+  typedef std::pair<std::uint32_t, double> Entry;  // (row, value)
   std::size_t m_n = 0;
   // per column c: the entries (l, value) with l >= c (the lower triangle; the matrix is symmetric),
   // merged whenever the column's array is full, so that it holds about one entry per distinct l
@@ -50,7 +50,7 @@ class Enh_least_squares
   std::vector<double> m_rhs;
   std::size_t m_row_count = 0;
 
-  /// sums the entries of one row index, in the order they came
+  /// sums the entries of each row of one column, in the order they came
   static void merge(std::vector<Entry>& r)
   {
     std::stable_sort(r.begin(), r.end(), [](const Entry& p, const Entry& q) { return p.first < q.first; });
