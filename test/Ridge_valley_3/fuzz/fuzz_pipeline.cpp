@@ -482,8 +482,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (detection_progress.stopped) {
     if (verbose()) std::fprintf(stderr, "detection: cancelled after %ld calls\n", detection_progress.calls);
     FUZZ_CHECK(features.empty(), "detection: cancelled but wrote feature points");
-    for (Point_set::Index i : ps)
-      FUZZ_CHECK(curvature[i].mean_curvature == 12345., "detection: cancelled but wrote the curvature map");
+    // the curvature map is written for every point once the finest scale is done: untouched or whole
+    std::size_t unwritten = 0;
+    for (Point_set::Index i : ps) unwritten += curvature[i].mean_curvature == 12345. ? 1 : 0;
+    FUZZ_CHECK(unwritten == 0 || unwritten == ps.size(), "detection: cancelled with the curvature map written in part");
     return 0;
   }
   check_features(features, n);
